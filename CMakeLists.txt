@@ -1,0 +1,88 @@
+cmake_minimum_required(VERSION 3.16)
+project(DirectionalOcclusion VERSION 0.1.0 LANGUAGES C CXX)
+
+# Slice-based directional-occlusion volume mapper (Schott et al. 2009) as a VTK
+# external module, built against the VTK that ships inside ParaView 5.11
+# (Debian bookworm: paraview-dev).
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+
+option(BUILD_SHARED_LIBS "Build the module as a shared library" ON)
+option(DOVR_BUILD_TESTING "Build the regression tests" ON)
+option(DOVR_BUILD_EXAMPLES "Build the dovr-render command-line renderer" ON)
+
+set(DOVR_VTK_DIR "/usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk"
+  CACHE PATH "Folder holding vtk-config.cmake (ParaView's VTK)")
+find_package(VTK REQUIRED
+  COMPONENTS
+    CommonCore
+    CommonDataModel
+    CommonMath
+    CommonTransforms
+    CommonExecutionModel
+    RenderingCore
+    RenderingOpenGL2
+    RenderingVolume
+    RenderingVolumeOpenGL2
+    opengl
+    glew
+    IOImage
+    IOXML
+    ImagingCore
+    InteractionStyle
+    InteractionWidgets
+    FiltersSources
+    TestingRendering
+  PATHS "${DOVR_VTK_DIR}"
+  NO_DEFAULT_PATH)
+message(STATUS "Building against VTK ${VTK_VERSION}")
+
+find_package(glm REQUIRED)
+
+# Warnings for our own code only.
+set(DOVR_WARNING_FLAGS -Wall -Wextra -Wshadow -Wnon-virtual-dtor)
+
+if (DOVR_BUILD_TESTING)
+  include(CTest)
+  include(ExternalData)
+  set(ExternalData_OBJECT_STORES "${CMAKE_BINARY_DIR}/ExternalData/Objects")
+  set(ExternalData_BINARY_ROOT "${CMAKE_BINARY_DIR}/ExternalData")
+endif ()
+
+vtk_module_find_modules(dovr_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Mapper")
+vtk_module_scan(
+  MODULE_FILES        ${dovr_module_files}
+  REQUEST_MODULES     DOVR::DirectionalOcclusion
+  PROVIDES_MODULES    dovr_modules
+  ENABLE_TESTS        "${DOVR_BUILD_TESTING}")
+
+# The tests live in the top-level Testing/ folder rather than Mapper/Testing.
+vtk_module_build(
+  MODULES                    ${dovr_modules}
+  INSTALL_EXPORT             DirectionalOcclusion
+  ARCHIVE_DESTINATION        "${CMAKE_INSTALL_LIBDIR}"
+  HEADERS_DESTINATION        "${CMAKE_INSTALL_INCLUDEDIR}/dovr"
+  CMAKE_DESTINATION          "${CMAKE_INSTALL_LIBDIR}/cmake/dovr"
+  LICENSE_DESTINATION        "${CMAKE_INSTALL_DATADIR}/licenses/dovr"
+  TEST_DIRECTORY_NAME        "../Testing"
+  TEST_DATA_TARGET           dovr-data
+  TEST_OUTPUT_DIRECTORY      "${CMAKE_BINARY_DIR}/Testing/Temporary"
+  TEST_OUTPUT_DATA_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Data")
+
+if (DOVR_BUILD_TESTING)
+  ExternalData_Add_Target(dovr-data)
+endif ()
+
+if (DOVR_BUILD_EXAMPLES)
+  add_subdirectory(Examples)
+endif ()

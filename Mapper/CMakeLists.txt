@@ -1,0 +1,33 @@
+# Small internal pieces, one concept each; only the mapper is public.
+set(private_classes
+  vtkDOConeKernel
+  vtkDOOcclusionBuffers
+  vtkDOShaderPrograms
+  vtkDOSliceGeometry
+  vtkDOTransferFunctionTables
+  vtkDOVolumeTexture)
+
+# GLSL sources live as real files in Shaders/ and become C strings here.
+set(dovr_shaders
+  vtkDOSliceVS
+  vtkDOSliceFS
+  vtkDOCompositeFS)
+set(shader_sources)
+set(shader_headers)
+foreach (shader IN LISTS dovr_shaders)
+  vtk_encode_string(
+    INPUT         "${CMAKE_CURRENT_SOURCE_DIR}/../Shaders/${shader}.glsl"
+    NAME          "${shader}"
+    HEADER_OUTPUT header
+    SOURCE_OUTPUT source)
+  list(APPEND shader_sources "${source}")
+  list(APPEND shader_headers "${header}")
+endforeach ()
+
+vtk_module_add_module(DOVR::DirectionalOcclusion
+  CLASSES          vtkDirectionalOcclusionVolumeMapper
+  PRIVATE_CLASSES  ${private_classes}
+  SOURCES          ${shader_sources}
+  PRIVATE_HEADERS  ${shader_headers})
+vtk_module_link(DOVR::DirectionalOcclusion PRIVATE glm::glm)
+vtk_module_compile_options(DOVR::DirectionalOcclusion PRIVATE ${DOVR_WARNING_FLAGS})

@@ -1,0 +1,49 @@
+#include "vtkDOConeKernel.h"
+
+#include "vtkObjectFactory.h"
+
+#include <cmath>
+
+vtkStandardNewMacro(vtkDOConeKernel);
+
+const std::vector<float>& vtkDOConeKernel::GetTaps()
+{
+  if (this->TapsBuiltFor != this->NumberOfTaps)
+  {
+    const int n = this->NumberOfTaps;
+    const double goldenAngle = M_PI * (3.0 - std::sqrt(5.0));
+    this->Taps.resize(2 * static_cast<size_t>(n));
+    for (int k = 0; k < n; ++k)
+    {
+      // Equal-area rings: radius sqrt((k + 1/2) / n); one tap sits at the centre.
+      const double r = n == 1 ? 0.0 : std::sqrt((k + 0.5) / n);
+      const double phi = k * goldenAngle;
+      this->Taps[2 * k] = static_cast<float>(r * std::cos(phi));
+      this->Taps[2 * k + 1] = static_cast<float>(r * std::sin(phi));
+    }
+    this->TapsBuiltFor = n;
+  }
+  return this->Taps;
+}
+
+double vtkDOConeKernel::MeanSecant(double theta)
+{
+  // (1 / (1 - cos t)) * integral_0^t sec(a) sin(a) da = -ln(cos t) / (1 - cos t)
+  const double c = std::cos(theta);
+  if (theta < 1e-4)
+  {
+    return 1.0 + 0.25 * theta * theta; // series, avoids 0/0
+  }
+  return -std::log(c) / (1.0 - c);
+}
+
+double vtkDOConeKernel::DiskRadius(double theta, double ds)
+{
+  return ds * std::tan(theta);
+}
+
+void vtkDOConeKernel::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfTaps: " << this->NumberOfTaps << "\n";
+}

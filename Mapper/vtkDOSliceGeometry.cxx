@@ -1,0 +1,255 @@
+#include "vtkDOSliceGeometry.h"
+
+#include "vtkCamera.h"
+#include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkPlane.h"
+#include "vtkPlaneCollection.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+vtkStandardNewMacro(vtkDOSliceGeometry);
+
+namespace
+{
+// VTK matrices are row-major with column vectors; glm is column-major.
+glm::dmat4 ToGlm(vtkMatrix4x4* m)
+{
+  glm::dmat4 out(1.0);
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      out[c][r] = m->GetElement(r, c);
+    }
+  }
+  return out;
+}
+
+// Plane kept where dot(p.xyz, x) + p.w >= 0, mapped through x = inverse(M) y.
+glm::dvec4 TransformPlane(const glm::dvec4& plane, const glm::dmat4& inverseOfM)
+{
+  return glm::transpose(inverseOfM) * plane;
+}
+}
+
+bool vtkDOSliceGeometry::Update(vtkImageData* image, vtkMatrix4x4* volumeMatrix, vtkCamera* camera,
+  double aspect, const int viewportSize[2], double sampleDistance, int maximumNumberOfSlices)
+{
+  this->NumberOfSlices = 0;
+  this->ViewportSize = { viewportSize[0], viewportSize[1] };
+  if (!image || !camera || viewportSize[0] <= 0 || viewportSize[1] <= 0 || !(sampleDistance > 0))
+  {
+    return false;
+  }
+
+  int extent[6];
+  image->GetExtent(extent);
+  const glm::dvec3 dims(extent[1] - extent[0] + 1, extent[3] - extent[2] + 1,
+    extent[5] - extent[4] + 1);
+
+  // texture -> index (voxel centres at (i + 1/2) / n) -> physical -> world -> eye
+  glm::dmat4 textureToIndex(1.0);
+  for (int a = 0; a < 3; ++a)
+  {
+    textureToIndex[a][a] = dims[a];
+    textureToIndex[3][a] = -0.5 + extent[2 * a];
+  }
+  const glm::dmat4 textureToPhysical = ToGlm(image->GetIndexToPhysicalMatrix()) * textureToIndex;
+  const glm::dmat4 textureToWorld =
+    (volumeMatrix ? ToGlm(volumeMatrix) : glm::dmat4(1.0)) * textureToPhysical;
+  const glm::dmat4 worldToEye = ToGlm(camera->GetModelViewTransformMatrix());
+  const glm::dmat4 textureToEye = worldToEye * textureToWorld;
+  this->PhysicalToTexture = glm::inverse(textureToPhysical);
+  this->WorldToTexture = glm::inverse(textureToWorld);
+  this->EyeToTexture = glm::inverse(textureToEye);
+  this->Projection = ToGlm(camera->GetProjectionTransformMatrix(aspect, -1, 1));
+  this->Parallel = camera->GetParallelProjection() != 0;
+  this->DepthCoefficients = Vec4(
+    this->Projection[2][2], this->Projection[3][2], this->Projection[2][3], this->Projection[3][3]);
+
+  // Gradients are covectors: index -> space through the inverse transpose.
+  glm::dmat3 indexToTexture(1.0);
+  for (int a = 0; a < 3; ++a)
+  {
+    indexToTexture[a][a] = 1.0 / dims[a];
+  }
+  this->GradientToEye = glm::transpose(glm::inverse(glm::dmat3(textureToEye) * indexToTexture));
+  this->GradientToWorld =
+    glm::transpose(glm::inverse(glm::dmat3(textureToWorld) * indexToTexture));
+
+  for (int a = 0; a < 3; ++a)
+  {
+    this->BoxMin[a] = 0.5 / dims[a];
+    this->BoxMax[a] = 1.0 - 0.5 / dims[a];
+  }
+
+  // Depth range and screen footprint of the box.
+  double clipping[2];
+  camera->GetClippingRange(clipping);
+  double dMin = std::numeric_limits<double>::max();
+  double dMax = -dMin;
+  double px[2] = { dMin, -dMin };
+  double py[2] = { dMin, -dMin };
+  bool crossesNear = false;
+  for (int c = 0; c < 8; ++c)
+  {
+    const glm::dvec4 corner((c & 1) ? this->BoxMax.x : this->BoxMin.x,
+      (c & 2) ? this->BoxMax.y : this->BoxMin.y, (c & 4) ? this->BoxMax.z : this->BoxMin.z, 1.0);
+    const glm::dvec4 eye = textureToEye * corner;
+    const double d = -eye.z;
+    dMin = std::min(dMin, d);
+    dMax = std::max(dMax, d);
+    const glm::dvec4 clip = this->Projection * eye;
+    if (d <= clipping[0] || clip.w <= 0.0)
+    {
+      crossesNear = true;
+      continue;
+    }
+    const double sx = (clip.x / clip.w + 1.0) * 0.5 * viewportSize[0];
+    const double sy = (clip.y / clip.w + 1.0) * 0.5 * viewportSize[1];
+    px[0] = std::min(px[0], sx);
+    px[1] = std::max(px[1], sx);
+    py[0] = std::min(py[0], sy);
+    py[1] = std::max(py[1], sy);
+  }
+  const double start = std::max(dMin, clipping[0]);
+  const double end = std::min(dMax, clipping[1]);
+  if (!(end > start))
+  {
+    return false;
+  }
+
+  int rect[4] = { 0, 0, viewportSize[0], viewportSize[1] };
+  if (!crossesNear)
+  {
+    const int x0 = std::max(0, static_cast<int>(std::floor(px[0])) - 1);
+    const int x1 = std::min(viewportSize[0], static_cast<int>(std::ceil(px[1])) + 1);
+    const int y0 = std::max(0, static_cast<int>(std::floor(py[0])) - 1);
+    const int y1 = std::min(viewportSize[1], static_cast<int>(std::ceil(py[1])) + 1);
+    if (x1 <= x0 || y1 <= y0)
+    {
+      return false;
+    }
+    rect[0] = x0;
+    rect[1] = y0;
+    rect[2] = x1 - x0;
+    rect[3] = y1 - y0;
+  }
+  this->ScreenRect = { rect[0], rect[1], rect[2], rect[3] };
+  this->RectNDC[0] = 2.0 * rect[0] / viewportSize[0] - 1.0;
+  this->RectNDC[1] = 2.0 * (rect[0] + rect[2]) / viewportSize[0] - 1.0;
+  this->RectNDC[2] = 2.0 * rect[1] / viewportSize[1] - 1.0;
+  this->RectNDC[3] = 2.0 * (rect[1] + rect[3]) / viewportSize[1] - 1.0;
+
+  const double span = end - start;
+  double spacing = sampleDistance;
+  double count = std::ceil(span / spacing);
+  if (count > maximumNumberOfSlices)
+  {
+    count = maximumNumberOfSlices;
+    spacing = span / count;
+  }
+  this->NumberOfSlices = std::max(1, static_cast<int>(count));
+  this->SliceSpacing = spacing;
+  this->FirstDepth = start;
+  return true;
+}
+
+vtkDOSliceGeometry::Vec3 vtkDOSliceGeometry::EyePointAt(double ndcX, double ndcY, double d) const
+{
+  // Solve P * (x, y, -d, 1) = w * (ndcX, ndcY, ., 1) for x and y.
+  const glm::dmat4& p = this->Projection;
+  const double z = -d;
+  const double a00 = p[0][0] - ndcX * p[0][3];
+  const double a01 = p[1][0] - ndcX * p[1][3];
+  const double a10 = p[0][1] - ndcY * p[0][3];
+  const double a11 = p[1][1] - ndcY * p[1][3];
+  const double b0 = ndcX * (p[2][3] * z + p[3][3]) - (p[2][0] * z + p[3][0]);
+  const double b1 = ndcY * (p[2][3] * z + p[3][3]) - (p[2][1] * z + p[3][1]);
+  const double det = a00 * a11 - a01 * a10;
+  return Vec3((b0 * a11 - a01 * b1) / det, (a00 * b1 - b0 * a10) / det, z);
+}
+
+vtkDOSliceGeometry::AffinePatch vtkDOSliceGeometry::GetEyePatch(int i) const
+{
+  const double d = this->GetSliceDepth(i);
+  const Vec3 c00 = this->EyePointAt(this->RectNDC[0], this->RectNDC[2], d);
+  const Vec3 c10 = this->EyePointAt(this->RectNDC[1], this->RectNDC[2], d);
+  const Vec3 c01 = this->EyePointAt(this->RectNDC[0], this->RectNDC[3], d);
+  return { c00, c10 - c00, c01 - c00 };
+}
+
+vtkDOSliceGeometry::AffinePatch vtkDOSliceGeometry::GetTexturePatch(int i) const
+{
+  const AffinePatch eye = this->GetEyePatch(i);
+  const Vec3 o = Vec3(this->EyeToTexture * glm::dvec4(eye.Origin, 1.0));
+  const Vec3 u = glm::dmat3(this->EyeToTexture) * eye.U;
+  const Vec3 v = glm::dmat3(this->EyeToTexture) * eye.V;
+  return { o, u, v };
+}
+
+double vtkDOSliceGeometry::PixelsPerWorldUnit(double depth) const
+{
+  const glm::dmat4& p = this->Projection;
+  const double w = p[2][3] * -depth + p[3][3];
+  if (!(w > 0.0))
+  {
+    return 0.0;
+  }
+  return p[1][1] / w * 0.5 * this->ViewportSize[1];
+}
+
+std::vector<vtkDOSliceGeometry::Vec4> vtkDOSliceGeometry::PlanesToTexture(
+  vtkPlaneCollection* planes) const
+{
+  std::vector<Vec4> out;
+  if (!planes)
+  {
+    return out;
+  }
+  const glm::dmat4 textureToWorld = glm::inverse(this->WorldToTexture);
+  vtkCollectionSimpleIterator it;
+  planes->InitTraversal(it);
+  while (vtkPlane* plane = planes->GetNextPlane(it))
+  {
+    double n[3], o[3];
+    plane->GetNormal(n);
+    plane->GetOrigin(o);
+    const Vec4 world(n[0], n[1], n[2], -(n[0] * o[0] + n[1] * o[1] + n[2] * o[2]));
+    out.push_back(TransformPlane(world, textureToWorld));
+  }
+  return out;
+}
+
+std::array<double, 6> vtkDOSliceGeometry::CroppingPlanesToTexture(const double planes[6]) const
+{
+  // Cropping planes are axis-aligned in physical coordinates; with the default
+  // direction matrix each one is axis-aligned in texture space too.
+  std::array<double, 6> out{};
+  for (int a = 0; a < 3; ++a)
+  {
+    for (int side = 0; side < 2; ++side)
+    {
+      glm::dvec4 p(0.0);
+      p[a] = planes[2 * a + side];
+      p.w = 1.0;
+      out[2 * a + side] = (this->PhysicalToTexture * p)[a];
+    }
+  }
+  return out;
+}
+
+void vtkDOSliceGeometry::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfSlices: " << this->NumberOfSlices << "\n";
+  os << indent << "SliceSpacing: " << this->SliceSpacing << "\n";
+  os << indent << "FirstDepth: " << this->FirstDepth << "\n";
+  os << indent << "ScreenRect: " << this->ScreenRect[0] << " " << this->ScreenRect[1] << " "
+     << this->ScreenRect[2] << " " << this->ScreenRect[3] << "\n";
+  os << indent << "ParallelProjection: " << this->Parallel << "\n";
+}

@@ -1,0 +1,130 @@
+/**
+ * @class vtkDOSliceGeometry
+ * @brief Where the view-aligned slices of one frame lie, and the transforms
+ * between eye, world and texture space the slice shader needs.
+ *
+ * Slices are planes of constant eye-space depth, spaced SampleDistance apart,
+ * from the front of the volume box (or the near plane, when the camera is inside
+ * the box) to its back (or the far plane). Each slice covers ScreenRect, the
+ * pixel rectangle the box projects to. On a plane of constant depth, eye and
+ * texture coordinates are affine in the pixel position, so three corners of the
+ * rectangle describe a whole slice.
+ *
+ * Texture space is the volume texture's [0, 1]^3, with voxel i of n at
+ * (i + 1/2) / n. Pure CPU math, usable without an OpenGL context.
+ */
+
+#ifndef vtkDOSliceGeometry_h
+#define vtkDOSliceGeometry_h
+
+#include "dovrDirectionalOcclusionModule.h" // for export macro
+#include "vtkObject.h"
+
+#include <glm/glm.hpp> // for glm::dvec3, glm::dmat4
+
+#include <array>  // for std::array
+#include <vector> // for std::vector
+
+class vtkCamera;
+class vtkImageData;
+class vtkMatrix4x4;
+class vtkPlaneCollection;
+
+class DOVRDIRECTIONALOCCLUSION_EXPORT vtkDOSliceGeometry : public vtkObject
+{
+public:
+  static vtkDOSliceGeometry* New();
+  vtkTypeMacro(vtkDOSliceGeometry, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  using Vec3 = glm::dvec3;
+  using Vec4 = glm::dvec4;
+
+  /// Affine map from the slice rectangle's (u, v) in [0, 1]^2 to a 3D space.
+  struct AffinePatch
+  {
+    Vec3 Origin;
+    Vec3 U;
+    Vec3 V;
+  };
+
+  /**
+   * Recompute everything for one frame. `volumeMatrix` maps the image's
+   * physical coordinates to world coordinates (vtkVolume::GetMatrix()),
+   * `aspect` is the renderer's tiled aspect ratio and `viewportSize` its size in
+   * pixels. Returns false when nothing of the volume is in view.
+   */
+  bool Update(vtkImageData* image, vtkMatrix4x4* volumeMatrix, vtkCamera* camera, double aspect,
+    const int viewportSize[2], double sampleDistance, int maximumNumberOfSlices);
+
+  /// Pixel rectangle (x, y, width, height) covered by the slices, in viewport pixels.
+  const std::array<int, 4>& GetScreenRect() const { return this->ScreenRect; }
+
+  /// Number of slices and the distance between two of them (eye depth).
+  int GetNumberOfSlices() const { return this->NumberOfSlices; }
+  double GetSliceSpacing() const { return this->SliceSpacing; }
+
+  /// Eye-space distance (positive, along the view axis) of slice i's centre plane.
+  double GetSliceDepth(int i) const { return this->FirstDepth + (i + 0.5) * this->SliceSpacing; }
+
+  /// Eye and texture positions across slice i.
+  AffinePatch GetEyePatch(int i) const;
+  AffinePatch GetTexturePatch(int i) const;
+
+  /// Screen length, in pixels, of a world length L lying in slice plane at eye depth d.
+  double PixelsPerWorldUnit(double depth) const;
+
+  /// Maps a gradient in index units (scalar per voxel) to eye space.
+  const glm::dmat3& GetIndexGradientToEye() const { return this->GradientToEye; }
+
+  /// Maps a gradient in index units to world units (scalar per world unit).
+  const glm::dmat3& GetIndexGradientToWorld() const { return this->GradientToWorld; }
+
+  /// Texture coordinates of voxel 0 and voxel n-1: the volume box.
+  const Vec3& GetTextureBoxMin() const { return this->BoxMin; }
+  const Vec3& GetTextureBoxMax() const { return this->BoxMax; }
+
+  /**
+   * World-space planes (kept where n . (x - o) >= 0, as in VTK) expressed in
+   * texture space as (a, b, c, d): kept where a s + b t + c r + d >= 0.
+   */
+  std::vector<Vec4> PlanesToTexture(vtkPlaneCollection* planes) const;
+
+  /// Cropping region planes (xmin, xmax, ..., data coordinates) in texture space.
+  std::array<double, 6> CroppingPlanesToTexture(const double planes[6]) const;
+
+  /// Projection coefficients P22, P23, P32, P33 to turn window depth back into eye depth.
+  const Vec4& GetDepthCoefficients() const { return this->DepthCoefficients; }
+
+  bool GetParallelProjection() const { return this->Parallel; }
+
+protected:
+  vtkDOSliceGeometry() = default;
+  ~vtkDOSliceGeometry() override = default;
+
+private:
+  vtkDOSliceGeometry(const vtkDOSliceGeometry&) = delete;
+  void operator=(const vtkDOSliceGeometry&) = delete;
+
+  Vec3 EyePointAt(double ndcX, double ndcY, double depth) const;
+
+  glm::dmat4 EyeToTexture{ 1.0 };
+  glm::dmat4 WorldToTexture{ 1.0 };
+  glm::dmat4 Projection{ 1.0 };
+  glm::dmat3 GradientToEye{ 1.0 };
+  glm::dmat3 GradientToWorld{ 1.0 };
+  glm::dmat4 PhysicalToTexture{ 1.0 };
+  std::array<int, 4> ScreenRect{};
+  std::array<int, 2> ViewportSize{};
+  // Rectangle edges in normalised device coordinates.
+  double RectNDC[4] = { -1, 1, -1, 1 };
+  Vec3 BoxMin{};
+  Vec3 BoxMax{};
+  Vec4 DepthCoefficients{};
+  double FirstDepth = 0.0;
+  double SliceSpacing = 1.0;
+  int NumberOfSlices = 0;
+  bool Parallel = false;
+};
+
+#endif

@@ -1,0 +1,96 @@
+#include "vtkDOVolumeTexture.h"
+
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkTextureObject.h"
+
+#include <vector>
+
+vtkStandardNewMacro(vtkDOVolumeTexture);
+
+vtkDOVolumeTexture::~vtkDOVolumeTexture() = default;
+
+bool vtkDOVolumeTexture::Update(vtkOpenGLRenderWindow* context, vtkImageData* image,
+  vtkDataArray* scalars, bool linearInterpolation)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  this->Texture->SetContext(context);
+
+  const bool changed = !this->Texture->GetHandle() || scalars != this->UploadedArray ||
+    scalars->GetMTime() > this->UploadTime || image->GetMTime() > this->UploadTime ||
+    dims[0] != this->UploadedDimensions[0] || dims[1] != this->UploadedDimensions[1] ||
+    dims[2] != this->UploadedDimensions[2];
+  if (changed)
+  {
+    const int maxSize = vtkTextureObject::GetMaximumTextureSize3D(context);
+    if (maxSize > 0 && (dims[0] > maxSize || dims[1] > maxSize || dims[2] > maxSize))
+    {
+      vtkErrorMacro("Volume of " << dims[0] << "x" << dims[1] << "x" << dims[2]
+                                 << " voxels exceeds the largest 3D texture of this context ("
+                                 << maxSize << " per side).");
+      return false;
+    }
+
+    const vtkIdType count = static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2];
+    const int components = scalars->GetNumberOfComponents();
+    std::vector<float> values;
+    float* data = nullptr;
+    if (scalars->GetDataType() == VTK_FLOAT && components == 1)
+    {
+      data = static_cast<float*>(scalars->GetVoidPointer(0));
+    }
+    else
+    {
+      values.resize(static_cast<size_t>(count));
+      for (vtkIdType i = 0; i < count; ++i)
+      {
+        values[i] = static_cast<float>(scalars->GetComponent(i, 0));
+      }
+      data = values.data();
+    }
+    scalars->GetRange(this->ScalarRange, 0);
+
+    this->Texture->ReleaseGraphicsResources(context);
+    this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
+    this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
+    this->Texture->SetWrapR(vtkTextureObject::ClampToEdge);
+    if (!this->Texture->Create3DFromRaw(dims[0], dims[1], dims[2], 1, VTK_FLOAT, data))
+    {
+      vtkErrorMacro("Could not create the 3D texture of the volume.");
+      return false;
+    }
+    this->UploadedArray = scalars;
+    std::copy(dims, dims + 3, this->UploadedDimensions);
+    this->UploadTime.Modified();
+    ++this->UploadCount;
+  }
+
+  const int filter = linearInterpolation ? vtkTextureObject::Linear : vtkTextureObject::Nearest;
+  if (changed || this->Texture->GetMinificationFilter() != filter)
+  {
+    this->Texture->SetMinificationFilter(filter);
+    this->Texture->SetMagnificationFilter(filter);
+    this->Texture->Activate();
+    this->Texture->SendParameters();
+    this->Texture->Deactivate();
+  }
+  return true;
+}
+
+void vtkDOVolumeTexture::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->Texture->ReleaseGraphicsResources(window);
+  this->UploadedArray = nullptr;
+}
+
+void vtkDOVolumeTexture::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ScalarRange: " << this->ScalarRange[0] << " " << this->ScalarRange[1] << "\n";
+  os << indent << "UploadCount: " << this->UploadCount << "\n";
+  os << indent << "UploadedDimensions: " << this->UploadedDimensions[0] << " "
+     << this->UploadedDimensions[1] << " " << this->UploadedDimensions[2] << "\n";
+}

@@ -1,0 +1,520 @@
+#include "vtkDirectionalOcclusionVolumeMapper.h"
+
+#include "vtkCamera.h"
+#include "vtkDOConeKernel.h"
+#include "vtkDOOcclusionBuffers.h"
+#include "vtkDOShaderPrograms.h"
+#include "vtkDOSliceGeometry.h"
+#include "vtkDOTransferFunctionTables.h"
+#include "vtkDOVolumeTexture.h"
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkPlaneCollection.h"
+#include "vtkPointData.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+vtkStandardNewMacro(vtkDirectionalOcclusionVolumeMapper);
+
+namespace
+{
+void SetVec3(vtkShaderProgram* program, const char* name, const glm::dvec3& v)
+{
+  const float f[3] = { static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z) };
+  program->SetUniform3f(name, f);
+}
+
+void SetMat3(vtkShaderProgram* program, const char* name, const glm::dmat3& m)
+{
+  // glm is column-major, as GLSL expects.
+  float f[9];
+  for (int c = 0; c < 3; ++c)
+  {
+    for (int r = 0; r < 3; ++r)
+    {
+      f[3 * c + r] = static_cast<float>(m[c][r]);
+    }
+  }
+  program->SetUniformMatrix3x3(name, f);
+}
+}
+
+vtkDirectionalOcclusionVolumeMapper::vtkDirectionalOcclusionVolumeMapper() = default;
+
+vtkDirectionalOcclusionVolumeMapper::~vtkDirectionalOcclusionVolumeMapper() = default;
+
+vtkImageData* vtkDirectionalOcclusionVolumeMapper::GetFloatImage()
+{
+  return this->FloatImage;
+}
+
+bool vtkDirectionalOcclusionVolumeMapper::ValidateInput(vtkImageData* input, vtkVolume* vol)
+{
+  if (!input)
+  {
+    vtkErrorMacro("No input: connect a vtkImageData.");
+    return false;
+  }
+  int dims[3];
+  input->GetDimensions(dims);
+  if (input->GetNumberOfPoints() == 0 || dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
+  {
+    vtkErrorMacro("The input image is empty or flat (" << dims[0] << "x" << dims[1] << "x"
+                                                       << dims[2]
+                                                       << "); at least 2 points per axis needed.");
+    return false;
+  }
+  int cellFlag = 0;
+  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(input, this->ScalarMode,
+    this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+  if (!scalars || cellFlag)
+  {
+    vtkErrorMacro("The input has no point scalars to render"
+      << (cellFlag ? " (cell scalars are not supported)." : "."));
+    return false;
+  }
+  if (scalars->GetNumberOfComponents() != 1)
+  {
+    vtkErrorMacro("The input scalars have " << scalars->GetNumberOfComponents()
+                                            << " components; this mapper renders one.");
+    return false;
+  }
+  if (this->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND)
+  {
+    vtkErrorMacro("Only the composite blend mode is supported.");
+    return false;
+  }
+  vtkVolumeProperty* property = vol->GetProperty();
+  if (property->GetTransferFunctionMode() != vtkVolumeProperty::TF_1D)
+  {
+    vtkErrorMacro("Only 1D transfer functions are supported.");
+    return false;
+  }
+  return true;
+}
+
+double vtkDirectionalOcclusionVolumeMapper::ComputeSampleDistance(
+  vtkImageData* input, vtkVolume* vol) const
+{
+  // Smallest world length of one voxel step along any axis.
+  vtkNew<vtkMatrix4x4> indexToWorld;
+  vtkMatrix4x4::Multiply4x4(vol->GetMatrix(), input->GetIndexToPhysicalMatrix(), indexToWorld);
+  double smallest = VTK_DOUBLE_MAX;
+  for (int a = 0; a < 3; ++a)
+  {
+    double length = 0.0;
+    for (int r = 0; r < 3; ++r)
+    {
+      length += indexToWorld->GetElement(r, a) * indexToWorld->GetElement(r, a);
+    }
+    smallest = std::min(smallest, std::sqrt(length));
+  }
+  return smallest > 0.0 && smallest < VTK_DOUBLE_MAX ? smallest : 1.0;
+}
+
+void vtkDirectionalOcclusionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
+{
+  this->LastNumberOfSlices = 0;
+  vtkOpenGLRenderWindow* context = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  if (!context)
+  {
+    vtkErrorMacro("This mapper needs an OpenGL render window.");
+    return;
+  }
+  if (vtkAlgorithm* producer = this->GetInputAlgorithm())
+  {
+    producer->Update();
+  }
+  vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
+  if (!this->ValidateInput(input, vol))
+  {
+    return;
+  }
+  if (this->Context && this->Context != context)
+  {
+    this->ReleaseGraphicsResources(this->Context);
+  }
+  this->Context = context;
+  context->MakeCurrent();
+
+  int cellFlag = 0;
+  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(input, this->ScalarMode,
+    this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+  vtkVolumeProperty* property = vol->GetProperty();
+
+  int size[2], origin[2];
+  ren->GetTiledSizeAndOrigin(size, size + 1, origin, origin + 1);
+  const double sampleDistance = this->SampleDistance > 0.0
+    ? this->SampleDistance
+    : this->ComputeSampleDistance(input, vol);
+  this->LastSampleDistance = sampleDistance;
+
+  vtkNew<vtkDOSliceGeometry> geometry;
+  const bool visible = geometry->Update(input, vol->GetMatrix(), ren->GetActiveCamera(),
+    ren->GetTiledAspectRatio(), size, sampleDistance, this->MaximumNumberOfSlices);
+  if (visible && geometry->GetSliceSpacing() > sampleDistance * 1.000001 &&
+    !this->WarnedSliceLimit)
+  {
+    vtkWarningMacro("MaximumNumberOfSlices (" << this->MaximumNumberOfSlices
+                                              << ") reached: slices spread to "
+                                              << geometry->GetSliceSpacing() << " apart.");
+    this->WarnedSliceLimit = true;
+  }
+
+  if (!this->VolumeTexture->Update(context, input, scalars,
+        property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION) ||
+    !this->Tables->Update(context, property, this->VolumeTexture->GetScalarRange()) ||
+    !this->Buffers->Allocate(context, size[0], size[1]))
+  {
+    return;
+  }
+
+  vtkOpenGLState* state = context->GetState();
+  vtkOpenGLState::ScopedglViewport viewportSaver(state);
+  vtkOpenGLState::ScopedglScissor scissorSaver(state);
+  vtkOpenGLState::ScopedglBlendFuncSeparate blendFuncSaver(state);
+  vtkOpenGLState::ScopedglDepthMask depthMaskSaver(state);
+  vtkOpenGLState::ScopedglColorMask colorMaskSaver(state);
+  vtkOpenGLState::ScopedglEnableDisable blendSaver(state, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable depthTestSaver(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable cullSaver(state, GL_CULL_FACE);
+  vtkOpenGLState::ScopedglEnableDisable scissorTestSaver(state, GL_SCISSOR_TEST);
+
+  this->Buffers->CaptureSceneDepth(origin[0], origin[1]);
+
+  state->PushFramebufferBindings();
+  this->Buffers->Clear();
+  int finalTarget = 0;
+  if (visible)
+  {
+    finalTarget = this->DrawSlices(ren, vol, geometry);
+    if (finalTarget < 0)
+    {
+      state->PopFramebufferBindings();
+      return;
+    }
+  }
+  if (this->CaptureFloatImage)
+  {
+    this->ReadFloatImage(finalTarget);
+  }
+  state->PopFramebufferBindings();
+
+  if (visible)
+  {
+    this->Composite(origin, geometry, finalTarget);
+  }
+}
+
+int vtkDirectionalOcclusionVolumeMapper::DrawSlices(
+  vtkRenderer* ren, vtkVolume* vol, vtkDOSliceGeometry* geometry)
+{
+  vtkOpenGLRenderWindow* context = this->Context;
+  vtkOpenGLState* state = context->GetState();
+  vtkVolumeProperty* property = vol->GetProperty();
+  const bool occlusion = this->DirectionalOcclusion;
+
+  const std::vector<glm::dvec4> clipPlanes = geometry->PlanesToTexture(this->ClippingPlanes);
+  if (clipPlanes.size() > static_cast<size_t>(MaximumNumberOfClippingPlanes))
+  {
+    vtkErrorMacro("At most " << MaximumNumberOfClippingPlanes << " clipping planes are supported; "
+                             << clipPlanes.size() << " given.");
+    return -1;
+  }
+
+  vtkDOShaderPrograms::SliceFeatures features;
+  features.Occlusion = occlusion;
+  features.KernelTaps = this->KernelSamples;
+  features.Shade = property->GetShade(0) != 0;
+  features.GradientOpacity = this->Tables->GetUsesGradientOpacity();
+  features.ClipPlanes = static_cast<int>(clipPlanes.size());
+  features.Cropping = this->Cropping != 0;
+  features.Perspective = !geometry->GetParallelProjection();
+
+  vtkOpenGLQuadHelper* quad = this->Programs->BindSliceProgram(context, features);
+  if (!quad)
+  {
+    return -1;
+  }
+  vtkShaderProgram* program = quad->Program;
+
+  state->vtkglDisable(GL_BLEND);
+  state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglDisable(GL_CULL_FACE);
+  state->vtkglDisable(GL_SCISSOR_TEST);
+  state->vtkglDepthMask(GL_FALSE);
+  state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+
+  vtkTextureObject* volumeTexture = this->VolumeTexture->GetTexture();
+  vtkTextureObject* colorOpacity = this->Tables->GetColorOpacityTexture();
+  vtkTextureObject* gradientOpacity = this->Tables->GetGradientOpacityTexture();
+  vtkTextureObject* depth = this->Buffers->GetDepthTexture();
+  vtkTextureObject* textures[] = { volumeTexture, colorOpacity, gradientOpacity, depth,
+    this->Buffers->GetEyeTexture(0), this->Buffers->GetEyeTexture(1),
+    this->Buffers->GetOcclusionTexture(0), this->Buffers->GetOcclusionTexture(1) };
+  for (vtkTextureObject* t : textures)
+  {
+    t->Activate();
+  }
+
+  // Uniforms constant over the frame.
+  program->SetUniformi("volumeTexture", volumeTexture->GetTextureUnit());
+  program->SetUniformi("colorOpacityTable", colorOpacity->GetTextureUnit());
+  program->SetUniformi("sceneDepth", depth->GetTextureUnit());
+  float scale, shift;
+  this->Tables->GetScalarToTexture(scale, shift);
+  const float scalarToTable[2] = { scale, shift };
+  program->SetUniform2f("scalarToTable", scalarToTable);
+  const double unitDistance = std::max(this->Tables->GetUnitDistance(), 1e-12);
+  program->SetUniformf("extinctionScale", static_cast<float>(1.0 / unitDistance));
+  const glm::dvec4& dc = geometry->GetDepthCoefficients();
+  const float depthCoefficients[4] = { static_cast<float>(dc.x), static_cast<float>(dc.y),
+    static_cast<float>(dc.z), static_cast<float>(dc.w) };
+  program->SetUniform4f("depthCoefficients", depthCoefficients);
+  SetVec3(program, "boxMin", geometry->GetTextureBoxMin());
+  SetVec3(program, "boxMax", geometry->GetTextureBoxMax());
+  program->SetUniformf("sliceSpacing", static_cast<float>(geometry->GetSliceSpacing()));
+
+  const int width = this->Buffers->GetWidth();
+  const int height = this->Buffers->GetHeight();
+  const double theta = vtkMath::RadiansFromDegrees(this->ConeAngle);
+  if (occlusion)
+  {
+    const float inverseSize[2] = { 1.0f / width, 1.0f / height };
+    program->SetUniform2f("inverseBufferSize", inverseSize);
+    this->Kernel->SetNumberOfTaps(this->KernelSamples);
+    program->SetUniform2fv("kernelTaps", this->KernelSamples, this->Kernel->GetTaps().data());
+    program->SetUniformf(
+      "occlusionPathScale", static_cast<float>(vtkDOConeKernel::MeanSecant(theta)));
+  }
+  if (!clipPlanes.empty())
+  {
+    std::vector<float> planes;
+    for (const glm::dvec4& p : clipPlanes)
+    {
+      // Normalise so float precision does not depend on the world's scale.
+      const double n = std::max(glm::length(glm::dvec3(p)), 1e-300);
+      for (int c = 0; c < 4; ++c)
+      {
+        planes.push_back(static_cast<float>(p[c] / n));
+      }
+    }
+    program->SetUniform4fv("clipPlanes", features.ClipPlanes, planes.data());
+  }
+  if (features.Cropping)
+  {
+    const std::array<double, 6> crop =
+      geometry->CroppingPlanesToTexture(this->CroppingRegionPlanes);
+    float cropping[6];
+    for (int i = 0; i < 6; i += 2)
+    {
+      // A plane pair given in decreasing order still bounds the middle band.
+      cropping[i] = static_cast<float>(std::min(crop[i], crop[i + 1]));
+      cropping[i + 1] = static_cast<float>(std::max(crop[i], crop[i + 1]));
+    }
+    program->SetUniform1fv("croppingPlanes", 6, cropping);
+    program->SetUniformi("croppingFlags", this->CroppingRegionFlags);
+  }
+  if (features.Shade || features.GradientOpacity)
+  {
+    const int* dims = this->VolumeTexture->GetDimensions();
+    const float texel[3] = { 1.0f / dims[0], 1.0f / dims[1], 1.0f / dims[2] };
+    program->SetUniform3f("texelSize", texel);
+    SetMat3(program, "gradientToEye", geometry->GetIndexGradientToEye());
+    SetMat3(program, "gradientToWorld", geometry->GetIndexGradientToWorld());
+    const double* range = this->VolumeTexture->GetScalarRange();
+    program->SetUniformf("gradientThreshold", static_cast<float>(1e-4 * (range[1] - range[0])));
+  }
+  if (features.GradientOpacity)
+  {
+    program->SetUniformi("gradientOpacityTable", gradientOpacity->GetTextureUnit());
+    this->Tables->GetGradientToTexture(scale, shift);
+    const float gradientToTable[2] = { scale, shift };
+    program->SetUniform2f("gradientToTable", gradientToTable);
+  }
+  if (features.Shade)
+  {
+    this->SetLightingUniforms(ren, vol, program);
+  }
+
+  const std::array<int, 4>& rect = geometry->GetScreenRect();
+  state->vtkglViewport(rect[0], rect[1], rect[2], rect[3]);
+
+  int read = 0;
+  const int slices = geometry->GetNumberOfSlices();
+  for (int i = 0; i < slices; ++i)
+  {
+    const int write = 1 - read;
+    this->Buffers->BindTarget(write, occlusion ? 2 : 1);
+    const double depthOfSlice = geometry->GetSliceDepth(i);
+    const vtkDOSliceGeometry::AffinePatch eye = geometry->GetEyePatch(i);
+    const vtkDOSliceGeometry::AffinePatch tex = geometry->GetTexturePatch(i);
+    SetVec3(program, "eyeOrigin", eye.Origin);
+    SetVec3(program, "eyeU", eye.U);
+    SetVec3(program, "eyeV", eye.V);
+    SetVec3(program, "textureOrigin", tex.Origin);
+    SetVec3(program, "textureU", tex.U);
+    SetVec3(program, "textureV", tex.V);
+    program->SetUniformf("sliceDepth", static_cast<float>(depthOfSlice));
+    program->SetUniformi("previousEye", this->Buffers->GetEyeTexture(read)->GetTextureUnit());
+    if (occlusion)
+    {
+      program->SetUniformi(
+        "previousOcclusion", this->Buffers->GetOcclusionTexture(read)->GetTextureUnit());
+      // The cone's disk one slice nearer the viewer, in pixels at that depth.
+      const double nearer = std::max(depthOfSlice - geometry->GetSliceSpacing(), 1e-12);
+      const double radius = vtkDOConeKernel::DiskRadius(theta, geometry->GetSliceSpacing()) *
+        geometry->PixelsPerWorldUnit(nearer);
+      const float kernelScale[2] = { static_cast<float>(radius / width),
+        static_cast<float>(radius / height) };
+      program->SetUniform2f("kernelScale", kernelScale);
+    }
+    quad->Render();
+    read = write;
+  }
+  this->LastNumberOfSlices = slices;
+
+  for (vtkTextureObject* t : textures)
+  {
+    t->Deactivate();
+  }
+  return read;
+}
+
+void vtkDirectionalOcclusionVolumeMapper::SetLightingUniforms(
+  vtkRenderer* ren, vtkVolume* vol, vtkShaderProgram* program)
+{
+  vtkVolumeProperty* property = vol->GetProperty();
+  program->SetUniformf("ambient", static_cast<float>(property->GetAmbient(0)));
+  program->SetUniformf("diffuse", static_cast<float>(property->GetDiffuse(0)));
+  program->SetUniformf("specular", static_cast<float>(property->GetSpecular(0)));
+  program->SetUniformf("specularPower", static_cast<float>(property->GetSpecularPower(0)));
+
+  // Lights as directions toward them, in eye space.
+  vtkMatrix4x4* view = ren->GetActiveCamera()->GetModelViewTransformMatrix();
+  float directions[vtkDOShaderPrograms::MaximumNumberOfLights][3] = {};
+  float colors[vtkDOShaderPrograms::MaximumNumberOfLights][3] = {};
+  int count = 0;
+  vtkLightCollection* lights = ren->GetLights();
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  while (vtkLight* light = lights->GetNextLight(it))
+  {
+    if (!light->GetSwitch() || count == vtkDOShaderPrograms::MaximumNumberOfLights)
+    {
+      continue;
+    }
+    double p[3], f[3], d[3];
+    light->GetTransformedPosition(p);
+    light->GetTransformedFocalPoint(f);
+    for (int r = 0; r < 3; ++r)
+    {
+      d[r] = 0.0;
+      for (int c = 0; c < 3; ++c)
+      {
+        d[r] += view->GetElement(r, c) * (p[c] - f[c]);
+      }
+    }
+    if (vtkMath::Normalize(d) == 0.0)
+    {
+      continue;
+    }
+    const double* color = light->GetDiffuseColor();
+    for (int c = 0; c < 3; ++c)
+    {
+      directions[count][c] = static_cast<float>(d[c]);
+      colors[count][c] = static_cast<float>(color[c] * light->GetIntensity());
+    }
+    ++count;
+  }
+  program->SetUniformi("numberOfLights", count);
+  program->SetUniform3fv("lightDirection", vtkDOShaderPrograms::MaximumNumberOfLights, directions);
+  program->SetUniform3fv("lightColor", vtkDOShaderPrograms::MaximumNumberOfLights, colors);
+}
+
+void vtkDirectionalOcclusionVolumeMapper::ReadFloatImage(int target)
+{
+  const int width = this->Buffers->GetWidth();
+  const int height = this->Buffers->GetHeight();
+  this->FloatImage->SetDimensions(width, height, 1);
+  vtkNew<vtkFloatArray> pixels;
+  pixels->SetName("RGBA");
+  pixels->SetNumberOfComponents(4);
+  pixels->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
+
+  vtkOpenGLState* state = this->Context->GetState();
+  this->Buffers->GetTarget(target)->Bind(GL_READ_FRAMEBUFFER);
+  this->Buffers->GetTarget(target)->ActivateReadBuffer(0);
+  state->vtkglPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, pixels->GetPointer(0));
+  this->FloatImage->GetPointData()->SetScalars(pixels);
+}
+
+void vtkDirectionalOcclusionVolumeMapper::Composite(
+  const int origin[2], vtkDOSliceGeometry* geometry, int target)
+{
+  vtkOpenGLState* state = this->Context->GetState();
+  vtkOpenGLQuadHelper* quad = this->Programs->BindCompositeProgram(this->Context);
+  if (!quad)
+  {
+    return;
+  }
+  vtkTextureObject* eye = this->Buffers->GetEyeTexture(target);
+  eye->Activate();
+  quad->Program->SetUniformi("eyeBuffer", eye->GetTextureUnit());
+  const std::array<int, 4>& rect = geometry->GetScreenRect();
+  const float w = static_cast<float>(this->Buffers->GetWidth());
+  const float h = static_cast<float>(this->Buffers->GetHeight());
+  const float rectangle[4] = { rect[0] / w, rect[1] / h, rect[2] / w, rect[3] / h };
+  quad->Program->SetUniform4f("rectangle", rectangle);
+
+  // Premultiplied colour over what is there: C + (1 - A) * background.
+  state->vtkglEnable(GL_BLEND);
+  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglDisable(GL_CULL_FACE);
+  state->vtkglDisable(GL_SCISSOR_TEST);
+  state->vtkglDepthMask(GL_FALSE);
+  state->vtkglViewport(origin[0] + rect[0], origin[1] + rect[1], rect[2], rect[3]);
+  quad->Render();
+  eye->Deactivate();
+}
+
+void vtkDirectionalOcclusionVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->VolumeTexture->ReleaseGraphicsResources(window);
+  this->Tables->ReleaseGraphicsResources(window);
+  this->Buffers->ReleaseGraphicsResources(window);
+  this->Programs->ReleaseGraphicsResources(window);
+  this->Context = nullptr;
+}
+
+void vtkDirectionalOcclusionVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ConeAngle: " << this->ConeAngle << "\n";
+  os << indent << "SampleDistance: " << this->SampleDistance << "\n";
+  os << indent << "KernelSamples: " << this->KernelSamples << "\n";
+  os << indent << "MaximumNumberOfSlices: " << this->MaximumNumberOfSlices << "\n";
+  os << indent << "DirectionalOcclusion: " << this->DirectionalOcclusion << "\n";
+  os << indent << "CaptureFloatImage: " << this->CaptureFloatImage << "\n";
+  os << indent << "LastNumberOfSlices: " << this->LastNumberOfSlices << "\n";
+  os << indent << "LastSampleDistance: " << this->LastSampleDistance << "\n";
+}

@@ -1,0 +1,169 @@
+/**
+ * @class vtkDirectionalOcclusionVolumeMapper
+ * @brief Slice-based directional-occlusion volume mapper (Schott et al. 2009).
+ *
+ * Renders vtkImageData point scalars with view-aligned slices drawn front to
+ * back. Beside the usual eye buffer, an occlusion buffer is carried from slice to
+ * slice and blurred by a cone kernel, so every sample is lit by the average
+ * transmittance toward the viewer over a cone of half-angle ConeAngle
+ * (docs/model.md, docs/shading.md). With DirectionalOcclusion off the mapper
+ * performs plain emission-absorption compositing.
+ *
+ * The mapper honours what VTK pipelines already set: vtkVolumeProperty colour,
+ * scalar opacity (with ScalarOpacityUnitDistance) and gradient opacity transfer
+ * functions, nearest/linear interpolation, Shade with the Phong coefficients,
+ * the clipping planes of vtkAbstractMapper, the cropping regions of
+ * vtkVolumeMapper, the vtkVolume's matrix and opaque geometry already drawn in
+ * the renderer (the volume stops at the scene's depth buffer). Only single
+ * component scalars and the composite blend mode are supported; other input is
+ * refused with an error.
+ */
+
+#ifndef vtkDirectionalOcclusionVolumeMapper_h
+#define vtkDirectionalOcclusionVolumeMapper_h
+
+#include "dovrDirectionalOcclusionModule.h" // for export macro
+#include "vtkNew.h"                         // for vtkNew
+#include "vtkWeakPointer.h"                  // for vtkWeakPointer
+#include "vtkVolumeMapper.h"
+
+
+class vtkDOConeKernel;
+class vtkDOOcclusionBuffers;
+class vtkDOShaderPrograms;
+class vtkDOSliceGeometry;
+class vtkDOTransferFunctionTables;
+class vtkDOVolumeTexture;
+class vtkFloatArray;
+class vtkImageData;
+class vtkOpenGLRenderWindow;
+class vtkShaderProgram;
+
+class DOVRDIRECTIONALOCCLUSION_EXPORT vtkDirectionalOcclusionVolumeMapper : public vtkVolumeMapper
+{
+public:
+  static vtkDirectionalOcclusionVolumeMapper* New();
+  vtkTypeMacro(vtkDirectionalOcclusionVolumeMapper, vtkVolumeMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Half-angle, in degrees, of the cone toward the viewer over which the
+   * occlusion is averaged. Range [0, 80]; default 30. 0 gives hard
+   * occlusion along the view ray only.
+   */
+  vtkSetClampMacro(ConeAngle, double, 0.0, 80.0);
+  vtkGetMacro(ConeAngle, double);
+  ///@}
+
+  ///@{
+  /**
+   * Distance between two slices, in world units. Range [0, 1e30]; default 0,
+   * which derives it from the input: the smallest voxel spacing in world
+   * coordinates (the volume's matrix included).
+   */
+  vtkSetClampMacro(SampleDistance, double, 0.0, 1.0e30);
+  vtkGetMacro(SampleDistance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Number of taps of the cone kernel read by each occlusion update, spread
+   * uniformly over the projected disk. Range [1, 64]; default 8.
+   */
+  vtkSetClampMacro(KernelSamples, int, 1, 64);
+  vtkGetMacro(KernelSamples, int);
+  ///@}
+
+  ///@{
+  /**
+   * Upper bound on the number of slices of one frame, which guards against
+   * a tiny SampleDistance on a large volume. Range [1, 16384]; default 4096.
+   * When the bound is hit the slices are spread evenly and a warning is printed
+   * once.
+   */
+  vtkSetClampMacro(MaximumNumberOfSlices, int, 1, 16384);
+  vtkGetMacro(MaximumNumberOfSlices, int);
+  ///@}
+
+  ///@{
+  /**
+   * Directional occlusion on (default) or off. Off gives plain
+   * emission-absorption compositing, V == 1 everywhere.
+   */
+  vtkSetMacro(DirectionalOcclusion, bool);
+  vtkGetMacro(DirectionalOcclusion, bool);
+  vtkBooleanMacro(DirectionalOcclusion, bool);
+  ///@}
+
+  ///@{
+  /**
+   * When on, each render reads the volume's linear, premultiplied float RGBA
+   * (before it is composited over the framebuffer) back into FloatImage.
+   * Off by default: the read-back stalls the pipeline.
+   */
+  vtkSetMacro(CaptureFloatImage, bool);
+  vtkGetMacro(CaptureFloatImage, bool);
+  vtkBooleanMacro(CaptureFloatImage, bool);
+  ///@}
+
+  /**
+   * The last captured float image: 4 components (premultiplied RGB, alpha),
+   * one tuple per pixel of the renderer's viewport, rows bottom to top. Empty
+   * until a render with CaptureFloatImage on.
+   */
+  vtkImageData* GetFloatImage();
+
+  /**
+   * Number of slices drawn by the last render (0 when nothing was drawn).
+   */
+  vtkGetMacro(LastNumberOfSlices, int);
+
+  /**
+   * Sample distance used by the last render, in world units.
+   */
+  vtkGetMacro(LastSampleDistance, double);
+
+  /// Most clipping planes one render takes.
+  static constexpr int MaximumNumberOfClippingPlanes = 16;
+
+  void Render(vtkRenderer* ren, vtkVolume* vol) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
+protected:
+  vtkDirectionalOcclusionVolumeMapper();
+  ~vtkDirectionalOcclusionVolumeMapper() override;
+
+  double ConeAngle = 30.0;
+  double SampleDistance = 0.0;
+  int KernelSamples = 8;
+  int MaximumNumberOfSlices = 4096;
+  bool DirectionalOcclusion = true;
+  bool CaptureFloatImage = false;
+
+  int LastNumberOfSlices = 0;
+  double LastSampleDistance = 0.0;
+
+private:
+  vtkDirectionalOcclusionVolumeMapper(const vtkDirectionalOcclusionVolumeMapper&) = delete;
+  void operator=(const vtkDirectionalOcclusionVolumeMapper&) = delete;
+
+  bool ValidateInput(vtkImageData* input, vtkVolume* vol);
+  double ComputeSampleDistance(vtkImageData* input, vtkVolume* vol) const;
+  // Runs the sweep; returns the target holding the result, -1 on failure.
+  int DrawSlices(vtkRenderer* ren, vtkVolume* vol, vtkDOSliceGeometry* geometry);
+  void SetLightingUniforms(vtkRenderer* ren, vtkVolume* vol, vtkShaderProgram* program);
+  void ReadFloatImage(int target);
+  void Composite(const int origin[2], vtkDOSliceGeometry* geometry, int target);
+
+  vtkNew<vtkDOVolumeTexture> VolumeTexture;
+  vtkNew<vtkDOTransferFunctionTables> Tables;
+  vtkNew<vtkDOOcclusionBuffers> Buffers;
+  vtkNew<vtkDOShaderPrograms> Programs;
+  vtkNew<vtkDOConeKernel> Kernel;
+  vtkWeakPointer<vtkOpenGLRenderWindow> Context;
+  vtkNew<vtkImageData> FloatImage;
+  bool WarnedSliceLimit = false;
+};
+
+#endif

@@ -1,0 +1,209 @@
+// Shared scene set-up for the mapper's tests: the CT head, a synthetic sphere
+// volume, a render window of a given size and float read-back of its pixels.
+#ifndef dovrTestScene_h
+#define dovrTestScene_h
+
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkDirectionalOcclusionVolumeMapper.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkMetaImageReader.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace dovrTest
+{
+/// Folder of the fetched data sets (scripts/fetch-data.sh).
+inline std::string DataDirectory()
+{
+  if (const char* dir = std::getenv("DOVR_DATA_DIR"))
+  {
+    return dir;
+  }
+  const char* home = std::getenv("HOME");
+  return std::string(home ? home : ".") + "/.cache/dovr";
+}
+
+/// The CT head (256x256x108 short), or nullptr with a message.
+inline vtkSmartPointer<vtkImageData> LoadCTHead()
+{
+  const std::string path = DataDirectory() + "/cranium_ct.mhd";
+  vtkNew<vtkMetaImageReader> reader;
+  if (!reader->CanReadFile(path.c_str()))
+  {
+    std::cerr << "ERROR: CT head not found at " << path << " (run scripts/fetch-data.sh)\n";
+    return nullptr;
+  }
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  return reader->GetOutput();
+}
+
+/// Skin over bone, in Hounsfield units.
+inline void ApplyCTSkin(vtkVolumeProperty* property)
+{
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(-1024, 0.0, 0.0, 0.0);
+  color->AddRGBPoint(-500, 0.85, 0.6, 0.48);
+  color->AddRGBPoint(100, 0.9, 0.62, 0.52);
+  color->AddRGBPoint(300, 0.95, 0.9, 0.78);
+  color->AddRGBPoint(3000, 1.0, 1.0, 1.0);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(-1024, 0.0);
+  opacity->AddPoint(-650, 0.0);
+  opacity->AddPoint(-450, 0.15);
+  opacity->AddPoint(-250, 0.15);
+  opacity->AddPoint(-100, 0.0);
+  opacity->AddPoint(180, 0.0);
+  opacity->AddPoint(400, 0.6);
+  opacity->AddPoint(3000, 0.95);
+  property->SetColor(color);
+  property->SetScalarOpacity(opacity);
+  property->SetScalarOpacityUnitDistance(1.0);
+  property->SetInterpolationTypeToLinear();
+  property->ShadeOff();
+}
+
+/// A ball of radius 0.35 n in an n^3 volume, value 1 inside, smooth edge; type `vtkType`.
+inline vtkSmartPointer<vtkImageData> MakeBall(int n, int vtkType = VTK_FLOAT, double scale = 1.0)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(n, n, n);
+  image->SetSpacing(1.0 / (n - 1), 1.0 / (n - 1), 1.0 / (n - 1));
+  image->SetOrigin(-0.5, -0.5, -0.5);
+  image->AllocateScalars(vtkType, 1);
+  vtkDataArray* s = image->GetPointData()->GetScalars();
+  vtkIdType id = 0;
+  for (int k = 0; k < n; ++k)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      for (int i = 0; i < n; ++i, ++id)
+      {
+        const double x = i / (n - 1.0) - 0.5, y = j / (n - 1.0) - 0.5, z = k / (n - 1.0) - 0.5;
+        const double r = std::sqrt(x * x + y * y + z * z);
+        const double v = 1.0 / (1.0 + std::exp((r - 0.35) * 60.0));
+        s->SetComponent(id, 0, std::round(v * scale * 100.0) / 100.0);
+      }
+    }
+  }
+  return image;
+}
+
+/// White emission, opacity ramping with the value in [0, valueMax].
+inline void ApplyWhite(vtkVolumeProperty* property, double valueMax = 1.0, double opacity = 0.2)
+{
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(0.0, 1.0, 1.0, 1.0);
+  color->AddRGBPoint(valueMax, 1.0, 1.0, 1.0);
+  vtkNew<vtkPiecewiseFunction> o;
+  o->AddPoint(0.0, 0.0);
+  o->AddPoint(valueMax, opacity);
+  property->SetColor(color);
+  property->SetScalarOpacity(o);
+  property->SetScalarOpacityUnitDistance(0.05);
+  property->SetInterpolationTypeToLinear();
+}
+
+/// A window, renderer, volume and mapper wired together.
+struct Scene
+{
+  vtkNew<vtkRenderWindow> Window;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkVolume> Volume;
+  vtkNew<vtkVolumeProperty> Property;
+  vtkNew<vtkDirectionalOcclusionVolumeMapper> Mapper;
+
+  Scene(vtkImageData* image, int width = 200, int height = 200)
+  {
+    this->Window->SetSize(width, height);
+    this->Window->SetMultiSamples(0);
+    this->Window->AddRenderer(this->Renderer);
+    this->Renderer->SetBackground(0.1, 0.1, 0.15);
+    this->Mapper->SetInputData(image);
+    this->Volume->SetMapper(this->Mapper);
+    this->Volume->SetProperty(this->Property);
+    this->Renderer->AddVolume(this->Volume);
+  }
+
+  /// Front view of the CT head (face toward +y, top of the head +z up).
+  void FrontView(double zoom = 1.3)
+  {
+    vtkCamera* camera = this->Renderer->GetActiveCamera();
+    camera->SetFocalPoint(0.0, 0.0, 0.0);
+    camera->SetPosition(0.0, 1.0, 0.0);
+    camera->SetViewUp(0.0, 0.0, 1.0);
+    this->Renderer->ResetCamera();
+    camera->Zoom(zoom);
+    this->Renderer->ResetCameraClippingRange();
+  }
+
+  /// Renders and returns the window's RGB as floats in [0, 1], rows bottom up.
+  std::vector<float> RenderRGB()
+  {
+    this->Window->Render();
+    const int* size = this->Window->GetSize();
+    vtkNew<vtkFloatArray> pixels;
+    this->Window->GetRGBAPixelData(0, 0, size[0] - 1, size[1] - 1, 0, pixels);
+    std::vector<float> rgb;
+    rgb.reserve(3 * static_cast<size_t>(size[0]) * size[1]);
+    for (vtkIdType i = 0; i < pixels->GetNumberOfTuples(); ++i)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        rgb.push_back(pixels->GetValue(4 * i + c));
+      }
+    }
+    return rgb;
+  }
+
+  /// Renders with the mapper's float capture on; returns premultiplied RGBA.
+  std::vector<float> RenderFloat()
+  {
+    this->Mapper->CaptureFloatImageOn();
+    this->Window->Render();
+    vtkDataArray* a = this->Mapper->GetFloatImage()->GetPointData()->GetScalars();
+    std::vector<float> out(static_cast<size_t>(a->GetNumberOfTuples()) * 4);
+    for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+    {
+      for (int c = 0; c < 4; ++c)
+      {
+        out[4 * i + c] = static_cast<float>(a->GetComponent(i, c));
+      }
+    }
+    return out;
+  }
+};
+
+inline double Mean(const std::vector<float>& v)
+{
+  double sum = 0.0;
+  for (float x : v)
+  {
+    sum += x;
+  }
+  return v.empty() ? 0.0 : sum / v.size();
+}
+
+/// Prints "ERROR: message" (which ctest's fail regex catches) and returns 1.
+inline int Fail(const std::string& message)
+{
+  std::cerr << "ERROR: " << message << "\n";
+  return EXIT_FAILURE;
+}
+}
+
+#endif

@@ -1,6 +1,7 @@
 # Small internal pieces, one concept each; only the mapper is public.
 set(private_classes
   vtkDOConeKernel
+  vtkDOEmptySpaceGrid
   vtkDOOcclusionBuffers
   vtkDOShaderPrograms
   vtkDOSliceGeometry
@@ -10,7 +11,9 @@ set(private_classes
 # GLSL sources live as real files in Shaders/ and become C strings here.
 set(dovr_shaders
   vtkDOSliceVS
-  vtkDOSliceFS
+  vtkDOCommon
+  vtkDOOcclusionFS
+  vtkDOEyeFS
   vtkDOCompositeFS)
 set(shader_sources)
 set(shader_headers)

@@ -13,30 +13,68 @@ vtkDOOcclusionBuffers::~vtkDOOcclusionBuffers() = default;
 
 namespace
 {
-bool AllocateColor(vtkTextureObject* texture, vtkOpenGLRenderWindow* context, int width,
-  int height, int components, bool linear)
+void SetSampling(vtkTextureObject* texture, vtkOpenGLRenderWindow* context, bool linear)
 {
   texture->SetContext(context);
   texture->SetWrapS(vtkTextureObject::ClampToEdge);
   texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  texture->SetWrapR(vtkTextureObject::ClampToEdge);
   const int filter = linear ? vtkTextureObject::Linear : vtkTextureObject::Nearest;
   texture->SetMinificationFilter(filter);
   texture->SetMagnificationFilter(filter);
+}
+
+void SendParameters(vtkTextureObject* texture)
+{
+  texture->Activate();
+  texture->SendParameters();
+  texture->Deactivate();
+}
+
+bool Allocate2D(vtkTextureObject* texture, vtkOpenGLRenderWindow* context, int width, int height,
+  int components, bool linear)
+{
+  SetSampling(texture, context, linear);
   if (!texture->Allocate2D(width, height, components, VTK_FLOAT))
   {
     return false;
   }
-  texture->Activate();
-  texture->SendParameters();
-  texture->Deactivate();
+  SendParameters(texture);
   return true;
+}
+
+bool Complete(const char*& status)
+{
+  return vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_DRAW_FRAMEBUFFER, status);
+}
+
+// vtkOpenGLState re-reads only the first draw buffer when a framebuffer is
+// bound, so its cache of the others can be stale and would skip a needed
+// glDrawBuffers. Setting a different list first forces the wanted one through.
+void DrawBuffers(vtkOpenGLState* state, int count)
+{
+  unsigned int buffers[8] = { GL_COLOR_ATTACHMENT0, GL_NONE, GL_NONE, GL_NONE, GL_NONE, GL_NONE,
+    GL_NONE, GL_NONE };
+  state->vtkglDrawBuffers(8, buffers);
+  for (int i = 1; i < count; ++i)
+  {
+    buffers[i] = GL_COLOR_ATTACHMENT0 + i;
+  }
+  if (count > 1)
+  {
+    state->vtkglDrawBuffers(8, buffers);
+  }
 }
 }
 
-bool vtkDOOcclusionBuffers::Allocate(vtkOpenGLRenderWindow* context, int width, int height)
+bool vtkDOOcclusionBuffers::Allocate(vtkOpenGLRenderWindow* context, int width, int height,
+  bool occlusion, int occlusionFactor, int stackDepth)
 {
-  if (context == this->Context && width == this->Width && height == this->Height &&
-    this->Eye[0]->GetHandle())
+  const bool same = context == this->Context && width == this->Width &&
+    height == this->Height && occlusion == this->HasOcclusion &&
+    (!occlusion || (occlusionFactor == this->OcclusionFactor && stackDepth == this->StackDepth)) &&
+    this->Eye[0]->GetHandle();
+  if (same)
   {
     return true;
   }
@@ -47,64 +85,98 @@ bool vtkDOOcclusionBuffers::Allocate(vtkOpenGLRenderWindow* context, int width, 
   this->Context = context;
   this->Width = width;
   this->Height = height;
+  this->HasOcclusion = occlusion;
+  this->OcclusionFactor = occlusionFactor;
+  this->OcclusionWidth = (width + occlusionFactor - 1) / occlusionFactor;
+  this->OcclusionHeight = (height + occlusionFactor - 1) / occlusionFactor;
+  this->StackDepth = occlusion ? stackDepth : 0;
 
   vtkOpenGLState* state = context->GetState();
   state->PushFramebufferBindings();
-  bool ok = true;
   const char* status = "";
+  bool ok = true;
   for (int k = 0; k < 2 && ok; ++k)
   {
-    // The eye buffer is read at pixel centres only; the occlusion buffer is
-    // read between pixels by the cone kernel, so it filters linearly.
-    ok = AllocateColor(this->Eye[k], context, width, height, 4, false) &&
-      AllocateColor(this->Occlusion[k], context, width, height, 4, true);
+    ok = Allocate2D(this->Eye[k], context, width, height, 4, false);
     if (ok)
     {
-      this->Targets[k]->SetContext(context);
-      this->Targets[k]->Bind(GL_DRAW_FRAMEBUFFER);
-      this->Targets[k]->AddColorAttachment(0, this->Eye[k]);
-      this->Targets[k]->AddColorAttachment(1, this->Occlusion[k]);
-      this->BindTarget(k, 2);
-      ok = vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_DRAW_FRAMEBUFFER, status);
+      this->EyeTargets[k]->SetContext(context);
+      this->EyeTargets[k]->Bind(GL_DRAW_FRAMEBUFFER);
+      this->EyeTargets[k]->AddColorAttachment(0, this->Eye[k]);
+      DrawBuffers(state, 1);
+      ok = Complete(status);
     }
   }
-
+  ok = ok && (!occlusion || this->AllocateOcclusion()) && this->AllocateDepth();
   if (ok)
   {
-    // Same depth format as the render window's framebuffer, so a blit can copy it.
-    this->Depth->SetContext(context);
-    this->Depth->SetWrapS(vtkTextureObject::ClampToEdge);
-    this->Depth->SetWrapT(vtkTextureObject::ClampToEdge);
-    this->Depth->SetMinificationFilter(vtkTextureObject::Nearest);
-    this->Depth->SetMagnificationFilter(vtkTextureObject::Nearest);
-    ok = context->GetStencilCapable() ? this->Depth->AllocateDepthStencil(width, height)
-                                      : this->Depth->AllocateDepth(width, height,
-                                          vtkTextureObject::Float32);
-    ok = ok && AllocateColor(this->DepthColor, context, width, height, 4, false);
+    for (int k = 0; k < (occlusion ? 2 : 0) && ok; ++k)
+    {
+      this->BindOcclusionTarget(k, 0, 1);
+      ok = Complete(status);
+    }
     if (ok)
     {
-      this->DepthTarget->SetContext(context);
       this->DepthTarget->Bind(GL_DRAW_FRAMEBUFFER);
-      this->DepthTarget->AddDepthAttachment(this->Depth);
-      this->DepthTarget->AddColorAttachment(0, this->DepthColor);
-      this->DepthTarget->ActivateDrawBuffers(1);
-      ok = vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_DRAW_FRAMEBUFFER, status);
+      ok = Complete(status);
     }
   }
   state->PopFramebufferBindings();
   if (!ok)
   {
-    vtkErrorMacro("Could not create the float render targets (" << width << "x" << height
-                                                                << "): " << status);
+    vtkErrorMacro("Could not create the float render targets of "
+      << width << "x" << height << " pixels: " << status);
     this->ReleaseGraphicsResources(context);
   }
   return ok;
 }
 
+bool vtkDOOcclusionBuffers::AllocateOcclusion()
+{
+  vtkOpenGLRenderWindow* context = this->Context;
+  for (int k = 0; k < 2; ++k)
+  {
+    // Read between texels by the cone kernel, so filtered linearly.
+    if (!Allocate2D(
+          this->Occlusion[k], context, this->OcclusionWidth, this->OcclusionHeight, 1, true))
+    {
+      return false;
+    }
+    this->OcclusionTargets[k]->SetContext(context);
+  }
+  SetSampling(this->Stack, context, true);
+  if (!this->Stack->Allocate3D(
+        this->OcclusionWidth, this->OcclusionHeight, this->StackDepth, 1, VTK_FLOAT))
+  {
+    return false;
+  }
+  SendParameters(this->Stack);
+  return true;
+}
+
+bool vtkDOOcclusionBuffers::AllocateDepth()
+{
+  // Same depth format as the render window's framebuffer, so a blit can copy it.
+  vtkOpenGLRenderWindow* context = this->Context;
+  SetSampling(this->Depth, context, false);
+  const bool ok = context->GetStencilCapable()
+    ? this->Depth->AllocateDepthStencil(this->Width, this->Height)
+    : this->Depth->AllocateDepth(this->Width, this->Height, vtkTextureObject::Float32);
+  if (!ok || !Allocate2D(this->DepthColor, context, this->Width, this->Height, 4, false))
+  {
+    return false;
+  }
+  this->DepthTarget->SetContext(context);
+  this->DepthTarget->Bind(GL_DRAW_FRAMEBUFFER);
+  this->DepthTarget->AddDepthAttachment(this->Depth);
+  this->DepthTarget->AddColorAttachment(0, this->DepthColor);
+  DrawBuffers(context->GetState(), 1);
+  return true;
+}
+
 bool vtkDOOcclusionBuffers::CaptureSceneDepth(int x, int y)
 {
   vtkOpenGLState* state = this->Context->GetState();
-  // The scene is whatever framebuffer is bound for drawing now.
   int sceneFramebuffer = 0;
   state->vtkglGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &sceneFramebuffer);
   state->PushFramebufferBindings();
@@ -140,36 +212,50 @@ void vtkDOOcclusionBuffers::Clear()
   const float visible[4] = { 1.0f, 1.0f, 1.0f, 1.0f };
   for (int k = 0; k < 2; ++k)
   {
-    this->BindTarget(k);
+    this->BindEyeTarget(k);
     glClearBufferfv(GL_COLOR, 0, transparent);
-    glClearBufferfv(GL_COLOR, 1, visible);
+  }
+  if (this->HasOcclusion)
+  {
+    for (int k = 0; k < 2; ++k)
+    {
+      this->BindOcclusionTarget(k, 0, 1);
+      glClearBufferfv(GL_COLOR, 0, visible);
+    }
   }
 }
 
-void vtkDOOcclusionBuffers::BindTarget(int k, int attachments)
+void vtkDOOcclusionBuffers::BindEyeTarget(int k)
 {
-  this->Targets[k]->Bind(GL_DRAW_FRAMEBUFFER);
-  // vtkOpenGLState re-reads only the first draw buffer when a framebuffer is
-  // bound, so its cache of the second can be stale and would skip the call
-  // below. Setting a different second buffer first forces both through.
-  unsigned int buffers[2] = { GL_COLOR_ATTACHMENT0, GL_NONE };
-  vtkOpenGLState* state = this->Context->GetState();
-  state->vtkglDrawBuffers(2, buffers);
-  if (attachments == 2)
+  this->EyeTargets[k]->Bind(GL_DRAW_FRAMEBUFFER);
+  DrawBuffers(this->Context->GetState(), 1);
+}
+
+void vtkDOOcclusionBuffers::BindOcclusionTarget(int k, int firstLayer, int layers)
+{
+  vtkOpenGLFramebufferObject* target = this->OcclusionTargets[k];
+  target->Bind(GL_DRAW_FRAMEBUFFER);
+  target->AddColorAttachment(0, this->Occlusion[k]);
+  // vtkOpenGLFramebufferObject does not re-attach the same texture at another
+  // layer, so the stack layers are attached here directly.
+  for (int m = 0; m < layers; ++m)
   {
-    buffers[1] = GL_COLOR_ATTACHMENT1;
-    state->vtkglDrawBuffers(2, buffers);
+    glFramebufferTextureLayer(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT1 + m,
+      this->Stack->GetHandle(), 0, firstLayer + m);
   }
+  DrawBuffers(this->Context->GetState(), 1 + layers);
 }
 
 void vtkDOOcclusionBuffers::ReleaseGraphicsResources(vtkWindow* window)
 {
   for (int k = 0; k < 2; ++k)
   {
-    this->Targets[k]->ReleaseGraphicsResources(window);
+    this->EyeTargets[k]->ReleaseGraphicsResources(window);
     this->Eye[k]->ReleaseGraphicsResources(window);
+    this->OcclusionTargets[k]->ReleaseGraphicsResources(window);
     this->Occlusion[k]->ReleaseGraphicsResources(window);
   }
+  this->Stack->ReleaseGraphicsResources(window);
   this->DepthTarget->ReleaseGraphicsResources(window);
   this->Depth->ReleaseGraphicsResources(window);
   this->DepthColor->ReleaseGraphicsResources(window);
@@ -180,6 +266,9 @@ void vtkDOOcclusionBuffers::ReleaseGraphicsResources(vtkWindow* window)
 void vtkDOOcclusionBuffers::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Width: " << this->Width << "\n";
-  os << indent << "Height: " << this->Height << "\n";
+  os << indent << "Size: " << this->Width << "x" << this->Height << "\n";
+  os << indent << "Occlusion: " << (this->HasOcclusion ? "on" : "off") << ", "
+     << this->OcclusionWidth << "x" << this->OcclusionHeight << " (factor "
+     << this->OcclusionFactor << ")\n";
+  os << indent << "StackDepth: " << this->StackDepth << "\n";
 }

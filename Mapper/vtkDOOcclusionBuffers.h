@@ -1,14 +1,19 @@
 /**
  * @class vtkDOOcclusionBuffers
- * @brief Float render targets of the slice sweep: ping-pong eye and occlusion
- * buffers, and a copy of the scene's depth buffer.
+ * @brief Float render targets of the slice sweep.
  *
- * Target k (0 or 1) is a framebuffer with two colour attachments: the eye
- * buffer (premultiplied RGB and alpha accumulated front to back) and the
- * occlusion buffer (transmittance toward the viewer, in the red channel). Each
- * slice reads one target and writes the other, so no texture is read while it
- * is written. All are 32-bit float; the occlusion multiplies thousands of
- * factors close to one, which 8- or 16-bit targets cannot hold.
+ * - Eye buffers (full viewport, RGBA32F, premultiplied colour and alpha), two
+ *   for ping-pong: each eye pass reads one and writes the other.
+ * - Occlusion buffers (the viewport divided by the occlusion sample distance,
+ *   R32F), two for ping-pong: the transmittance toward the viewer, carried
+ *   from slice to slice and blurred by the cone kernel.
+ * - The visibility stack (R32F 3D texture, one layer per slice of the current
+ *   group of slices): each occlusion pass also stores the blurred visibility of
+ *   its slice there, for the eye pass that composites the group.
+ * - A copy of the scene's depth buffer, to stop at opaque geometry.
+ *
+ * All are 32-bit float: the occlusion multiplies thousands of factors close
+ * to one, which 8- or 16-bit targets cannot hold.
  */
 
 #ifndef vtkDOOcclusionBuffers_h
@@ -30,30 +35,41 @@ public:
   vtkTypeMacro(vtkDOOcclusionBuffers, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// (Re)allocate for a viewport of width x height pixels, if needed.
-  bool Allocate(vtkOpenGLRenderWindow* context, int width, int height);
+  /**
+   * (Re)allocate for a viewport of width x height pixels; occlusion buffers of
+   * ceil(size / occlusionFactor) and a stack of `stackDepth` layers, or none
+   * when `occlusion` is off. Does nothing when nothing changed.
+   */
+  bool Allocate(vtkOpenGLRenderWindow* context, int width, int height, bool occlusion,
+    int occlusionFactor, int stackDepth);
 
   /**
-   * Copy the depth of the framebuffer currently bound for reading, from the
+   * Copy the depth of the framebuffer bound for drawing now, from the
    * rectangle at (x, y) of our size, into the depth texture. Returns false when
-   * the copy failed (the formats do not match); the depth texture then holds
-   * "far" everywhere.
+   * the copy failed; the depth texture then holds "far" everywhere.
    */
   bool CaptureSceneDepth(int x, int y);
 
-  /// Eye buffers to 0, occlusion buffers to 1 (fully visible), in both targets.
+  /// Eye buffers to 0; occlusion buffers and the stack to 1 (fully visible).
   void Clear();
 
-  /// Bind target k for drawing, with its first `attachments` (1 or 2) active.
-  void BindTarget(int k, int attachments = 2);
+  /// Bind eye buffer k for drawing.
+  void BindEyeTarget(int k);
+
+  /// Bind occlusion buffer k and stack layers firstLayer .. firstLayer + layers - 1 (at most 7).
+  void BindOcclusionTarget(int k, int firstLayer, int layers);
 
   vtkTextureObject* GetEyeTexture(int k) { return this->Eye[k]; }
   vtkTextureObject* GetOcclusionTexture(int k) { return this->Occlusion[k]; }
+  vtkTextureObject* GetStackTexture() { return this->Stack; }
   vtkTextureObject* GetDepthTexture() { return this->Depth; }
-  vtkOpenGLFramebufferObject* GetTarget(int k) { return this->Targets[k]; }
+  vtkOpenGLFramebufferObject* GetEyeFramebuffer(int k) { return this->EyeTargets[k]; }
 
   int GetWidth() const { return this->Width; }
   int GetHeight() const { return this->Height; }
+  int GetOcclusionWidth() const { return this->OcclusionWidth; }
+  int GetOcclusionHeight() const { return this->OcclusionHeight; }
+  int GetStackDepth() const { return this->StackDepth; }
 
   void ReleaseGraphicsResources(vtkWindow* window);
 
@@ -65,15 +81,25 @@ private:
   vtkDOOcclusionBuffers(const vtkDOOcclusionBuffers&) = delete;
   void operator=(const vtkDOOcclusionBuffers&) = delete;
 
-  vtkNew<vtkOpenGLFramebufferObject> Targets[2];
+  bool AllocateOcclusion();
+  bool AllocateDepth();
+
+  vtkNew<vtkOpenGLFramebufferObject> EyeTargets[2];
   vtkNew<vtkTextureObject> Eye[2];
+  vtkNew<vtkOpenGLFramebufferObject> OcclusionTargets[2];
   vtkNew<vtkTextureObject> Occlusion[2];
+  vtkNew<vtkTextureObject> Stack;
   vtkNew<vtkOpenGLFramebufferObject> DepthTarget;
   vtkNew<vtkTextureObject> Depth;
   vtkNew<vtkTextureObject> DepthColor; // completes the depth framebuffer
   vtkOpenGLRenderWindow* Context = nullptr;
   int Width = 0;
   int Height = 0;
+  bool HasOcclusion = false;
+  int OcclusionFactor = 1;
+  int OcclusionWidth = 0;
+  int OcclusionHeight = 0;
+  int StackDepth = 0;
 };
 
 #endif

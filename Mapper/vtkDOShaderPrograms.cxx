@@ -6,10 +6,13 @@
 #include "vtkOpenGLShaderCache.h"
 #include "vtkShaderProgram.h"
 
+#include "vtkDOCommon.h"
 #include "vtkDOCompositeFS.h"
-#include "vtkDOSliceFS.h"
+#include "vtkDOEyeFS.h"
+#include "vtkDOOcclusionFS.h"
 #include "vtkDOSliceVS.h"
 
+#include <cstdint>
 #include <sstream>
 
 vtkStandardNewMacro(vtkDOShaderPrograms);
@@ -22,7 +25,12 @@ std::string vtkDOShaderPrograms::SliceFeatures::Defines() const
   std::ostringstream d;
   if (this->Occlusion)
   {
-    d << "#define DOVR_OCCLUSION\n#define DOVR_KERNEL_TAPS " << this->KernelTaps << "\n";
+    d << "#define DOVR_OCCLUSION\n";
+  }
+  if (this->KernelTaps > 0)
+  {
+    d << "#define DOVR_KERNEL_TAPS " << this->KernelTaps << "\n";
+    d << "#define DOVR_OCCLUSION_STRIDE " << this->OcclusionStride << "\n";
   }
   if (this->Shade)
   {
@@ -67,14 +75,31 @@ vtkOpenGLQuadHelper* vtkDOShaderPrograms::Bind(vtkOpenGLRenderWindow* context,
   return helper.get();
 }
 
-vtkOpenGLQuadHelper* vtkDOShaderPrograms::BindSliceProgram(
+vtkOpenGLQuadHelper* vtkDOShaderPrograms::BindPass(
+  vtkOpenGLRenderWindow* context, const char* source, const std::string& defines)
+{
+  std::string fs = source;
+  vtkShaderProgram::Substitute(fs, "//DOVR::Defines", defines);
+  vtkShaderProgram::Substitute(fs, "//DOVR::Common", vtkDOCommon);
+  // The source pointer tells the two passes apart in the variant key.
+  const std::string key = std::to_string(reinterpret_cast<std::uintptr_t>(source)) + defines;
+  return this->Bind(context, this->Passes[key], vtkDOSliceVS, fs);
+}
+
+vtkOpenGLQuadHelper* vtkDOShaderPrograms::BindOcclusionProgram(
   vtkOpenGLRenderWindow* context, const SliceFeatures& features)
 {
-  const std::string defines = features.Defines();
-  std::string fs = vtkDOSliceFS;
-  const std::string marker = "//DOVR::Defines";
-  fs.replace(fs.find(marker), marker.size(), defines);
-  return this->Bind(context, this->Slice[defines], vtkDOSliceVS, fs);
+  SliceFeatures f = features;
+  f.Shade = false;
+  return this->BindPass(context, vtkDOOcclusionFS, f.Defines());
+}
+
+vtkOpenGLQuadHelper* vtkDOShaderPrograms::BindEyeProgram(
+  vtkOpenGLRenderWindow* context, const SliceFeatures& features)
+{
+  SliceFeatures f = features;
+  f.KernelTaps = 0;
+  return this->BindPass(context, vtkDOEyeFS, f.Defines());
 }
 
 vtkOpenGLQuadHelper* vtkDOShaderPrograms::BindCompositeProgram(vtkOpenGLRenderWindow* context)
@@ -84,14 +109,14 @@ vtkOpenGLQuadHelper* vtkDOShaderPrograms::BindCompositeProgram(vtkOpenGLRenderWi
 
 void vtkDOShaderPrograms::ReleaseGraphicsResources(vtkWindow* window)
 {
-  for (auto& variant : this->Slice)
+  for (auto& variant : this->Passes)
   {
     if (variant.second)
     {
       variant.second->ReleaseGraphicsResources(window);
     }
   }
-  this->Slice.clear();
+  this->Passes.clear();
   if (this->Composite)
   {
     this->Composite->ReleaseGraphicsResources(window);
@@ -102,6 +127,6 @@ void vtkDOShaderPrograms::ReleaseGraphicsResources(vtkWindow* window)
 void vtkDOShaderPrograms::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "NumberOfSliceVariants: " << this->Slice.size() << "\n";
+  os << indent << "NumberOfVariants: " << this->Passes.size() << "\n";
   os << indent << "Composite: " << (this->Composite ? "built" : "none") << "\n";
 }

@@ -1,12 +1,13 @@
 /**
  * @class vtkDOShaderPrograms
- * @brief The mapper's GLSL programs: one slice program per feature set, and
- * the composite program.
+ * @brief The mapper's GLSL programs: the occlusion pass and the eye pass, one
+ * variant per feature set, and the final composite.
  *
- * The slice fragment shader (Shaders/vtkDOSliceFS.glsl) is specialised with
- * #defines, so a frame without shading, clipping or occlusion runs none of that
- * code. Variants are kept until ReleaseGraphicsResources; the render window's
- * shader cache owns the compiled programs.
+ * The pass shaders (Shaders/vtkDOOcclusionFS.glsl, vtkDOEyeFS.glsl, both
+ * including vtkDOCommon.glsl) are specialised with #defines, so a frame without
+ * shading, clipping or occlusion runs none of that code. Variants are kept until
+ * ReleaseGraphicsResources; the render window's shader cache owns the compiled
+ * programs.
  */
 
 #ifndef vtkDOShaderPrograms_h
@@ -30,11 +31,12 @@ public:
   vtkTypeMacro(vtkDOShaderPrograms, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// What one slice program must do.
+  /// What one pass program must do.
   struct SliceFeatures
   {
     bool Occlusion = true;
     int KernelTaps = 8;
+    int OcclusionStride = 1;
     bool Shade = false;
     bool GradientOpacity = false;
     int ClipPlanes = 0;
@@ -48,16 +50,19 @@ public:
   static constexpr int MaximumNumberOfLights = 6;
 
   /**
-   * The slice program for `features`, compiled on first use and bound
-   * (ready for uniforms). nullptr, with an error, if it does not compile.
+   * The occlusion-pass or eye-pass program for `features`, compiled on first
+   * use and bound (ready for uniforms). nullptr, with an error, if it does not
+   * compile.
    */
-  vtkOpenGLQuadHelper* BindSliceProgram(vtkOpenGLRenderWindow* context, const SliceFeatures& f);
+  vtkOpenGLQuadHelper* BindOcclusionProgram(
+    vtkOpenGLRenderWindow* context, const SliceFeatures& f);
+  vtkOpenGLQuadHelper* BindEyeProgram(vtkOpenGLRenderWindow* context, const SliceFeatures& f);
 
   /// The composite program, bound.
   vtkOpenGLQuadHelper* BindCompositeProgram(vtkOpenGLRenderWindow* context);
 
-  /// Number of slice-program variants built so far.
-  int GetNumberOfSliceVariants() const { return static_cast<int>(this->Slice.size()); }
+  /// Number of pass-program variants built so far.
+  int GetNumberOfVariants() const { return static_cast<int>(this->Passes.size()); }
 
   void ReleaseGraphicsResources(vtkWindow* window);
 
@@ -72,7 +77,10 @@ private:
   vtkOpenGLQuadHelper* Bind(vtkOpenGLRenderWindow* context, std::unique_ptr<vtkOpenGLQuadHelper>& h,
     const char* vs, const std::string& fs);
 
-  std::map<std::string, std::unique_ptr<vtkOpenGLQuadHelper>> Slice;
+  vtkOpenGLQuadHelper* BindPass(
+    vtkOpenGLRenderWindow* context, const char* source, const std::string& defines);
+
+  std::map<std::string, std::unique_ptr<vtkOpenGLQuadHelper>> Passes;
   std::unique_ptr<vtkOpenGLQuadHelper> Composite;
 };
 

@@ -37,7 +37,8 @@ glm::dvec4 TransformPlane(const glm::dvec4& plane, const glm::dmat4& inverseOfM)
 }
 
 bool vtkDOSliceGeometry::Update(vtkImageData* image, vtkMatrix4x4* volumeMatrix, vtkCamera* camera,
-  double aspect, const int viewportSize[2], double sampleDistance, int maximumNumberOfSlices)
+  double aspect, const int viewportSize[2], double sampleDistance, int maximumNumberOfSlices,
+  int rectAlignment)
 {
   this->NumberOfSlices = 0;
   this->ViewportSize = { viewportSize[0], viewportSize[1] };
@@ -126,9 +127,10 @@ bool vtkDOSliceGeometry::Update(vtkImageData* image, vtkMatrix4x4* volumeMatrix,
   int rect[4] = { 0, 0, viewportSize[0], viewportSize[1] };
   if (!crossesNear)
   {
-    const int x0 = std::max(0, static_cast<int>(std::floor(px[0])) - 1);
+    const int a = std::max(1, rectAlignment);
+    const int x0 = std::max(0, (static_cast<int>(std::floor(px[0])) - 1) / a * a);
     const int x1 = std::min(viewportSize[0], static_cast<int>(std::ceil(px[1])) + 1);
-    const int y0 = std::max(0, static_cast<int>(std::floor(py[0])) - 1);
+    const int y0 = std::max(0, (static_cast<int>(std::floor(py[0])) - 1) / a * a);
     const int y1 = std::min(viewportSize[1], static_cast<int>(std::ceil(py[1])) + 1);
     if (x1 <= x0 || y1 <= y0)
     {
@@ -140,10 +142,6 @@ bool vtkDOSliceGeometry::Update(vtkImageData* image, vtkMatrix4x4* volumeMatrix,
     rect[3] = y1 - y0;
   }
   this->ScreenRect = { rect[0], rect[1], rect[2], rect[3] };
-  this->RectNDC[0] = 2.0 * rect[0] / viewportSize[0] - 1.0;
-  this->RectNDC[1] = 2.0 * (rect[0] + rect[2]) / viewportSize[0] - 1.0;
-  this->RectNDC[2] = 2.0 * rect[1] / viewportSize[1] - 1.0;
-  this->RectNDC[3] = 2.0 * (rect[1] + rect[3]) / viewportSize[1] - 1.0;
 
   const double span = end - start;
   double spacing = sampleDistance;
@@ -174,18 +172,24 @@ vtkDOSliceGeometry::Vec3 vtkDOSliceGeometry::EyePointAt(double ndcX, double ndcY
   return Vec3((b0 * a11 - a01 * b1) / det, (a00 * b1 - b0 * a10) / det, z);
 }
 
-vtkDOSliceGeometry::AffinePatch vtkDOSliceGeometry::GetEyePatch(int i) const
+vtkDOSliceGeometry::AffinePatch vtkDOSliceGeometry::GetEyePatch(
+  int i, const std::array<double, 4>& pixels) const
 {
   const double d = this->GetSliceDepth(i);
-  const Vec3 c00 = this->EyePointAt(this->RectNDC[0], this->RectNDC[2], d);
-  const Vec3 c10 = this->EyePointAt(this->RectNDC[1], this->RectNDC[2], d);
-  const Vec3 c01 = this->EyePointAt(this->RectNDC[0], this->RectNDC[3], d);
+  const double x0 = 2.0 * pixels[0] / this->ViewportSize[0] - 1.0;
+  const double x1 = 2.0 * pixels[2] / this->ViewportSize[0] - 1.0;
+  const double y0 = 2.0 * pixels[1] / this->ViewportSize[1] - 1.0;
+  const double y1 = 2.0 * pixels[3] / this->ViewportSize[1] - 1.0;
+  const Vec3 c00 = this->EyePointAt(x0, y0, d);
+  const Vec3 c10 = this->EyePointAt(x1, y0, d);
+  const Vec3 c01 = this->EyePointAt(x0, y1, d);
   return { c00, c10 - c00, c01 - c00 };
 }
 
-vtkDOSliceGeometry::AffinePatch vtkDOSliceGeometry::GetTexturePatch(int i) const
+vtkDOSliceGeometry::AffinePatch vtkDOSliceGeometry::GetTexturePatch(
+  int i, const std::array<double, 4>& pixels) const
 {
-  const AffinePatch eye = this->GetEyePatch(i);
+  const AffinePatch eye = this->GetEyePatch(i, pixels);
   const Vec3 o = Vec3(this->EyeToTexture * glm::dvec4(eye.Origin, 1.0));
   const Vec3 u = glm::dmat3(this->EyeToTexture) * eye.U;
   const Vec3 v = glm::dmat3(this->EyeToTexture) * eye.V;

@@ -55,9 +55,14 @@ public:
    * pixels. Returns false when nothing of the volume is in view.
    */
   bool Update(vtkImageData* image, vtkMatrix4x4* volumeMatrix, vtkCamera* camera, double aspect,
-    const int viewportSize[2], double sampleDistance, int maximumNumberOfSlices);
+    const int viewportSize[2], double sampleDistance, int maximumNumberOfSlices,
+    int rectAlignment = 1);
 
-  /// Pixel rectangle (x, y, width, height) covered by the slices, in viewport pixels.
+  /**
+   * Pixel rectangle (x, y, width, height) covered by the slices, in viewport
+   * pixels; its left and bottom edges are multiples of the rectAlignment given
+   * to Update, so a coarser buffer of that factor lines up with it.
+   */
   const std::array<int, 4>& GetScreenRect() const { return this->ScreenRect; }
 
   /// Number of slices and the distance between two of them (eye depth).
@@ -67,9 +72,28 @@ public:
   /// Eye-space distance (positive, along the view axis) of slice i's centre plane.
   double GetSliceDepth(int i) const { return this->FirstDepth + (i + 0.5) * this->SliceSpacing; }
 
-  /// Eye and texture positions across slice i.
-  AffinePatch GetEyePatch(int i) const;
-  AffinePatch GetTexturePatch(int i) const;
+  /**
+   * Eye and texture positions across slice i, over a pixel rectangle
+   * (x0, y0, x1, y1) in viewport pixels; by default the screen rectangle.
+   */
+  AffinePatch GetEyePatch(int i, const std::array<double, 4>& pixels) const;
+  AffinePatch GetTexturePatch(int i, const std::array<double, 4>& pixels) const;
+  AffinePatch GetEyePatch(int i) const { return this->GetEyePatch(i, this->RectPixels()); }
+  AffinePatch GetTexturePatch(int i) const
+  {
+    return this->GetTexturePatch(i, this->RectPixels());
+  }
+
+  /// The screen rectangle as (x0, y0, x1, y1).
+  std::array<double, 4> RectPixels() const
+  {
+    return { double(this->ScreenRect[0]), double(this->ScreenRect[1]),
+      double(this->ScreenRect[0] + this->ScreenRect[2]),
+      double(this->ScreenRect[1] + this->ScreenRect[3]) };
+  }
+
+  /// Linear part of the eye-to-texture transform (steps along a ray).
+  glm::dmat3 GetEyeToTextureLinear() const { return glm::dmat3(this->EyeToTexture); }
 
   /// Screen length, in pixels, of a world length L lying in slice plane at eye depth d.
   double PixelsPerWorldUnit(double depth) const;
@@ -116,8 +140,6 @@ private:
   glm::dmat4 PhysicalToTexture{ 1.0 };
   std::array<int, 4> ScreenRect{};
   std::array<int, 2> ViewportSize{};
-  // Rectangle edges in normalised device coordinates.
-  double RectNDC[4] = { -1, 1, -1, 1 };
   Vec3 BoxMin{};
   Vec3 BoxMax{};
   Vec4 DepthCoefficients{};

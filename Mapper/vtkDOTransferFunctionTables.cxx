@@ -7,6 +7,7 @@
 #include "vtkTextureObject.h"
 #include "vtkVolumeProperty.h"
 
+#include <algorithm>
 #include <vector>
 
 vtkStandardNewMacro(vtkDOTransferFunctionTables);
@@ -87,6 +88,11 @@ bool vtkDOTransferFunctionTables::Update(
     }
     table[4 * i + 3] = static_cast<float>(std::min(1.0, std::max(0.0, opacity[i])));
   }
+  this->OpacityValues.resize(n);
+  for (int i = 0; i < n; ++i)
+  {
+    this->OpacityValues[i] = table[4 * i + 3];
+  }
   if (!Upload(this->ColorOpacity, context, n, 4, table.data()))
   {
     vtkErrorMacro("Could not create the colour/opacity table texture.");
@@ -133,6 +139,12 @@ void vtkDOTransferFunctionTables::GetScalarToTexture(float& scale, float& shift)
   const double range[2] = { this->Range[0],
     this->Range[1] > this->Range[0] ? this->Range[1] : this->Range[0] + 1.0 };
   TextureMapping(range, this->TableSize, scale, shift);
+}
+
+void vtkDOTransferFunctionTables::GetTableRange(double range[2]) const
+{
+  range[0] = this->Range[0];
+  range[1] = this->Range[1] > this->Range[0] ? this->Range[1] : this->Range[0] + 1.0;
 }
 
 void vtkDOTransferFunctionTables::GetGradientToTexture(float& scale, float& shift) const

@@ -17,6 +17,8 @@
 #include "vtkNew.h"                         // for vtkNew
 #include "vtkObject.h"
 
+#include <vector> // for std::vector
+
 class vtkOpenGLRenderWindow;
 class vtkTextureObject;
 class vtkVolumeProperty;
@@ -52,6 +54,13 @@ public:
   /// Same mapping for a gradient magnitude in the gradient opacity table.
   void GetGradientToTexture(float& scale, float& shift) const;
 
+  /// Scalar opacity entries of the last build, over GetTableRange().
+  const std::vector<float>& GetOpacityValues() const { return this->OpacityValues; }
+  void GetTableRange(double range[2]) const;
+
+  /// Time of the last rebuild.
+  vtkMTimeType GetBuildTime() const { return this->BuildTime.GetMTime(); }
+
   /// Whether the property asks for gradient opacity (1D mode, not disabled).
   vtkGetMacro(UsesGradientOpacity, bool);
 
@@ -76,6 +85,7 @@ private:
   vtkNew<vtkTextureObject> ColorOpacity;
   vtkNew<vtkTextureObject> GradientOpacity;
   vtkTimeStamp BuildTime;
+  std::vector<float> OpacityValues;
   vtkVolumeProperty* BuiltFor = nullptr; // identity only, never dereferenced
   int TableSize = 4096;
   int BuiltTableSize = 0;

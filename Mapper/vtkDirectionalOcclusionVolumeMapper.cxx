@@ -2,6 +2,7 @@
 
 #include "vtkCamera.h"
 #include "vtkDOConeKernel.h"
+#include "vtkDOEmptySpaceGrid.h"
 #include "vtkDOOcclusionBuffers.h"
 #include "vtkDOShaderPrograms.h"
 #include "vtkDOSliceGeometry.h"
@@ -17,6 +18,7 @@
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
 #include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
@@ -167,8 +169,10 @@ void vtkDirectionalOcclusionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vo
   this->LastSampleDistance = sampleDistance;
 
   vtkNew<vtkDOSliceGeometry> geometry;
+  const int occlusionFactor = this->DirectionalOcclusion ? this->OcclusionImageSampleDistance : 1;
   const bool visible = geometry->Update(input, vol->GetMatrix(), ren->GetActiveCamera(),
-    ren->GetTiledAspectRatio(), size, sampleDistance, this->MaximumNumberOfSlices);
+    ren->GetTiledAspectRatio(), size, sampleDistance, this->MaximumNumberOfSlices,
+    occlusionFactor);
   if (visible && geometry->GetSliceSpacing() > sampleDistance * 1.000001 &&
     !this->WarnedSliceLimit)
   {
@@ -178,10 +182,18 @@ void vtkDirectionalOcclusionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vo
     this->WarnedSliceLimit = true;
   }
 
+  double tableRange[2] = { 0.0, 1.0 };
   if (!this->VolumeTexture->Update(context, input, scalars,
         property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION) ||
     !this->Tables->Update(context, property, this->VolumeTexture->GetScalarRange()) ||
-    !this->Buffers->Allocate(context, size[0], size[1]))
+    (this->Tables->GetTableRange(tableRange), false) ||
+    !this->EmptySpace->Update(context, scalars, this->VolumeTexture->GetDimensions(),
+      std::max(scalars->GetMTime(), input->GetMTime()), this->Tables->GetOpacityValues(),
+      tableRange, this->Tables->GetBuildTime()) ||
+    !this->Buffers->Allocate(context, size[0], size[1], this->DirectionalOcclusion,
+      occlusionFactor,
+      (this->SlicesPerPass + this->SlicesPerOcclusionUpdate - 1) /
+        this->SlicesPerOcclusionUpdate * this->SlicesPerOcclusionUpdate))
   {
     return;
   }
@@ -204,7 +216,7 @@ void vtkDirectionalOcclusionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vo
   int finalTarget = 0;
   if (visible)
   {
-    finalTarget = this->DrawSlices(ren, vol, geometry);
+    finalTarget = this->Sweep(ren, vol, geometry);
     if (finalTarget < 0)
     {
       state->PopFramebufferBindings();
@@ -223,102 +235,32 @@ void vtkDirectionalOcclusionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vo
   }
 }
 
-int vtkDirectionalOcclusionVolumeMapper::DrawSlices(
-  vtkRenderer* ren, vtkVolume* vol, vtkDOSliceGeometry* geometry)
+void vtkDirectionalOcclusionVolumeMapper::SetCommonUniforms(vtkShaderProgram* program,
+  vtkDOSliceGeometry* geometry, const std::vector<float>& clipPlanes, bool gradient)
 {
-  vtkOpenGLRenderWindow* context = this->Context;
-  vtkOpenGLState* state = context->GetState();
-  vtkVolumeProperty* property = vol->GetProperty();
-  const bool occlusion = this->DirectionalOcclusion;
-
-  const std::vector<glm::dvec4> clipPlanes = geometry->PlanesToTexture(this->ClippingPlanes);
-  if (clipPlanes.size() > static_cast<size_t>(MaximumNumberOfClippingPlanes))
-  {
-    vtkErrorMacro("At most " << MaximumNumberOfClippingPlanes << " clipping planes are supported; "
-                             << clipPlanes.size() << " given.");
-    return -1;
-  }
-
-  vtkDOShaderPrograms::SliceFeatures features;
-  features.Occlusion = occlusion;
-  features.KernelTaps = this->KernelSamples;
-  features.Shade = property->GetShade(0) != 0;
-  features.GradientOpacity = this->Tables->GetUsesGradientOpacity();
-  features.ClipPlanes = static_cast<int>(clipPlanes.size());
-  features.Cropping = this->Cropping != 0;
-  features.Perspective = !geometry->GetParallelProjection();
-
-  vtkOpenGLQuadHelper* quad = this->Programs->BindSliceProgram(context, features);
-  if (!quad)
-  {
-    return -1;
-  }
-  vtkShaderProgram* program = quad->Program;
-
-  state->vtkglDisable(GL_BLEND);
-  state->vtkglDisable(GL_DEPTH_TEST);
-  state->vtkglDisable(GL_CULL_FACE);
-  state->vtkglDisable(GL_SCISSOR_TEST);
-  state->vtkglDepthMask(GL_FALSE);
-  state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-
-  vtkTextureObject* volumeTexture = this->VolumeTexture->GetTexture();
-  vtkTextureObject* colorOpacity = this->Tables->GetColorOpacityTexture();
-  vtkTextureObject* gradientOpacity = this->Tables->GetGradientOpacityTexture();
-  vtkTextureObject* depth = this->Buffers->GetDepthTexture();
-  vtkTextureObject* textures[] = { volumeTexture, colorOpacity, gradientOpacity, depth,
-    this->Buffers->GetEyeTexture(0), this->Buffers->GetEyeTexture(1),
-    this->Buffers->GetOcclusionTexture(0), this->Buffers->GetOcclusionTexture(1) };
-  for (vtkTextureObject* t : textures)
-  {
-    t->Activate();
-  }
-
-  // Uniforms constant over the frame.
-  program->SetUniformi("volumeTexture", volumeTexture->GetTextureUnit());
-  program->SetUniformi("colorOpacityTable", colorOpacity->GetTextureUnit());
-  program->SetUniformi("sceneDepth", depth->GetTextureUnit());
+  program->SetUniformi("volumeTexture", this->VolumeTexture->GetTexture()->GetTextureUnit());
+  program->SetUniformi(
+    "colorOpacityTable", this->Tables->GetColorOpacityTexture()->GetTextureUnit());
   float scale, shift;
   this->Tables->GetScalarToTexture(scale, shift);
   const float scalarToTable[2] = { scale, shift };
   program->SetUniform2f("scalarToTable", scalarToTable);
   const double unitDistance = std::max(this->Tables->GetUnitDistance(), 1e-12);
   program->SetUniformf("extinctionScale", static_cast<float>(1.0 / unitDistance));
-  const glm::dvec4& dc = geometry->GetDepthCoefficients();
-  const float depthCoefficients[4] = { static_cast<float>(dc.x), static_cast<float>(dc.y),
-    static_cast<float>(dc.z), static_cast<float>(dc.w) };
-  program->SetUniform4f("depthCoefficients", depthCoefficients);
+  program->SetUniformi("occupancyTexture", this->EmptySpace->GetTexture()->GetTextureUnit());
+  float blockScale[3], inverseBlocks[3];
+  this->EmptySpace->GetShaderScales(blockScale, inverseBlocks);
+  program->SetUniform3f("blockScale", blockScale);
+  program->SetUniform3f("inverseBlocks", inverseBlocks);
   SetVec3(program, "boxMin", geometry->GetTextureBoxMin());
   SetVec3(program, "boxMax", geometry->GetTextureBoxMax());
   program->SetUniformf("sliceSpacing", static_cast<float>(geometry->GetSliceSpacing()));
-
-  const int width = this->Buffers->GetWidth();
-  const int height = this->Buffers->GetHeight();
-  const double theta = vtkMath::RadiansFromDegrees(this->ConeAngle);
-  if (occlusion)
-  {
-    const float inverseSize[2] = { 1.0f / width, 1.0f / height };
-    program->SetUniform2f("inverseBufferSize", inverseSize);
-    this->Kernel->SetNumberOfTaps(this->KernelSamples);
-    program->SetUniform2fv("kernelTaps", this->KernelSamples, this->Kernel->GetTaps().data());
-    program->SetUniformf(
-      "occlusionPathScale", static_cast<float>(vtkDOConeKernel::MeanSecant(theta)));
-  }
   if (!clipPlanes.empty())
   {
-    std::vector<float> planes;
-    for (const glm::dvec4& p : clipPlanes)
-    {
-      // Normalise so float precision does not depend on the world's scale.
-      const double n = std::max(glm::length(glm::dvec3(p)), 1e-300);
-      for (int c = 0; c < 4; ++c)
-      {
-        planes.push_back(static_cast<float>(p[c] / n));
-      }
-    }
-    program->SetUniform4fv("clipPlanes", features.ClipPlanes, planes.data());
+    program->SetUniform4fv(
+      "clipPlanes", static_cast<int>(clipPlanes.size() / 4), clipPlanes.data());
   }
-  if (features.Cropping)
+  if (this->Cropping)
   {
     const std::array<double, 6> crop =
       geometry->CroppingPlanesToTexture(this->CroppingRegionPlanes);
@@ -332,62 +274,207 @@ int vtkDirectionalOcclusionVolumeMapper::DrawSlices(
     program->SetUniform1fv("croppingPlanes", 6, cropping);
     program->SetUniformi("croppingFlags", this->CroppingRegionFlags);
   }
-  if (features.Shade || features.GradientOpacity)
+  if (gradient)
   {
     const int* dims = this->VolumeTexture->GetDimensions();
     const float texel[3] = { 1.0f / dims[0], 1.0f / dims[1], 1.0f / dims[2] };
     program->SetUniform3f("texelSize", texel);
-    SetMat3(program, "gradientToEye", geometry->GetIndexGradientToEye());
-    SetMat3(program, "gradientToWorld", geometry->GetIndexGradientToWorld());
-    const double* range = this->VolumeTexture->GetScalarRange();
-    program->SetUniformf("gradientThreshold", static_cast<float>(1e-4 * (range[1] - range[0])));
   }
-  if (features.GradientOpacity)
+  if (this->Tables->GetUsesGradientOpacity())
   {
-    program->SetUniformi("gradientOpacityTable", gradientOpacity->GetTextureUnit());
+    SetMat3(program, "gradientToWorld", geometry->GetIndexGradientToWorld());
+    program->SetUniformi(
+      "gradientOpacityTable", this->Tables->GetGradientOpacityTexture()->GetTextureUnit());
     this->Tables->GetGradientToTexture(scale, shift);
     const float gradientToTable[2] = { scale, shift };
     program->SetUniform2f("gradientToTable", gradientToTable);
   }
-  if (features.Shade)
+}
+
+int vtkDirectionalOcclusionVolumeMapper::Sweep(
+  vtkRenderer* ren, vtkVolume* vol, vtkDOSliceGeometry* geometry)
+{
+  vtkOpenGLRenderWindow* context = this->Context;
+  vtkOpenGLState* state = context->GetState();
+  vtkVolumeProperty* property = vol->GetProperty();
+  const bool occlusion = this->DirectionalOcclusion;
+
+  const std::vector<glm::dvec4> planes = geometry->PlanesToTexture(this->ClippingPlanes);
+  if (planes.size() > static_cast<size_t>(MaximumNumberOfClippingPlanes))
   {
-    this->SetLightingUniforms(ren, vol, program);
+    vtkErrorMacro("At most " << MaximumNumberOfClippingPlanes << " clipping planes are supported; "
+                             << planes.size() << " given.");
+    return -1;
+  }
+  std::vector<float> clipPlanes;
+  for (const glm::dvec4& p : planes)
+  {
+    // Normalised, so float precision does not depend on the world's scale.
+    const double n = std::max(glm::length(glm::dvec3(p)), 1e-300);
+    for (int c = 0; c < 4; ++c)
+    {
+      clipPlanes.push_back(static_cast<float>(p[c] / n));
+    }
   }
 
-  const std::array<int, 4>& rect = geometry->GetScreenRect();
-  state->vtkglViewport(rect[0], rect[1], rect[2], rect[3]);
+  vtkDOShaderPrograms::SliceFeatures features;
+  features.Occlusion = occlusion;
+  features.KernelTaps = this->KernelSamples;
+  features.OcclusionStride = this->SlicesPerOcclusionUpdate;
+  features.Shade = property->GetShade(0) != 0;
+  features.GradientOpacity = this->Tables->GetUsesGradientOpacity();
+  features.ClipPlanes = static_cast<int>(planes.size());
+  features.Cropping = this->Cropping != 0;
+  features.Perspective = !geometry->GetParallelProjection();
 
-  int read = 0;
-  const int slices = geometry->GetNumberOfSlices();
-  for (int i = 0; i < slices; ++i)
+  vtkOpenGLQuadHelper* occlusionQuad =
+    occlusion ? this->Programs->BindOcclusionProgram(context, features) : nullptr;
+  vtkOpenGLQuadHelper* eyeQuad = this->Programs->BindEyeProgram(context, features);
+  if (!eyeQuad || (occlusion && !occlusionQuad))
   {
-    const int write = 1 - read;
-    this->Buffers->BindTarget(write, occlusion ? 2 : 1);
-    const double depthOfSlice = geometry->GetSliceDepth(i);
-    const vtkDOSliceGeometry::AffinePatch eye = geometry->GetEyePatch(i);
-    const vtkDOSliceGeometry::AffinePatch tex = geometry->GetTexturePatch(i);
+    return -1;
+  }
+
+  state->vtkglDisable(GL_BLEND);
+  state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglDisable(GL_CULL_FACE);
+  state->vtkglDisable(GL_SCISSOR_TEST);
+  state->vtkglDepthMask(GL_FALSE);
+  state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+
+  vtkDOOcclusionBuffers* buffers = this->Buffers;
+  std::vector<vtkTextureObject*> textures = { this->VolumeTexture->GetTexture(),
+    this->Tables->GetColorOpacityTexture(), this->Tables->GetGradientOpacityTexture(),
+    this->EmptySpace->GetTexture(),
+    buffers->GetDepthTexture(), buffers->GetEyeTexture(0), buffers->GetEyeTexture(1) };
+  if (occlusion)
+  {
+    textures.push_back(buffers->GetOcclusionTexture(0));
+    textures.push_back(buffers->GetOcclusionTexture(1));
+    textures.push_back(buffers->GetStackTexture());
+  }
+  for (vtkTextureObject* t : textures)
+  {
+    t->Activate();
+  }
+
+  const bool gradient = features.Shade || features.GradientOpacity;
+  const int f = occlusion ? this->OcclusionImageSampleDistance : 1;
+  const int occlusionWidth = buffers->GetOcclusionWidth();
+  const int occlusionHeight = buffers->GetOcclusionHeight();
+  const double theta = vtkMath::RadiansFromDegrees(this->ConeAngle);
+
+  // Eye-pass uniforms constant over the frame.
+  vtkShaderProgram* eyeProgram = eyeQuad->Program;
+  this->SetCommonUniforms(eyeProgram, geometry, clipPlanes, gradient);
+  eyeProgram->SetUniformi("sceneDepth", buffers->GetDepthTexture()->GetTextureUnit());
+  const glm::dvec4& dc = geometry->GetDepthCoefficients();
+  const float depthCoefficients[4] = { static_cast<float>(dc.x), static_cast<float>(dc.y),
+    static_cast<float>(dc.z), static_cast<float>(dc.w) };
+  eyeProgram->SetUniform4f("depthCoefficients", depthCoefficients);
+  SetMat3(eyeProgram, "eyeToTexture", geometry->GetEyeToTextureLinear());
+  eyeProgram->SetUniformf("terminationOpacity", 0.998f);
+  if (occlusion)
+  {
+    eyeProgram->SetUniformi("visibilityStack", buffers->GetStackTexture()->GetTextureUnit());
+    const float stackScale[2] = { 1.0f / (f * occlusionWidth), 1.0f / (f * occlusionHeight) };
+    eyeProgram->SetUniform2f("stackScale", stackScale);
+    eyeProgram->SetUniformf("stackDepth", static_cast<float>(buffers->GetStackDepth()));
+  }
+  if (features.Shade)
+  {
+    SetMat3(eyeProgram, "gradientToEye", geometry->GetIndexGradientToEye());
+    const double* range = this->VolumeTexture->GetScalarRange();
+    eyeProgram->SetUniformf(
+      "gradientThreshold", static_cast<float>(1e-4 * (range[1] - range[0])));
+    this->SetLightingUniforms(ren, vol, eyeProgram);
+  }
+
+  // Occlusion-pass uniforms constant over the frame, and its rectangle: the
+  // screen rectangle at 1/f resolution, one texel wider on each side so the eye
+  // pass's bilinear reads of the stack stay inside what was written.
+  const std::array<int, 4>& rect = geometry->GetScreenRect();
+  std::array<int, 4> coarse = { 0, 0, 0, 0 };
+  std::array<double, 4> coarsePixels = { 0, 0, 0, 0 };
+  if (occlusion)
+  {
+    vtkShaderProgram* program = occlusionQuad->Program;
+    context->GetShaderCache()->ReadyShaderProgram(program);
+    this->SetCommonUniforms(program, geometry, clipPlanes, gradient);
+    const float inverseSize[2] = { 1.0f / occlusionWidth, 1.0f / occlusionHeight };
+    program->SetUniform2f("inverseBufferSize", inverseSize);
+    this->Kernel->SetNumberOfTaps(this->KernelSamples);
+    program->SetUniform2fv("kernelTaps", this->KernelSamples, this->Kernel->GetTaps().data());
+    program->SetUniformf(
+      "occlusionPathScale", static_cast<float>(vtkDOConeKernel::MeanSecant(theta)));
+    SetMat3(program, "eyeToTexture", geometry->GetEyeToTextureLinear());
+    const int x0 = std::max(0, rect[0] / f - 1);
+    const int y0 = std::max(0, rect[1] / f - 1);
+    const int x1 = std::min(occlusionWidth, (rect[0] + rect[2] + f - 1) / f + 1);
+    const int y1 = std::min(occlusionHeight, (rect[1] + rect[3] + f - 1) / f + 1);
+    coarse = { x0, y0, x1 - x0, y1 - y0 };
+    coarsePixels = { double(x0 * f), double(y0 * f), double(x1 * f), double(y1 * f) };
+  }
+
+  auto setPatch = [](vtkShaderProgram* program, const vtkDOSliceGeometry::AffinePatch& eye,
+                    const vtkDOSliceGeometry::AffinePatch& tex) {
     SetVec3(program, "eyeOrigin", eye.Origin);
     SetVec3(program, "eyeU", eye.U);
     SetVec3(program, "eyeV", eye.V);
     SetVec3(program, "textureOrigin", tex.Origin);
     SetVec3(program, "textureU", tex.U);
     SetVec3(program, "textureV", tex.V);
-    program->SetUniformf("sliceDepth", static_cast<float>(depthOfSlice));
-    program->SetUniformi("previousEye", this->Buffers->GetEyeTexture(read)->GetTextureUnit());
+  };
+
+  const int slices = geometry->GetNumberOfSlices();
+  const int group = occlusion ? buffers->GetStackDepth() : slices;
+  int occlusionRead = 0;
+  int eyeRead = 0;
+  for (int first = 0; first < slices; first += group)
+  {
+    const int count = std::min(group, slices - first);
     if (occlusion)
     {
-      program->SetUniformi(
-        "previousOcclusion", this->Buffers->GetOcclusionTexture(read)->GetTextureUnit());
-      // The cone's disk one slice nearer the viewer, in pixels at that depth.
-      const double nearer = std::max(depthOfSlice - geometry->GetSliceSpacing(), 1e-12);
-      const double radius = vtkDOConeKernel::DiskRadius(theta, geometry->GetSliceSpacing()) *
-        geometry->PixelsPerWorldUnit(nearer);
-      const float kernelScale[2] = { static_cast<float>(radius / width),
-        static_cast<float>(radius / height) };
-      program->SetUniform2f("kernelScale", kernelScale);
+      vtkShaderProgram* program = occlusionQuad->Program;
+      context->GetShaderCache()->ReadyShaderProgram(program);
+      state->vtkglViewport(coarse[0], coarse[1], coarse[2], coarse[3]);
+      const int stride = this->SlicesPerOcclusionUpdate;
+      for (int j = 0; j < count; j += stride)
+      {
+        const int i = first + j;
+        const int write = 1 - occlusionRead;
+        buffers->BindOcclusionTarget(write, j, stride);
+        setPatch(program, geometry->GetEyePatch(i, coarsePixels),
+          geometry->GetTexturePatch(i, coarsePixels));
+        const double depth = geometry->GetSliceDepth(i);
+        program->SetUniformf("sliceDepth", static_cast<float>(depth));
+        program->SetUniformi("sliceCount", count - j);
+        program->SetUniformi(
+          "previousOcclusion", buffers->GetOcclusionTexture(occlusionRead)->GetTextureUnit());
+        // The cone's disk over one update, at the depth of the previous update,
+        // in coarse texels.
+        const double span = stride * geometry->GetSliceSpacing();
+        const double nearer = std::max(depth - span, 1e-12);
+        const double radius =
+          vtkDOConeKernel::DiskRadius(theta, span) * geometry->PixelsPerWorldUnit(nearer) / f;
+        const float kernelScale[2] = { static_cast<float>(radius / occlusionWidth),
+          static_cast<float>(radius / occlusionHeight) };
+        program->SetUniform2f("kernelScale", kernelScale);
+        occlusionQuad->Render();
+        occlusionRead = write;
+      }
     }
-    quad->Render();
-    read = write;
+
+    context->GetShaderCache()->ReadyShaderProgram(eyeProgram);
+    state->vtkglViewport(rect[0], rect[1], rect[2], rect[3]);
+    const int write = 1 - eyeRead;
+    buffers->BindEyeTarget(write);
+    setPatch(eyeProgram, geometry->GetEyePatch(first), geometry->GetTexturePatch(first));
+    eyeProgram->SetUniformf("firstSliceDepth", static_cast<float>(geometry->GetSliceDepth(first)));
+    eyeProgram->SetUniformi("sliceCount", count);
+    eyeProgram->SetUniformi("previousEye", buffers->GetEyeTexture(eyeRead)->GetTextureUnit());
+    eyeQuad->Render();
+    eyeRead = write;
   }
   this->LastNumberOfSlices = slices;
 
@@ -395,7 +482,7 @@ int vtkDirectionalOcclusionVolumeMapper::DrawSlices(
   {
     t->Deactivate();
   }
-  return read;
+  return eyeRead;
 }
 
 void vtkDirectionalOcclusionVolumeMapper::SetLightingUniforms(
@@ -460,8 +547,8 @@ void vtkDirectionalOcclusionVolumeMapper::ReadFloatImage(int target)
   pixels->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
 
   vtkOpenGLState* state = this->Context->GetState();
-  this->Buffers->GetTarget(target)->Bind(GL_READ_FRAMEBUFFER);
-  this->Buffers->GetTarget(target)->ActivateReadBuffer(0);
+  this->Buffers->GetEyeFramebuffer(target)->Bind(GL_READ_FRAMEBUFFER);
+  this->Buffers->GetEyeFramebuffer(target)->ActivateReadBuffer(0);
   state->vtkglPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, pixels->GetPointer(0));
   this->FloatImage->GetPointData()->SetScalars(pixels);
@@ -501,6 +588,7 @@ void vtkDirectionalOcclusionVolumeMapper::ReleaseGraphicsResources(vtkWindow* wi
 {
   this->VolumeTexture->ReleaseGraphicsResources(window);
   this->Tables->ReleaseGraphicsResources(window);
+  this->EmptySpace->ReleaseGraphicsResources(window);
   this->Buffers->ReleaseGraphicsResources(window);
   this->Programs->ReleaseGraphicsResources(window);
   this->Context = nullptr;
@@ -513,6 +601,9 @@ void vtkDirectionalOcclusionVolumeMapper::PrintSelf(ostream& os, vtkIndent inden
   os << indent << "SampleDistance: " << this->SampleDistance << "\n";
   os << indent << "KernelSamples: " << this->KernelSamples << "\n";
   os << indent << "MaximumNumberOfSlices: " << this->MaximumNumberOfSlices << "\n";
+  os << indent << "OcclusionImageSampleDistance: " << this->OcclusionImageSampleDistance << "\n";
+  os << indent << "SlicesPerPass: " << this->SlicesPerPass << "\n";
+  os << indent << "SlicesPerOcclusionUpdate: " << this->SlicesPerOcclusionUpdate << "\n";
   os << indent << "DirectionalOcclusion: " << this->DirectionalOcclusion << "\n";
   os << indent << "CaptureFloatImage: " << this->CaptureFloatImage << "\n";
   os << indent << "LastNumberOfSlices: " << this->LastNumberOfSlices << "\n";

@@ -25,10 +25,13 @@
 #include "dovrDirectionalOcclusionModule.h" // for export macro
 #include "vtkNew.h"                         // for vtkNew
 #include "vtkWeakPointer.h"                  // for vtkWeakPointer
+
+#include <vector> // for std::vector
 #include "vtkVolumeMapper.h"
 
 
 class vtkDOConeKernel;
+class vtkDOEmptySpaceGrid;
 class vtkDOOcclusionBuffers;
 class vtkDOShaderPrograms;
 class vtkDOSliceGeometry;
@@ -73,6 +76,42 @@ public:
    */
   vtkSetClampMacro(KernelSamples, int, 1, 64);
   vtkGetMacro(KernelSamples, int);
+  ///@}
+
+  ///@{
+  /**
+   * Distance in pixels between two samples of the occlusion buffers, which
+   * hold the cone-blurred transmittance at 1/N of the viewport's resolution
+   * in each direction. Range [1, 8]; default 2. The occlusion is smooth (a cone
+   * average), so it is computed coarser than the image, which the eye pass
+   * samples at every pixel with bilinear interpolation of the occlusion.
+   */
+  vtkSetClampMacro(OcclusionImageSampleDistance, int, 1, 8);
+  vtkGetMacro(OcclusionImageSampleDistance, int);
+  ///@}
+
+  ///@{
+  /**
+   * Slices one occlusion update spans. The cone blur runs once per update,
+   * with the disk the cone has at that distance; within an update each pixel
+   * attenuates along its own ray, slice by slice, and the visibility of every
+   * slice is kept. 1 is Schott et al.'s update, once per slice. Range [1, 7];
+   * default 4. Larger strides cost fewer passes.
+   */
+  vtkSetClampMacro(SlicesPerOcclusionUpdate, int, 1, 7);
+  vtkGetMacro(SlicesPerOcclusionUpdate, int);
+  ///@}
+
+  ///@{
+  /**
+   * Number of consecutive slices one eye pass composites. The occlusion
+   * passes of those slices run first, one per slice, and store each slice's
+   * visibility in a stack of this many layers (rounded up to a multiple of
+   * SlicesPerOcclusionUpdate). Range [1, 256]; default 32.
+   * Larger groups cost more memory (the stack) and fewer eye passes.
+   */
+  vtkSetClampMacro(SlicesPerPass, int, 1, 256);
+  vtkGetMacro(SlicesPerPass, int);
   ///@}
 
   ///@{
@@ -138,6 +177,9 @@ protected:
   double SampleDistance = 0.0;
   int KernelSamples = 8;
   int MaximumNumberOfSlices = 4096;
+  int OcclusionImageSampleDistance = 4;
+  int SlicesPerPass = 32;
+  int SlicesPerOcclusionUpdate = 4;
   bool DirectionalOcclusion = true;
   bool CaptureFloatImage = false;
 
@@ -150,8 +192,11 @@ private:
 
   bool ValidateInput(vtkImageData* input, vtkVolume* vol);
   double ComputeSampleDistance(vtkImageData* input, vtkVolume* vol) const;
-  // Runs the sweep; returns the target holding the result, -1 on failure.
-  int DrawSlices(vtkRenderer* ren, vtkVolume* vol, vtkDOSliceGeometry* geometry);
+  // Runs the sweep; returns the eye buffer holding the result, -1 on failure.
+  int Sweep(vtkRenderer* ren, vtkVolume* vol, vtkDOSliceGeometry* geometry);
+  // Uniforms of vtkDOCommon.glsl, the same for both passes over one frame.
+  void SetCommonUniforms(vtkShaderProgram* program, vtkDOSliceGeometry* geometry,
+    const std::vector<float>& clipPlanes, bool gradient);
   void SetLightingUniforms(vtkRenderer* ren, vtkVolume* vol, vtkShaderProgram* program);
   void ReadFloatImage(int target);
   void Composite(const int origin[2], vtkDOSliceGeometry* geometry, int target);
@@ -161,6 +206,7 @@ private:
   vtkNew<vtkDOOcclusionBuffers> Buffers;
   vtkNew<vtkDOShaderPrograms> Programs;
   vtkNew<vtkDOConeKernel> Kernel;
+  vtkNew<vtkDOEmptySpaceGrid> EmptySpace;
   vtkWeakPointer<vtkOpenGLRenderWindow> Context;
   vtkNew<vtkImageData> FloatImage;
   bool WarnedSliceLimit = false;

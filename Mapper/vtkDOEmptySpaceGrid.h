@@ -1,0 +1,80 @@
+/**
+ * @class vtkDOEmptySpaceGrid
+ * @brief Which blocks of the volume can be seen at all under the current
+ * scalar opacity, as a small 3D texture the passes test before sampling.
+ *
+ * The volume is cut into blocks of BlockSize^3 voxels. The scalar range of
+ * each block (one voxel wider on every side, for trilinear interpolation) is
+ * computed when the scalars change; whether any scalar in that range has
+ * non-zero opacity is re-evaluated when the opacity table changes, through a
+ * "next non-zero entry" array, so each block costs O(1). Gradient opacity only
+ * lowers opacity, so ignoring it keeps the test conservative.
+ */
+
+#ifndef vtkDOEmptySpaceGrid_h
+#define vtkDOEmptySpaceGrid_h
+
+#include "dovrDirectionalOcclusionModule.h" // for export macro
+#include "vtkNew.h"                         // for vtkNew
+#include "vtkObject.h"
+
+#include <vector> // for std::vector
+
+class vtkDataArray;
+class vtkOpenGLRenderWindow;
+class vtkTextureObject;
+class vtkWindow;
+
+class DOVRDIRECTIONALOCCLUSION_EXPORT vtkDOEmptySpaceGrid : public vtkObject
+{
+public:
+  static vtkDOEmptySpaceGrid* New();
+  vtkTypeMacro(vtkDOEmptySpaceGrid, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Edge of a block, in voxels.
+  static constexpr int BlockSize = 8;
+
+  /**
+   * Recompute the block ranges if `scalars` changed since `scalarsTime`, and
+   * the occupancy if the ranges or `opacity` (TableSize entries over
+   * `tableRange`) changed since `opacityTime`.
+   */
+  bool Update(vtkOpenGLRenderWindow* context, vtkDataArray* scalars, const int dims[3],
+    vtkMTimeType scalarsTime, const std::vector<float>& opacity, const double tableRange[2],
+    vtkMTimeType opacityTime);
+
+  vtkTextureObject* GetTexture() { return this->Texture; }
+
+  /**
+   * Volume texture coordinates times blockScale give block coordinates (one
+   * unit per block); those times inverseBlocks give occupancy texture
+   * coordinates.
+   */
+  void GetShaderScales(float blockScale[3], float inverseBlocks[3]) const;
+
+  /// Fraction of blocks that hold something visible (for tests and benchmarks).
+  double GetOccupiedFraction() const;
+
+  void ReleaseGraphicsResources(vtkWindow* window);
+
+protected:
+  vtkDOEmptySpaceGrid() = default;
+  ~vtkDOEmptySpaceGrid() override;
+
+private:
+  vtkDOEmptySpaceGrid(const vtkDOEmptySpaceGrid&) = delete;
+  void operator=(const vtkDOEmptySpaceGrid&) = delete;
+
+  vtkNew<vtkTextureObject> Texture;
+  std::vector<float> BlockMin;
+  std::vector<float> BlockMax;
+  std::vector<unsigned char> Occupied;
+  int Dimensions[3] = { 0, 0, 0 };
+  int Blocks[3] = { 0, 0, 0 };
+  vtkMTimeType RangesTime = 0;
+  vtkMTimeType OccupancyScalarsTime = 0;
+  vtkMTimeType OccupancyOpacityTime = 0;
+};
+
+#endif

@@ -1,0 +1,139 @@
+// Shared by the occlusion and eye passes: the volume, its transfer functions,
+// the empty-space grid, what hides part of it (box, clipping planes, cropping),
+// and the opacity of one slab. Options arrive as #defines: DOVR_GRADIENT, DOVR_GRADIENT_OPACITY,
+// DOVR_CLIP_PLANES, DOVR_CROPPING, DOVR_PERSPECTIVE.
+
+uniform sampler3D volumeTexture;
+uniform sampler2D colorOpacityTable;
+uniform vec2 scalarToTable;    // table coordinate = s * x + y
+uniform float extinctionScale; // 1 / ScalarOpacityUnitDistance
+uniform vec3 boxMin;           // texture coordinates of the first and last voxels
+uniform vec3 boxMax;
+uniform float sliceSpacing;    // distance between slices, along the view axis
+
+#ifdef DOVR_CLIP_PLANES
+uniform vec4 clipPlanes[DOVR_CLIP_PLANES]; // texture space, kept where >= 0
+#endif
+
+#ifdef DOVR_CROPPING
+uniform float croppingPlanes[6]; // texture space xmin, xmax, ymin, ymax, zmin, zmax
+uniform int croppingFlags;       // bit r set: region r (of 27) is visible
+#endif
+
+#ifdef DOVR_GRADIENT
+uniform vec3 texelSize;
+#endif
+
+uniform sampler3D occupancyTexture; // one texel per block: anything visible there?
+uniform vec3 blockScale;            // texture coordinate -> block coordinate
+uniform vec3 inverseBlocks;         // block coordinate -> occupancy texture coordinate
+
+bool isOccupied(vec3 p)
+{
+  return texture(occupancyTexture, p * blockScale * inverseBlocks).r > 0.0;
+}
+
+// Steps of `texStep` after which the ray leaves the block holding p (>= 0).
+int stepsInBlock(vec3 p, vec3 texStep)
+{
+  vec3 q = p * blockScale;
+  vec3 d = texStep * blockScale;
+  float t = 1.0e30;
+  for (int a = 0; a < 3; ++a)
+  {
+    if (d[a] > 0.0)
+    {
+      t = min(t, (floor(q[a]) + 1.0 - q[a]) / d[a]);
+    }
+    else if (d[a] < 0.0)
+    {
+      t = min(t, (floor(q[a]) - q[a]) / d[a]);
+    }
+  }
+  return max(0, int(ceil(t)) - 1);
+}
+
+#ifdef DOVR_GRADIENT_OPACITY
+uniform mat3 gradientToWorld;
+uniform sampler2D gradientOpacityTable;
+uniform vec2 gradientToTable;
+#endif
+
+// Opacity a per unit distance -> opacity over `distance` units, through the
+// optical depth, with series where 1 - a or 1 - exp(-x) would cancel.
+float slabOpacity(float a, float distance)
+{
+  a = clamp(a, 0.0, 0.999999);
+  float tau = a < 1.0e-3 ? a * (1.0 + a * (0.5 + a / 3.0)) : -log(1.0 - a);
+  float x = tau * distance * extinctionScale;
+  return x < 1.0e-3 ? x * (1.0 - x * (0.5 - x / 6.0)) : 1.0 - exp(-x);
+}
+
+bool insideCropping(vec3 p)
+{
+#ifdef DOVR_CROPPING
+  int region = 0;
+  int stride = 1;
+  for (int a = 0; a < 3; ++a)
+  {
+    int band = p[a] < croppingPlanes[2 * a] ? 0 : (p[a] > croppingPlanes[2 * a + 1] ? 2 : 1);
+    region += band * stride;
+    stride *= 3;
+  }
+  return ((croppingFlags >> region) & 1) != 0;
+#else
+  return true;
+#endif
+}
+
+bool isVisibleSample(vec3 p)
+{
+  if (any(lessThan(p, boxMin)) || any(greaterThan(p, boxMax)))
+  {
+    return false;
+  }
+#ifdef DOVR_CLIP_PLANES
+  for (int i = 0; i < DOVR_CLIP_PLANES; ++i)
+  {
+    if (dot(clipPlanes[i].xyz, p) + clipPlanes[i].w < 0.0)
+    {
+      return false;
+    }
+  }
+#endif
+  return insideCropping(p);
+}
+
+#ifdef DOVR_GRADIENT
+// Central differences, in scalar units per voxel along each index axis.
+vec3 indexGradient(vec3 p)
+{
+  return 0.5 * vec3(
+    texture(volumeTexture, p + vec3(texelSize.x, 0.0, 0.0)).r -
+      texture(volumeTexture, p - vec3(texelSize.x, 0.0, 0.0)).r,
+    texture(volumeTexture, p + vec3(0.0, texelSize.y, 0.0)).r -
+      texture(volumeTexture, p - vec3(0.0, texelSize.y, 0.0)).r,
+    texture(volumeTexture, p + vec3(0.0, 0.0, texelSize.z)).r -
+      texture(volumeTexture, p - vec3(0.0, 0.0, texelSize.z)).r);
+}
+#endif
+
+// Colour and opacity (per unit distance) of the sample at p; g gets the index
+// gradient when one is computed.
+vec4 classify(vec3 p, out vec3 g)
+{
+  float s = texture(volumeTexture, p).r;
+  vec4 tf = texture(colorOpacityTable, vec2(s * scalarToTable.x + scalarToTable.y, 0.5));
+  g = vec3(0.0);
+#ifdef DOVR_GRADIENT
+  if (tf.a > 0.0)
+  {
+    g = indexGradient(p);
+  }
+#endif
+#ifdef DOVR_GRADIENT_OPACITY
+  float magnitude = length(gradientToWorld * g);
+  tf.a *= texture(gradientOpacityTable, vec2(magnitude * gradientToTable.x + gradientToTable.y, 0.5)).r;
+#endif
+  return tf;
+}

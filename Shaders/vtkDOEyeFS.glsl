@@ -1,0 +1,166 @@
+//VTK::System::Dec
+//DOVR::Defines
+//VTK::Output::Dec
+
+// Eye pass over a group of consecutive slices (docs/model.md section 2,
+// docs/shading.md). For each pixel, front to back over the group's slices:
+//   C' = C + (1 - A) * alpha * colour * V,   A' = A + (1 - A) * alpha
+// with V the visibility the occlusion passes stored for that slice. The
+// samples are where the pixel's ray crosses the slice planes, so they step by
+// a constant vector; box, clipping planes and opaque geometry bound the steps.
+// Extra option: DOVR_OCCLUSION (else V = 1), DOVR_SHADE.
+
+in vec3 texturePosition; // at the group's first slice
+in vec3 eyePosition;
+
+//DOVR::Common
+
+uniform sampler2D previousEye;
+uniform sampler2D sceneDepth;
+uniform vec4 depthCoefficients; // projection P22, P23, P32, P33
+uniform mat3 eyeToTexture;      // linear part
+uniform float firstSliceDepth;  // eye distance of the group's first slice
+uniform int sliceCount;         // slices in this group
+uniform float terminationOpacity;
+
+#ifdef DOVR_OCCLUSION
+uniform sampler3D visibilityStack;
+uniform vec2 stackScale; // fragment coordinate -> stack texture coordinate
+uniform float stackDepth;
+#endif
+
+#ifdef DOVR_SHADE
+uniform mat3 gradientToEye;
+uniform float gradientThreshold;
+uniform float ambient;
+uniform float diffuse;
+uniform float specular;
+uniform float specularPower;
+uniform int numberOfLights;
+uniform vec3 lightDirection[DOVR_MAX_LIGHTS]; // eye space, toward the light
+uniform vec3 lightColor[DOVR_MAX_LIGHTS];
+
+vec3 shade(vec3 color, vec3 g, vec3 toViewer)
+{
+  vec3 lit = ambient * color;
+  if (length(g) > gradientThreshold)
+  {
+    vec3 n = normalize(gradientToEye * g);
+    if (dot(n, toViewer) < 0.0)
+    {
+      n = -n; // two-sided lighting
+    }
+    for (int l = 0; l < numberOfLights; ++l)
+    {
+      float nDotL = dot(n, lightDirection[l]);
+      if (nDotL > 0.0)
+      {
+        vec3 h = normalize(lightDirection[l] + toViewer);
+        lit += lightColor[l] *
+          (diffuse * nDotL * color + specular * pow(max(dot(n, h), 0.0), specularPower));
+      }
+    }
+  }
+  return lit;
+}
+#endif
+
+// Narrow [lo, hi] to the steps j where f0 + j * df >= 0.
+void keepNonNegative(float f0, float df, inout float lo, inout float hi)
+{
+  if (df > 0.0)
+  {
+    lo = max(lo, -f0 / df);
+  }
+  else if (df < 0.0)
+  {
+    hi = min(hi, -f0 / df);
+  }
+  else if (f0 < 0.0)
+  {
+    hi = -1.0;
+  }
+}
+
+void main()
+{
+  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  vec4 eye = texelFetch(previousEye, pixel, 0);
+  if (eye.a >= terminationOpacity)
+  {
+    gl_FragData[0] = eye;
+    return;
+  }
+
+#ifdef DOVR_PERSPECTIVE
+  vec3 eyeStep = eyePosition * (sliceSpacing / firstSliceDepth);
+  vec3 toViewer = -normalize(eyePosition);
+#else
+  vec3 eyeStep = vec3(0.0, 0.0, -sliceSpacing);
+  vec3 toViewer = vec3(0.0, 0.0, 1.0);
+#endif
+  float rayLength = length(eyeStep);
+  vec3 texStep = eyeToTexture * eyeStep;
+
+  // Steps inside the box and on the kept side of every clipping plane.
+  float lo = 0.0;
+  float hi = float(sliceCount - 1);
+  for (int a = 0; a < 3; ++a)
+  {
+    keepNonNegative(texturePosition[a] - boxMin[a], texStep[a], lo, hi);
+    keepNonNegative(boxMax[a] - texturePosition[a], -texStep[a], lo, hi);
+  }
+#ifdef DOVR_CLIP_PLANES
+  for (int i = 0; i < DOVR_CLIP_PLANES; ++i)
+  {
+    keepNonNegative(dot(clipPlanes[i].xyz, texturePosition) + clipPlanes[i].w,
+      dot(clipPlanes[i].xyz, texStep), lo, hi);
+  }
+#endif
+  // Opaque geometry: nothing behind the scene's depth at this pixel.
+  float zNdc = 2.0 * texelFetch(sceneDepth, pixel, 0).r - 1.0;
+  float sceneDistance = -(depthCoefficients.y - zNdc * depthCoefficients.w) /
+    (zNdc * depthCoefficients.z - depthCoefficients.x);
+  float sceneStep = (sceneDistance - firstSliceDepth) / sliceSpacing; // in steps
+  hi = min(hi, sceneStep + 0.5);
+
+  int first = int(ceil(lo - 1.0e-4));
+  int last = int(floor(hi + 1.0e-4));
+  for (int j = first; j <= last; ++j)
+  {
+    vec3 p = texturePosition + float(j) * texStep;
+    if (!isOccupied(p))
+    {
+      j += stepsInBlock(p, texStep); // empty block: jump to its exit
+      continue;
+    }
+#ifdef DOVR_CROPPING
+    if (!insideCropping(p))
+    {
+      continue;
+    }
+#endif
+    vec3 g;
+    vec4 tf = classify(p, g);
+    if (tf.a > 0.0)
+    {
+      // Part of the slab in front of opaque geometry.
+      float inFront = clamp(sceneStep - float(j) + 0.5, 0.0, 1.0);
+      float alpha = slabOpacity(tf.a, rayLength * inFront);
+      vec3 color = tf.rgb;
+#ifdef DOVR_SHADE
+      color = shade(color, g, toViewer);
+#endif
+#ifdef DOVR_OCCLUSION
+      color *= texture(visibilityStack,
+        vec3(gl_FragCoord.xy * stackScale, (float(j) + 0.5) / stackDepth)).r;
+#endif
+      eye += (1.0 - eye.a) * vec4(color * alpha, alpha);
+      if (eye.a >= terminationOpacity)
+      {
+        break;
+      }
+    }
+  }
+  gl_FragData[0] = eye;
+}

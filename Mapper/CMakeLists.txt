@@ -2,6 +2,7 @@
 set(private_classes
   vtkDOConeKernel
   vtkDOEmptySpaceGrid
+  vtkDOExtinctionVolume
   vtkDOOcclusionBuffers
   vtkDOShaderPrograms
   vtkDOSliceGeometry

@@ -80,12 +80,31 @@ bool vtkDOEmptySpaceGrid::Update(vtkOpenGLRenderWindow* context, vtkDataArray* s
     return static_cast<int>(std::min<double>(n - 1, std::max<double>(0.0, e)));
   };
   this->Occupied.resize(this->BlockMin.size());
-  for (size_t b = 0; b < this->BlockMin.size(); ++b)
+  int* ob = this->OccupiedBlocks;
+  ob[0] = ob[2] = ob[4] = std::numeric_limits<int>::max();
+  ob[1] = ob[3] = ob[5] = -1;
+  size_t b = 0;
+  for (int bk = 0; bk < this->Blocks[2]; ++bk)
   {
-    // Linear interpolation between entries: widen to the enclosing entries.
-    const int lo = entry(this->BlockMin[b], false);
-    const int hi = entry(this->BlockMax[b], true);
-    this->Occupied[b] = nextVisible[lo] <= hi ? 255 : 0;
+    for (int bj = 0; bj < this->Blocks[1]; ++bj)
+    {
+      for (int bi = 0; bi < this->Blocks[0]; ++bi, ++b)
+      {
+        // Linear interpolation between entries: widen to the enclosing entries.
+        const int lo = entry(this->BlockMin[b], false);
+        const int hi = entry(this->BlockMax[b], true);
+        this->Occupied[b] = nextVisible[lo] <= hi ? 255 : 0;
+        if (this->Occupied[b])
+        {
+          const int cell[3] = { bi, bj, bk };
+          for (int a = 0; a < 3; ++a)
+          {
+            ob[2 * a] = std::min(ob[2 * a], cell[a]);
+            ob[2 * a + 1] = std::max(ob[2 * a + 1], cell[a]);
+          }
+        }
+      }
+    }
   }
 
   this->Texture->SetContext(context);
@@ -116,6 +135,23 @@ void vtkDOEmptySpaceGrid::GetShaderScales(float blockScale[3], float inverseBloc
     blockScale[a] = static_cast<float>(this->Dimensions[a]) / BlockSize;
     inverseBlocks[a] = this->Blocks[a] > 0 ? 1.0f / this->Blocks[a] : 1.0f;
   }
+}
+
+bool vtkDOEmptySpaceGrid::GetOccupiedBox(double box[6]) const
+{
+  if (this->OccupiedBlocks[1] < 0)
+  {
+    return false;
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    // Block c spans voxels [cB, (c+1)B), texture [cB / n, (c+1)B / n); one
+    // voxel more on each side for the interpolation reach.
+    const double n = this->Dimensions[a];
+    box[a] = std::max(0.0, (this->OccupiedBlocks[2 * a] * BlockSize - 1.0) / n);
+    box[a + 3] = std::min(1.0, ((this->OccupiedBlocks[2 * a + 1] + 1.0) * BlockSize + 1.0) / n);
+  }
+  return true;
 }
 
 double vtkDOEmptySpaceGrid::GetOccupiedFraction() const

@@ -53,6 +53,12 @@ public:
    */
   void GetShaderScales(float blockScale[3], float inverseBlocks[3]) const;
 
+  /**
+   * Box of the blocks that hold something visible, in volume texture
+   * coordinates (min x, y, z, max x, y, z); false when no block does.
+   */
+  bool GetOccupiedBox(double box[6]) const;
+
   /// Fraction of blocks that hold something visible (for tests and benchmarks).
   double GetOccupiedFraction() const;
 
@@ -70,6 +76,7 @@ private:
   std::vector<float> BlockMin;
   std::vector<float> BlockMax;
   std::vector<unsigned char> Occupied;
+  int OccupiedBlocks[6] = { 0, -1, 0, -1, 0, -1 }; // first and last block per axis
   int Dimensions[3] = { 0, 0, 0 };
   int Blocks[3] = { 0, 0, 0 };
   vtkMTimeType RangesTime = 0;

@@ -156,12 +156,21 @@ bool vtkDOOcclusionBuffers::AllocateOcclusion()
 
 bool vtkDOOcclusionBuffers::AllocateDepth()
 {
-  // Same depth format as the render window's framebuffer, so a blit can copy it.
+  // A blit copies depth only between equal formats, so the texture takes the
+  // format of the scene's depth buffer (DepthFormat), found at capture time.
   vtkOpenGLRenderWindow* context = this->Context;
   SetSampling(this->Depth, context, false);
-  const bool ok = context->GetStencilCapable()
-    ? this->Depth->AllocateDepthStencil(this->Width, this->Height)
-    : this->Depth->AllocateDepth(this->Width, this->Height, vtkTextureObject::Float32);
+  bool ok = false;
+  switch (this->DepthFormat)
+  {
+    case DepthStencil:
+      // GL_DEPTH24_STENCIL8; a float depth-stencil scene fails the blit (warned).
+      ok = this->Depth->AllocateDepthStencil(this->Width, this->Height);
+      break;
+    default:
+      ok = this->Depth->AllocateDepth(this->Width, this->Height, this->DepthFormat);
+      break;
+  }
   if (!ok || !Allocate2D(this->DepthColor, context, this->Width, this->Height, 4, false))
   {
     return false;
@@ -174,6 +183,28 @@ bool vtkDOOcclusionBuffers::AllocateDepth()
   return true;
 }
 
+int vtkDOOcclusionBuffers::SceneDepthFormat(unsigned int framebuffer)
+{
+  const GLenum attachment = framebuffer == 0 ? GL_DEPTH : GL_DEPTH_ATTACHMENT;
+  int bits = 0, stencil = 0, type = 0;
+  glGetFramebufferAttachmentParameteriv(
+    GL_READ_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &bits);
+  glGetFramebufferAttachmentParameteriv(
+    GL_READ_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, &stencil);
+  glGetFramebufferAttachmentParameteriv(
+    GL_READ_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, &type);
+  if (stencil > 0)
+  {
+    return DepthStencil;
+  }
+  if (type == GL_FLOAT)
+  {
+    return vtkTextureObject::Float32;
+  }
+  return bits <= 16 ? vtkTextureObject::Fixed16
+                    : (bits <= 24 ? vtkTextureObject::Fixed24 : vtkTextureObject::Fixed32);
+}
+
 bool vtkDOOcclusionBuffers::CaptureSceneDepth(int x, int y)
 {
   vtkOpenGLState* state = this->Context->GetState();
@@ -181,12 +212,24 @@ bool vtkDOOcclusionBuffers::CaptureSceneDepth(int x, int y)
   state->vtkglGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &sceneFramebuffer);
   state->PushFramebufferBindings();
   state->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<unsigned int>(sceneFramebuffer));
-  this->DepthTarget->Bind(GL_DRAW_FRAMEBUFFER);
-  vtkOpenGLState::ScopedglEnableDisable scissor(state, GL_SCISSOR_TEST);
-  state->vtkglDisable(GL_SCISSOR_TEST);
   while (glGetError() != GL_NO_ERROR)
   {
   }
+  const int format = this->SceneDepthFormat(static_cast<unsigned int>(sceneFramebuffer));
+  if (format != this->DepthFormat)
+  {
+    this->DepthTarget->ReleaseGraphicsResources(this->Context);
+    this->Depth->ReleaseGraphicsResources(this->Context);
+    this->Depth->ResetFormatAndType();
+    this->DepthFormat = format;
+    if (!this->AllocateDepth())
+    {
+      vtkErrorMacro("Could not allocate a depth texture like the scene's.");
+    }
+  }
+  this->DepthTarget->Bind(GL_DRAW_FRAMEBUFFER);
+  vtkOpenGLState::ScopedglEnableDisable scissor(state, GL_SCISSOR_TEST);
+  state->vtkglDisable(GL_SCISSOR_TEST);
   glBlitFramebuffer(x, y, x + this->Width, y + this->Height, 0, 0, this->Width, this->Height,
     GL_DEPTH_BUFFER_BIT, GL_NEAREST);
   const bool ok = glGetError() == GL_NO_ERROR;

@@ -83,6 +83,11 @@ private:
 
   bool AllocateOcclusion();
   bool AllocateDepth();
+  int SceneDepthFormat(unsigned int framebuffer);
+
+  // vtkTextureObject's depth formats, plus depth-stencil.
+  static constexpr int DepthStencil = 100;
+  int DepthFormat = DepthStencil;
 
   vtkNew<vtkOpenGLFramebufferObject> EyeTargets[2];
   vtkNew<vtkTextureObject> Eye[2];

@@ -31,6 +31,10 @@ std::string vtkDOShaderPrograms::SliceFeatures::Defines() const
   {
     d << "#define DOVR_KERNEL_TAPS " << this->KernelTaps << "\n";
     d << "#define DOVR_OCCLUSION_STRIDE " << this->OcclusionStride << "\n";
+    if (this->PrefilteredExtinction)
+    {
+      d << "#define DOVR_PREFILTERED_EXTINCTION\n";
+    }
   }
   if (this->Shade)
   {

@@ -37,6 +37,7 @@ public:
     bool Occlusion = true;
     int KernelTaps = 8;
     int OcclusionStride = 1;
+    bool PrefilteredExtinction = false;
     bool Shade = false;
     bool GradientOpacity = false;
     int ClipPlanes = 0;

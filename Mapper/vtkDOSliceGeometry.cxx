@@ -38,7 +38,7 @@ glm::dvec4 TransformPlane(const glm::dvec4& plane, const glm::dmat4& inverseOfM)
 
 bool vtkDOSliceGeometry::Update(vtkImageData* image, vtkMatrix4x4* volumeMatrix, vtkCamera* camera,
   double aspect, const int viewportSize[2], double sampleDistance, int maximumNumberOfSlices,
-  int rectAlignment)
+  int rectAlignment, const double* contentBox)
 {
   this->NumberOfSlices = 0;
   this->ViewportSize = { viewportSize[0], viewportSize[1] };
@@ -89,6 +89,22 @@ bool vtkDOSliceGeometry::Update(vtkImageData* image, vtkMatrix4x4* volumeMatrix,
   }
 
   // Depth range and screen footprint of the box.
+  // Where slices must reach: the volume box, cut down to the content box.
+  Vec3 reachMin = this->BoxMin;
+  Vec3 reachMax = this->BoxMax;
+  if (contentBox)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      reachMin[a] = std::max(reachMin[a], contentBox[a]);
+      reachMax[a] = std::min(reachMax[a], contentBox[a + 3]);
+      if (reachMin[a] > reachMax[a])
+      {
+        return false;
+      }
+    }
+  }
+
   double clipping[2];
   camera->GetClippingRange(clipping);
   double dMin = std::numeric_limits<double>::max();
@@ -98,8 +114,8 @@ bool vtkDOSliceGeometry::Update(vtkImageData* image, vtkMatrix4x4* volumeMatrix,
   bool crossesNear = false;
   for (int c = 0; c < 8; ++c)
   {
-    const glm::dvec4 corner((c & 1) ? this->BoxMax.x : this->BoxMin.x,
-      (c & 2) ? this->BoxMax.y : this->BoxMin.y, (c & 4) ? this->BoxMax.z : this->BoxMin.z, 1.0);
+    const glm::dvec4 corner((c & 1) ? reachMax.x : reachMin.x, (c & 2) ? reachMax.y : reachMin.y,
+      (c & 4) ? reachMax.z : reachMin.z, 1.0);
     const glm::dvec4 eye = textureToEye * corner;
     const double d = -eye.z;
     dMin = std::min(dMin, d);

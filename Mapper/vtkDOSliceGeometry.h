@@ -52,11 +52,14 @@ public:
    * Recompute everything for one frame. `volumeMatrix` maps the image's
    * physical coordinates to world coordinates (vtkVolume::GetMatrix()),
    * `aspect` is the renderer's tiled aspect ratio and `viewportSize` its size in
-   * pixels. Returns false when nothing of the volume is in view.
+   * pixels. `contentBox` (texture coordinates, min xyz then max xyz), when
+   * given, is where anything visible lies: slices and the screen rectangle then
+   * cover only its part of the volume box. Returns false when nothing of the
+   * volume is in view.
    */
   bool Update(vtkImageData* image, vtkMatrix4x4* volumeMatrix, vtkCamera* camera, double aspect,
     const int viewportSize[2], double sampleDistance, int maximumNumberOfSlices,
-    int rectAlignment = 1);
+    int rectAlignment = 1, const double* contentBox = nullptr);
 
   /**
    * Pixel rectangle (x, y, width, height) covered by the slices, in viewport

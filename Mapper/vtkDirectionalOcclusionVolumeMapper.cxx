@@ -3,6 +3,7 @@
 #include "vtkCamera.h"
 #include "vtkDOConeKernel.h"
 #include "vtkDOEmptySpaceGrid.h"
+#include "vtkDOExtinctionVolume.h"
 #include "vtkDOOcclusionBuffers.h"
 #include "vtkDOShaderPrograms.h"
 #include "vtkDOSliceGeometry.h"
@@ -65,6 +66,60 @@ vtkDirectionalOcclusionVolumeMapper::~vtkDirectionalOcclusionVolumeMapper() = de
 vtkImageData* vtkDirectionalOcclusionVolumeMapper::GetFloatImage()
 {
   return this->FloatImage;
+}
+
+int vtkDirectionalOcclusionVolumeMapper::StackDepth(const int size[2], int factor) const
+{
+  // Layers of the visibility stack: SlicesPerPass, at most 64 MiB of R32F,
+  // a multiple of the occlusion update's slices.
+  const int stride = this->SlicesPerOcclusionUpdate;
+  const double layerBytes =
+    4.0 * ((size[0] + factor - 1) / factor) * double((size[1] + factor - 1) / factor);
+  const int budget = static_cast<int>(64.0 * 1024 * 1024 / std::max(layerBytes, 1.0));
+  const int layers = std::max(stride, std::min(this->SlicesPerPass, budget));
+  return (layers + stride - 1) / stride * stride;
+}
+
+bool vtkDirectionalOcclusionVolumeMapper::UpdateResources(vtkOpenGLRenderWindow* context,
+  vtkImageData* input, vtkDataArray* scalars, vtkVolumeProperty* property, const int size[2],
+  int occlusionFactor)
+{
+  // Each piece re-does its work only when what it depends on changed.
+  if (!this->VolumeTexture->Update(context, input, scalars,
+        property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION) ||
+    !this->Tables->Update(context, property, this->VolumeTexture->GetScalarRange()))
+  {
+    return false;
+  }
+  double tableRange[2];
+  this->Tables->GetTableRange(tableRange);
+  const vtkMTimeType scalarsTime = std::max(scalars->GetMTime(), input->GetMTime());
+  const int* dims = this->VolumeTexture->GetDimensions();
+  const std::vector<float>& opacity = this->Tables->GetOpacityValues();
+  const vtkMTimeType tablesTime = this->Tables->GetBuildTime();
+  return this->EmptySpace->Update(
+           context, scalars, dims, scalarsTime, opacity, tableRange, tablesTime) &&
+    (!this->UsesPrefilteredExtinction() ||
+      this->Extinction->Update(
+        context, scalars, dims, scalarsTime, opacity, tableRange, tablesTime)) &&
+    this->Buffers->Allocate(context, size[0], size[1], this->DirectionalOcclusion,
+      occlusionFactor, this->StackDepth(size, occlusionFactor));
+}
+
+bool vtkDirectionalOcclusionVolumeMapper::UsesPrefilteredExtinction()
+{
+  return this->DirectionalOcclusion && this->OcclusionImageSampleDistance > 1 &&
+    !this->Tables->GetUsesGradientOpacity();
+}
+
+int vtkDirectionalOcclusionVolumeMapper::GetNumberOfVolumeUploads()
+{
+  return this->VolumeTexture->GetUploadCount();
+}
+
+int vtkDirectionalOcclusionVolumeMapper::GetNumberOfTableBuilds()
+{
+  return this->Tables->GetBuildCount();
 }
 
 bool vtkDirectionalOcclusionVolumeMapper::ValidateInput(vtkImageData* input, vtkVolume* vol)
@@ -170,9 +225,16 @@ void vtkDirectionalOcclusionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vo
 
   vtkNew<vtkDOSliceGeometry> geometry;
   const int occlusionFactor = this->DirectionalOcclusion ? this->OcclusionImageSampleDistance : 1;
-  const bool visible = geometry->Update(input, vol->GetMatrix(), ren->GetActiveCamera(),
+  if (!this->UpdateResources(context, input, scalars, property, size, occlusionFactor))
+  {
+    return;
+  }
+
+  double contentBox[6];
+  const bool hasContent = this->EmptySpace->GetOccupiedBox(contentBox);
+  const bool visible = hasContent && geometry->Update(input, vol->GetMatrix(), ren->GetActiveCamera(),
     ren->GetTiledAspectRatio(), size, sampleDistance, this->MaximumNumberOfSlices,
-    occlusionFactor);
+    occlusionFactor, hasContent ? contentBox : nullptr);
   if (visible && geometry->GetSliceSpacing() > sampleDistance * 1.000001 &&
     !this->WarnedSliceLimit)
   {
@@ -180,22 +242,6 @@ void vtkDirectionalOcclusionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vo
                                               << ") reached: slices spread to "
                                               << geometry->GetSliceSpacing() << " apart.");
     this->WarnedSliceLimit = true;
-  }
-
-  double tableRange[2] = { 0.0, 1.0 };
-  if (!this->VolumeTexture->Update(context, input, scalars,
-        property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION) ||
-    !this->Tables->Update(context, property, this->VolumeTexture->GetScalarRange()) ||
-    (this->Tables->GetTableRange(tableRange), false) ||
-    !this->EmptySpace->Update(context, scalars, this->VolumeTexture->GetDimensions(),
-      std::max(scalars->GetMTime(), input->GetMTime()), this->Tables->GetOpacityValues(),
-      tableRange, this->Tables->GetBuildTime()) ||
-    !this->Buffers->Allocate(context, size[0], size[1], this->DirectionalOcclusion,
-      occlusionFactor,
-      (this->SlicesPerPass + this->SlicesPerOcclusionUpdate - 1) /
-        this->SlicesPerOcclusionUpdate * this->SlicesPerOcclusionUpdate))
-  {
-    return;
   }
 
   vtkOpenGLState* state = context->GetState();
@@ -209,7 +255,11 @@ void vtkDirectionalOcclusionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vo
   vtkOpenGLState::ScopedglEnableDisable cullSaver(state, GL_CULL_FACE);
   vtkOpenGLState::ScopedglEnableDisable scissorTestSaver(state, GL_SCISSOR_TEST);
 
-  this->Buffers->CaptureSceneDepth(origin[0], origin[1]);
+  if (!this->Buffers->CaptureSceneDepth(origin[0], origin[1]) && !this->WarnedDepthCopy)
+  {
+    vtkWarningMacro("Could not copy the scene's depth buffer; the volume ignores opaque geometry.");
+    this->WarnedDepthCopy = true;
+  }
 
   state->PushFramebufferBindings();
   this->Buffers->Clear();
@@ -321,6 +371,7 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
   features.Occlusion = occlusion;
   features.KernelTaps = this->KernelSamples;
   features.OcclusionStride = this->SlicesPerOcclusionUpdate;
+  features.PrefilteredExtinction = this->UsesPrefilteredExtinction();
   features.Shade = property->GetShade(0) != 0;
   features.GradientOpacity = this->Tables->GetUsesGradientOpacity();
   features.ClipPlanes = static_cast<int>(planes.size());
@@ -347,6 +398,10 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
     this->Tables->GetColorOpacityTexture(), this->Tables->GetGradientOpacityTexture(),
     this->EmptySpace->GetTexture(),
     buffers->GetDepthTexture(), buffers->GetEyeTexture(0), buffers->GetEyeTexture(1) };
+  if (features.PrefilteredExtinction)
+  {
+    textures.push_back(this->Extinction->GetTexture());
+  }
   if (occlusion)
   {
     textures.push_back(buffers->GetOcclusionTexture(0));
@@ -408,6 +463,13 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
     program->SetUniformf(
       "occlusionPathScale", static_cast<float>(vtkDOConeKernel::MeanSecant(theta)));
     SetMat3(program, "eyeToTexture", geometry->GetEyeToTextureLinear());
+    if (features.PrefilteredExtinction)
+    {
+      program->SetUniformi("extinctionTexture", this->Extinction->GetTexture()->GetTextureUnit());
+      float scale3[3];
+      this->Extinction->GetTextureScale(scale3);
+      program->SetUniform3f("extinctionTextureScale", scale3);
+    }
     const int x0 = std::max(0, rect[0] / f - 1);
     const int y0 = std::max(0, rect[1] / f - 1);
     const int x1 = std::min(occlusionWidth, (rect[0] + rect[2] + f - 1) / f + 1);
@@ -589,6 +651,7 @@ void vtkDirectionalOcclusionVolumeMapper::ReleaseGraphicsResources(vtkWindow* wi
   this->VolumeTexture->ReleaseGraphicsResources(window);
   this->Tables->ReleaseGraphicsResources(window);
   this->EmptySpace->ReleaseGraphicsResources(window);
+  this->Extinction->ReleaseGraphicsResources(window);
   this->Buffers->ReleaseGraphicsResources(window);
   this->Programs->ReleaseGraphicsResources(window);
   this->Context = nullptr;

@@ -32,15 +32,18 @@
 
 class vtkDOConeKernel;
 class vtkDOEmptySpaceGrid;
+class vtkDOExtinctionVolume;
 class vtkDOOcclusionBuffers;
 class vtkDOShaderPrograms;
 class vtkDOSliceGeometry;
 class vtkDOTransferFunctionTables;
 class vtkDOVolumeTexture;
 class vtkFloatArray;
+class vtkDataArray;
 class vtkImageData;
 class vtkOpenGLRenderWindow;
 class vtkShaderProgram;
+class vtkVolumeProperty;
 
 class DOVRDIRECTIONALOCCLUSION_EXPORT vtkDirectionalOcclusionVolumeMapper : public vtkVolumeMapper
 {
@@ -82,9 +85,12 @@ public:
   /**
    * Distance in pixels between two samples of the occlusion buffers, which
    * hold the cone-blurred transmittance at 1/N of the viewport's resolution
-   * in each direction. Range [1, 8]; default 2. The occlusion is smooth (a cone
+   * in each direction. Range [1, 8]; default 4. The occlusion is smooth (a cone
    * average), so it is computed coarser than the image, which the eye pass
-   * samples at every pixel with bilinear interpolation of the occlusion.
+   * samples at every pixel with bilinear interpolation of the occlusion. Above
+   * 1, the occlusion reads the extinction averaged over 2^3 voxels rather than
+   * point samples, which would alias thin layers into stripes (unless
+   * gradient opacity is on, which cannot be averaged that way).
    */
   vtkSetClampMacro(OcclusionImageSampleDistance, int, 1, 8);
   vtkGetMacro(OcclusionImageSampleDistance, int);
@@ -107,8 +113,9 @@ public:
    * Number of consecutive slices one eye pass composites. The occlusion
    * passes of those slices run first, one per slice, and store each slice's
    * visibility in a stack of this many layers (rounded up to a multiple of
-   * SlicesPerOcclusionUpdate). Range [1, 256]; default 32.
-   * Larger groups cost more memory (the stack) and fewer eye passes.
+   * SlicesPerOcclusionUpdate, and lowered so the stack stays under 64 MiB).
+   * Range [1, 256]; default 128. Larger groups cost more memory and fewer
+   * eye passes.
    */
   vtkSetClampMacro(SlicesPerPass, int, 1, 256);
   vtkGetMacro(SlicesPerPass, int);
@@ -163,6 +170,15 @@ public:
    */
   vtkGetMacro(LastSampleDistance, double);
 
+  ///@{
+  /**
+   * How often the volume texture was uploaded and the transfer-function
+   * tables rebuilt so far: each happens only when its input changed.
+   */
+  int GetNumberOfVolumeUploads();
+  int GetNumberOfTableBuilds();
+  ///@}
+
   /// Most clipping planes one render takes.
   static constexpr int MaximumNumberOfClippingPlanes = 16;
 
@@ -178,7 +194,7 @@ protected:
   int KernelSamples = 8;
   int MaximumNumberOfSlices = 4096;
   int OcclusionImageSampleDistance = 4;
-  int SlicesPerPass = 32;
+  int SlicesPerPass = 128;
   int SlicesPerOcclusionUpdate = 4;
   bool DirectionalOcclusion = true;
   bool CaptureFloatImage = false;
@@ -192,6 +208,10 @@ private:
 
   bool ValidateInput(vtkImageData* input, vtkVolume* vol);
   double ComputeSampleDistance(vtkImageData* input, vtkVolume* vol) const;
+  bool UsesPrefilteredExtinction();
+  bool UpdateResources(vtkOpenGLRenderWindow* context, vtkImageData* input, vtkDataArray* scalars,
+    vtkVolumeProperty* property, const int size[2], int occlusionFactor);
+  int StackDepth(const int size[2], int factor) const;
   // Runs the sweep; returns the eye buffer holding the result, -1 on failure.
   int Sweep(vtkRenderer* ren, vtkVolume* vol, vtkDOSliceGeometry* geometry);
   // Uniforms of vtkDOCommon.glsl, the same for both passes over one frame.
@@ -207,9 +227,11 @@ private:
   vtkNew<vtkDOShaderPrograms> Programs;
   vtkNew<vtkDOConeKernel> Kernel;
   vtkNew<vtkDOEmptySpaceGrid> EmptySpace;
+  vtkNew<vtkDOExtinctionVolume> Extinction;
   vtkWeakPointer<vtkOpenGLRenderWindow> Context;
   vtkNew<vtkImageData> FloatImage;
   bool WarnedSliceLimit = false;
+  bool WarnedDepthCopy = false;
 };
 
 #endif

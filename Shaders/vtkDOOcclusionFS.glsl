@@ -25,6 +25,13 @@ uniform float sliceDepth;                  // eye distance of the first slice
 uniform mat3 eyeToTexture;                 // linear part
 uniform int sliceCount;                    // slices of this update that exist
 
+#ifdef DOVR_PREFILTERED_EXTINCTION
+// Optical depth per unit distance, averaged over 2^3 voxels (the occlusion
+// texel's footprint), instead of point samples that alias thin layers.
+uniform sampler3D extinctionTexture;
+uniform vec3 extinctionTextureScale;
+#endif
+
 void main()
 {
   vec2 centre = gl_FragCoord.xy * inverseBufferSize;
@@ -48,6 +55,13 @@ void main()
   {
     layer[m] = visibility;
     vec3 p = texturePosition + float(m) * texStep;
+#ifdef DOVR_PREFILTERED_EXTINCTION
+    if (m < sliceCount && isVisibleSample(p))
+    {
+      float tau = texture(extinctionTexture, p * extinctionTextureScale).r;
+      visibility *= exp(-tau * pathLength * extinctionScale);
+    }
+#else
     if (m < sliceCount && isOccupied(p) && isVisibleSample(p))
     {
       vec3 g;
@@ -57,6 +71,7 @@ void main()
         visibility *= 1.0 - slabOpacity(opacity, pathLength);
       }
     }
+#endif
   }
   gl_FragData[0] = vec4(visibility);
   // One output per stack layer; the indices must be literal for VTK's shader cache.

@@ -4,16 +4,35 @@
 set(DOVR_DATA_DIR "$ENV{DOVR_DATA_DIR}" CACHE PATH
   "Folder with the fetched volumes (scripts/fetch-data.sh); empty: ~/.cache/dovr")
 
-vtk_add_test_cxx(dovrCxxTests image_tests
+vtk_add_test_cxx(dovrCxxTests tests
   TestDOCTHead.cxx
-  TestDOOff.cxx)
+  TestDOOff.cxx
+  TestDOClipPlane.cxx
+  TestDOTransferFunctionChange.cxx
+  TestDOParallel.cxx
+  TestDOCameraInside.cxx
+  TestDOOpaqueSphere.cxx
+  TestDOShade.cxx
+  TestDOCropping.cxx)
 
-vtk_test_cxx_executable(dovrCxxTests image_tests
+vtk_add_test_cxx(dovrCxxTests tests
+  NO_VALID
+  TestDOOcclusionDarkens.cxx
+  TestDOConeAngle.cxx
+  TestDOEmptyTransferFunction.cxx
+  TestDODeterminism.cxx
+  TestDOScalarTypes.cxx
+  TestDOBadInput.cxx
+  TestDOSliceGeometry.cxx
+  TestDOUserMatrix.cxx)
+
+vtk_test_cxx_executable(dovrCxxTests tests
   RENDERING_FACTORY
   DISABLE_FLOATING_POINT_EXCEPTIONS)
 target_compile_options(dovrCxxTests PRIVATE ${DOVR_WARNING_FLAGS})
+target_link_libraries(dovrCxxTests PRIVATE glm::glm)
 
+get_property(dovr_tests DIRECTORY PROPERTY TESTS)
 if (DOVR_DATA_DIR)
-  get_property(dovr_tests DIRECTORY PROPERTY TESTS)
   set_tests_properties(${dovr_tests} PROPERTIES ENVIRONMENT "DOVR_DATA_DIR=${DOVR_DATA_DIR}")
 endif ()

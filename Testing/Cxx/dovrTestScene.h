@@ -118,19 +118,34 @@ inline void ApplyWhite(vtkVolumeProperty* property, double valueMax = 1.0, doubl
   property->SetInterpolationTypeToLinear();
 }
 
+/**
+ * One render window for the whole test process: opening an X connection per
+ * window now and then fails under Xvfb (VTK then aborts), so scenes share one.
+ */
+inline vtkRenderWindow* SharedWindow()
+{
+  static vtkSmartPointer<vtkRenderWindow> window;
+  if (!window)
+  {
+    window = vtkSmartPointer<vtkRenderWindow>::New();
+    window->SetMultiSamples(0);
+  }
+  return window;
+}
+
 /// A window, renderer, volume and mapper wired together.
 struct Scene
 {
-  vtkNew<vtkRenderWindow> Window;
+  vtkRenderWindow* Window;
   vtkNew<vtkRenderer> Renderer;
   vtkNew<vtkVolume> Volume;
   vtkNew<vtkVolumeProperty> Property;
   vtkNew<vtkDirectionalOcclusionVolumeMapper> Mapper;
 
   Scene(vtkImageData* image, int width = 200, int height = 200)
+    : Window(SharedWindow())
   {
     this->Window->SetSize(width, height);
-    this->Window->SetMultiSamples(0);
     this->Window->AddRenderer(this->Renderer);
     this->Renderer->SetBackground(0.1, 0.1, 0.15);
     this->Mapper->SetInputData(image);
@@ -138,6 +153,15 @@ struct Scene
     this->Volume->SetProperty(this->Property);
     this->Renderer->AddVolume(this->Volume);
   }
+
+  ~Scene()
+  {
+    this->Mapper->ReleaseGraphicsResources(this->Window);
+    this->Window->RemoveRenderer(this->Renderer);
+  }
+
+  Scene(const Scene&) = delete;
+  Scene& operator=(const Scene&) = delete;
 
   /// Front view of the CT head (face toward +y, top of the head +z up).
   void FrontView(double zoom = 1.3)

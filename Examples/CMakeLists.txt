@@ -1,0 +1,49 @@
+# dovr-render: command-line renderer for the directional-occlusion mapper and
+# VTK's GPU ray caster (see dovr-render --help).
+
+find_package(OpenEXR REQUIRED)
+
+add_executable(dovr-render
+  dovr-render.cxx
+  dovrExrWriter.cxx
+  dovrExrWriter.h
+  dovrInput.cxx
+  dovrInput.h
+  dovrOptions.cxx
+  dovrOptions.h
+  dovrPresets.cxx
+  dovrPresets.h)
+
+# Only the reader modules needed: linking VTK::IOMPIImage would let the
+# object factory hand out an MPI nrrd reader (docs/datasets.md).
+set(dovr_render_vtk_modules
+  VTK::CommonCore
+  VTK::CommonDataModel
+  VTK::CommonExecutionModel
+  VTK::ImagingCore
+  VTK::IOImage
+  VTK::IOXML
+  VTK::InteractionStyle
+  VTK::InteractionWidgets
+  VTK::RenderingCore
+  VTK::RenderingOpenGL2
+  VTK::RenderingVolume
+  VTK::RenderingVolumeOpenGL2
+  VTK::opengl
+  VTK::glew)
+
+target_link_libraries(dovr-render
+  PRIVATE
+    DOVR::DirectionalOcclusion
+    ${dovr_render_vtk_modules}
+    OpenEXR::OpenEXR)
+target_compile_definitions(dovr-render
+  PRIVATE
+    "DOVR_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+target_compile_options(dovr-render PRIVATE ${DOVR_WARNING_FLAGS})
+
+vtk_module_autoinit(
+  TARGETS dovr-render
+  MODULES ${dovr_render_vtk_modules})
+
+install(TARGETS dovr-render RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

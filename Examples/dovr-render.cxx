@@ -1,0 +1,493 @@
+// dovr-render: renders a volume with vtkDirectionalOcclusionVolumeMapper, or
+// with VTK's GPU ray caster for comparison, and writes PNG and/or OpenEXR.
+// Run with --help for the options.
+
+#include "dovrExrWriter.h"
+#include "dovrInput.h"
+#include "dovrOptions.h"
+#include "dovrPresets.h"
+
+#include "vtkDirectionalOcclusionVolumeMapper.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
+#include "vtkCommand.h"
+#include "vtkErrorCode.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkImplicitPlaneRepresentation.h"
+#include "vtkImplicitPlaneWidget2.h"
+#include "vtkInteractorStyleTrackballCamera.h"
+#include "vtkNew.h"
+#include "vtkOpenGLGPUVolumeRayCastMapper.h"
+#include "vtkPNGWriter.h"
+#include "vtkPlane.h"
+#include "vtkPointData.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderWindowInteractor.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtkWindowToImageFilter.h"
+
+#include "vtk_glew.h" // glFinish
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <unistd.h> // getpid
+
+#ifndef DOVR_SOURCE_DIR
+#error "DOVR_SOURCE_DIR must name the source tree (for scripts/fetch-data.sh)"
+#endif
+
+namespace
+{
+namespace fs = std::filesystem;
+using dovr::Fail;
+using dovr::Options;
+
+//------------------------------------------------------------------------------
+// Input
+
+// The default CT head; runs scripts/fetch-data.sh when it is missing.
+std::string DefaultInput()
+{
+  std::string dir;
+  if (const char* d = std::getenv("DOVR_DATA_DIR"); d && *d)
+  {
+    dir = d;
+  }
+  else if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x)
+  {
+    dir = std::string(x) + "/dovr";
+  }
+  else if (const char* h = std::getenv("HOME"); h && *h)
+  {
+    dir = std::string(h) + "/.cache/dovr";
+  }
+  else
+  {
+    Fail("no INPUT given and none of DOVR_DATA_DIR, XDG_CACHE_HOME, HOME is set");
+  }
+  const std::string path = dir + "/cranium_ct.mhd";
+  std::error_code ec;
+  if (fs::exists(path, ec))
+  {
+    return path;
+  }
+
+  const std::string script = std::string(DOVR_SOURCE_DIR) + "/scripts/fetch-data.sh";
+  if (!fs::exists(script, ec))
+  {
+    Fail("no INPUT given, " + path + " is missing and " + script + " is not there to fetch it");
+  }
+  std::cerr << "dovr-render: " << path << " is missing; running " << script << "\n";
+  // The script's output goes to stderr so that stdout keeps only our summary.
+  auto quote = [](const std::string& s) {
+    std::string q = "'";
+    for (char c : s)
+    {
+      q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    }
+    return q + "'";
+  };
+  const std::string command =
+    "DOVR_DATA_DIR=" + quote(dir) + " bash " + quote(script) + " 1>&2";
+  const int status = std::system(command.c_str());
+  if (status != 0 || !fs::exists(path, ec))
+  {
+    Fail("fetching the CT head with " + script + " failed; " + path + " is still missing");
+  }
+  return path;
+}
+
+//------------------------------------------------------------------------------
+// Output: files are written under a temporary name in the same folder and
+// renamed once everything succeeded.
+
+class OutputFiles
+{
+public:
+  // Checks that `path` can be created; returns the temporary name to write.
+  std::string Add(const std::string& path)
+  {
+    const fs::path target(path);
+    const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec))
+    {
+      Fail("cannot write " + path + ": no folder " + dir.string());
+    }
+    if (fs::is_directory(target, ec))
+    {
+      Fail("cannot write " + path + ": it is a folder");
+    }
+    const fs::path temp =
+      dir / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));
+    this->Files.push_back({ target.string(), temp.string() });
+    return temp.string();
+  }
+
+  void Commit()
+  {
+    for (auto& f : this->Files)
+    {
+      std::error_code ec;
+      fs::rename(f.second, f.first, ec);
+      if (ec)
+      {
+        Fail("cannot write " + f.first + ": " + ec.message());
+      }
+      f.second.clear();
+    }
+  }
+
+  ~OutputFiles()
+  {
+    for (const auto& f : this->Files)
+    {
+      if (!f.second.empty())
+      {
+        std::error_code ec;
+        fs::remove(f.second, ec);
+      }
+    }
+  }
+
+private:
+  std::vector<std::pair<std::string, std::string>> Files; // target, temporary
+};
+
+void WritePng(vtkRenderWindow* window, const std::string& path, const std::string& shownName)
+{
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->ShouldRerenderOff();
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputConnection(grab->GetOutputPort());
+  writer->SetFileName(path.c_str());
+  std::string error;
+  if (!dovr::UpdateQuietly(writer, error) || writer->GetErrorCode() != vtkErrorCode::NoError)
+  {
+    Fail("cannot write " + shownName + (error.empty() ? std::string() : ": " + error));
+  }
+}
+
+// Linear float RGBA of the last frame, alpha 1 (see --help).
+std::vector<float> FloatImage(vtkRenderWindow* window, vtkDirectionalOcclusionVolumeMapper* doMapper,
+  const std::array<double, 3>& bg, int width, int height)
+{
+  const size_t pixels = static_cast<size_t>(width) * height;
+  std::vector<float> rgba(4 * pixels);
+  if (doMapper)
+  {
+    vtkImageData* image = doMapper->GetFloatImage();
+    int dims[3] = { 0, 0, 0 };
+    if (image)
+    {
+      image->GetDimensions(dims);
+    }
+    vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;
+    if (!scalars || dims[0] != width || dims[1] != height || scalars->GetNumberOfComponents() != 4)
+    {
+      Fail("the mapper returned no " + std::to_string(width) + "x" + std::to_string(height) +
+        " float image");
+    }
+    for (size_t i = 0; i < pixels; ++i)
+    {
+      double c[4];
+      scalars->GetTuple(static_cast<vtkIdType>(i), c);
+      for (int k = 0; k < 3; ++k)
+      {
+        rgba[4 * i + k] = static_cast<float>(c[k] + (1.0 - c[3]) * bg[k]);
+      }
+      rgba[4 * i + 3] = 1.0f;
+    }
+  }
+  else
+  {
+    // The framebuffer is 8 bits per channel.
+    vtkNew<vtkFloatArray> pixelData;
+    window->GetRGBAPixelData(0, 0, width - 1, height - 1, 0, pixelData);
+    if (static_cast<size_t>(pixelData->GetNumberOfValues()) != 4 * pixels)
+    {
+      Fail("cannot read the window back");
+    }
+    std::copy_n(pixelData->GetPointer(0), 4 * pixels, rgba.begin());
+    for (size_t i = 0; i < pixels; ++i)
+    {
+      rgba[4 * i + 3] = 1.0f;
+    }
+  }
+  return rgba;
+}
+
+//------------------------------------------------------------------------------
+// Scene
+
+// Default view of the CT head: from the front (the face looks towards +y in
+// the volume, the head rest is at -y), the top of the head (+z) up. Then
+// --azimuth, --elevation, --zoom.
+void SetUpCamera(vtkRenderer* renderer, const Options& opt)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  camera->SetPosition(0.0, 1.0, 0.0);
+  camera->SetViewUp(0.0, 0.0, 1.0);
+  camera->SetParallelProjection(opt.Parallel);
+  renderer->ResetCamera();
+  camera->Azimuth(opt.Azimuth);
+  camera->Elevation(opt.Elevation);
+  camera->OrthogonalizeViewUp();
+  camera->Zoom(opt.Zoom);
+  renderer->ResetCameraClippingRange();
+}
+
+// Keeps the widget's plane, one of the mapper's clipping planes, in step.
+void OnPlaneMoved(vtkObject* caller, unsigned long, void* clientData, void*)
+{
+  auto* widget = static_cast<vtkImplicitPlaneWidget2*>(caller);
+  auto* rep = static_cast<vtkImplicitPlaneRepresentation*>(widget->GetRepresentation());
+  rep->GetPlane(static_cast<vtkPlane*>(clientData));
+}
+
+std::string Format(const char* format, double v)
+{
+  char text[64];
+  std::snprintf(text, sizeof(text), format, v);
+  return text;
+}
+
+int Run(const Options& opt)
+{
+  // Outputs first: a bad path fails before any rendering.
+  OutputFiles outputs;
+  const std::string pngTemp = opt.Png.empty() ? std::string() : outputs.Add(opt.Png);
+  const std::string exrTemp = opt.Exr.empty() ? std::string() : outputs.Add(opt.Exr);
+
+  const std::string input = opt.Input.empty() ? DefaultInput() : opt.Input;
+  std::string error;
+  vtkSmartPointer<vtkImageData> image = dovr::ReadVolume(input, error);
+  if (!image || !dovr::ValidateVolume(image, error))
+  {
+    Fail(input + ": " + error);
+  }
+  const double spacing = dovr::SmallestSpacing(image);
+  const double sampleDistance = opt.SampleDistance > 0.0 ? opt.SampleDistance : spacing;
+
+  // Transfer function: preset, then the file over it.
+  double range[2];
+  image->GetPointData()->GetScalars()->GetRange(range);
+  const std::string presetName = opt.Preset.empty() ? dovr::DefaultPresetName(range) : opt.Preset;
+  dovr::TransferFunction tf = dovr::MakePreset(presetName, range);
+  if (!opt.TFFile.empty())
+  {
+    dovr::TransferFunction fromFile;
+    if (!dovr::ReadTransferFunctionFile(opt.TFFile, fromFile, error))
+    {
+      Fail(error);
+    }
+    dovr::LayerTransferFunction(tf, fromFile);
+  }
+  if (opt.Shade || opt.Mapper == "raycast-shadows")
+  {
+    tf.Shade = true; // VTK's volumetric shadows need shading on
+  }
+  vtkNew<vtkVolumeProperty> property;
+  dovr::ApplyTransferFunction(tf, spacing, property);
+
+  // Mapper.
+  vtkSmartPointer<vtkVolumeMapper> mapper;
+  vtkDirectionalOcclusionVolumeMapper* doMapper = nullptr;
+  if (opt.Mapper == "do")
+  {
+    auto m = vtkSmartPointer<vtkDirectionalOcclusionVolumeMapper>::New();
+    m->SetConeAngle(opt.ConeAngle);
+    m->SetSampleDistance(opt.SampleDistance); // 0: the mapper's own default
+    m->SetKernelSamples(opt.Kernel);
+    m->SetDirectionalOcclusion(opt.Occlusion);
+    // The read-back stalls: on only for the frame the EXR is taken from.
+    m->SetCaptureFloatImage(!opt.Exr.empty() && opt.Frames == 0);
+    doMapper = m;
+    mapper = m;
+  }
+  else
+  {
+    // No InteractiveAdjustSampleDistances here: in VTK 9.2 that flag exists
+    // only on vtkSmartVolumeMapper; AutoAdjustSampleDistances off covers it.
+    auto m = vtkSmartPointer<vtkOpenGLGPUVolumeRayCastMapper>::New();
+    m->AutoAdjustSampleDistancesOff();
+    m->LockSampleDistanceToInputSpacingOff();
+    m->SetSampleDistance(static_cast<float>(sampleDistance));
+    m->UseJitteringOff();
+    if (opt.Mapper == "raycast-shadows")
+    {
+      m->SetGlobalIlluminationReach(0.5f);
+      m->SetVolumetricScatteringBlending(1.0f);
+    }
+    mapper = m;
+  }
+  mapper->SetInputData(image);
+  mapper->SetBlendModeToComposite();
+  for (const auto& c : opt.Clips)
+  {
+    vtkNew<vtkPlane> plane;
+    plane->SetOrigin(c[0], c[1], c[2]);
+    plane->SetNormal(c[3], c[4], c[5]);
+    mapper->AddClippingPlane(plane);
+  }
+
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(property);
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(opt.Background.data());
+  renderer->AddVolume(volume);
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(opt.Width, opt.Height);
+  window->SetMultiSamples(0);
+  window->SetWindowName("dovr-render");
+  window->AddRenderer(renderer);
+  SetUpCamera(renderer, opt);
+
+  // Interaction (set up before the first render opens the window).
+  vtkNew<vtkRenderWindowInteractor> interactor;
+  vtkNew<vtkInteractorStyleTrackballCamera> style;
+  vtkNew<vtkImplicitPlaneRepresentation> planeRep;
+  vtkNew<vtkImplicitPlaneWidget2> planeWidget;
+  vtkNew<vtkPlane> widgetPlane;
+  vtkNew<vtkCallbackCommand> planeMoved;
+  if (opt.Interactive)
+  {
+    interactor->SetRenderWindow(window);
+    interactor->SetInteractorStyle(style);
+    double bounds[6];
+    volume->GetBounds(bounds);
+    planeRep->SetPlaceFactor(1.0);
+    planeRep->PlaceWidget(bounds);
+    planeRep->SetOrigin(0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
+      0.5 * (bounds[4] + bounds[5]));
+    // Facing the default camera and keeping the front half: pushing the plane
+    // peels the head from the face inwards.
+    planeRep->SetNormal(0.0, 1.0, 0.0);
+    planeRep->GetPlaneProperty()->SetOpacity(0.2);
+    planeRep->OutlineTranslationOff();
+    planeRep->ScaleEnabledOff();
+    planeRep->GetPlane(widgetPlane);
+    mapper->AddClippingPlane(widgetPlane);
+    planeWidget->SetInteractor(interactor);
+    planeWidget->SetRepresentation(planeRep);
+    planeMoved->SetCallback(OnPlaneMoved);
+    planeMoved->SetClientData(widgetPlane.Get());
+    planeWidget->AddObserver(vtkCommand::InteractionEvent, planeMoved);
+    interactor->Initialize();
+    planeWidget->On();
+  }
+
+  window->Render();
+  double medianMs = 0.0, minMs = 0.0;
+  if (opt.Frames > 0)
+  {
+    glFinish(); // the render above is the untimed warm-up frame
+    std::vector<double> ms;
+    ms.reserve(opt.Frames);
+    vtkCamera* camera = renderer->GetActiveCamera();
+    for (int f = 0; f < opt.Frames; ++f)
+    {
+      camera->Azimuth(1.0);
+      renderer->ResetCameraClippingRange();
+      const auto start = std::chrono::steady_clock::now();
+      window->Render();
+      glFinish();
+      const auto stop = std::chrono::steady_clock::now();
+      ms.push_back(std::chrono::duration<double, std::milli>(stop - start).count());
+    }
+    std::sort(ms.begin(), ms.end());
+    const size_t n = ms.size();
+    medianMs = n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
+    minMs = ms.front();
+    if (doMapper && !opt.Exr.empty())
+    {
+      doMapper->CaptureFloatImageOn(); // one more, untimed, for the EXR
+      window->Render();
+    }
+  }
+
+  const int slices = doMapper ? doMapper->GetLastNumberOfSlices() : 0;
+  const double usedDistance = doMapper ? doMapper->GetLastSampleDistance() : sampleDistance;
+  if (doMapper && std::abs(usedDistance - sampleDistance) > 1e-6 * sampleDistance)
+  {
+    std::cerr << "dovr-render: warning: the mapper used sample distance " << usedDistance
+              << ", expected " << sampleDistance << "\n";
+  }
+
+  std::string written;
+  if (!pngTemp.empty())
+  {
+    WritePng(window, pngTemp, opt.Png);
+    written = opt.Png;
+  }
+  if (!exrTemp.empty())
+  {
+    const auto rgba = FloatImage(window, doMapper, opt.Background, opt.Width, opt.Height);
+    if (!dovr::WriteExrRgba(exrTemp, opt.Width, opt.Height, rgba.data(), error))
+    {
+      Fail("cannot write " + opt.Exr + ": " + error);
+    }
+    written += (written.empty() ? "" : ", ") + opt.Exr;
+  }
+  outputs.Commit();
+  if (doMapper)
+  {
+    doMapper->CaptureFloatImageOff(); // keep interaction fast
+  }
+  if (!written.empty())
+  {
+    std::cout << "wrote " << written << " (" << opt.Width << "x" << opt.Height
+              << ", mapper=" << opt.Mapper << ", slices=" << slices
+              << ", sample-distance=" << Format("%g", usedDistance) << ")" << std::endl;
+  }
+  if (opt.Frames > 0)
+  {
+    std::cout << "ms/frame median=" << Format("%.2f", medianMs) << " min=" << Format("%.2f", minMs)
+              << " frames=" << opt.Frames << std::endl;
+  }
+  if (opt.Interactive)
+  {
+    interactor->Start();
+  }
+  return 0;
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  try
+  {
+    return Run(dovr::ParseCommandLine(argc, argv));
+  }
+  catch (const dovr::Failure& f)
+  {
+    std::cerr << "dovr-render: error: " << f.Message << std::endl;
+    return f.Code;
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "dovr-render: error: " << e.what() << std::endl;
+    return dovr::ExitError;
+  }
+}

@@ -1,0 +1,50 @@
+/**
+ * Volume input for dovr-render: picks a VTK reader from the file name,
+ * keeps the readers' own error text off the terminal, and checks that the
+ * result is something the volume mappers can draw.
+ */
+
+#ifndef dovrInput_h
+#define dovrInput_h
+
+#include "vtkSmartPointer.h"
+
+#include <string>
+
+class vtkAlgorithm;
+class vtkImageData;
+
+namespace dovr
+{
+
+/** File name endings ReadVolume understands, for messages. */
+const char* SupportedExtensions();
+
+/**
+ * Reads `path` (.mhd/.mha, .nii/.nii.gz, .nrrd/.nhdr, .vti, .slc). NIfTI
+ * scl_slope/scl_inter are applied (float output). On failure returns nullptr
+ * and sets `error` to one line.
+ */
+vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string& error);
+
+/**
+ * Checks a volume for the mappers: non-empty, at least 2 samples along every
+ * axis, non-zero spacing, and one-component point scalars (the first
+ * one-component point array is made active when none is). Returns false and
+ * sets `error` otherwise.
+ */
+bool ValidateVolume(vtkImageData* image, std::string& error);
+
+/**
+ * Updates `algorithm` (a reader, filter or writer) with VTK's and MetaIO's
+ * messages kept off the terminal. Returns false, with the first error
+ * message as one line in `error`, when it reported an error.
+ */
+bool UpdateQuietly(vtkAlgorithm* algorithm, std::string& error);
+
+/** The smallest absolute voxel spacing: the default sample distance. */
+double SmallestSpacing(vtkImageData* image);
+
+} // namespace dovr
+
+#endif

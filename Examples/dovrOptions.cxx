@@ -1,0 +1,345 @@
+#include "dovrOptions.h"
+
+#include "dovrPresets.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+
+namespace dovr
+{
+
+const char* const HelpText = R"HELP(Usage: dovr-render [INPUT] [options]
+
+Renders a volume with vtkDirectionalOcclusionVolumeMapper (or, to compare,
+VTK's GPU ray caster) in a vtkRenderWindow and writes the image.
+
+INPUT                 .mhd/.mha, .nii/.nii.gz, .nrrd/.nhdr, .vti or .slc
+                      with one-component point scalars (NIfTI scl_slope and
+                      scl_inter are applied). Without INPUT: the CT head
+                      $DOVR_DATA_DIR/cranium_ct.mhd (DOVR_DATA_DIR defaults
+                      to ${XDG_CACHE_HOME:-$HOME/.cache}/dovr), fetched with
+                      the project's scripts/fetch-data.sh when missing.
+
+Output
+  -o FILE             PNG (default dovr.png; by default none is written with
+                      --exr, --frames or --interactive)
+  --exr FILE          linear float RGBA OpenEXR, FLOAT channels R,G,B,A.
+                      do: the mapper's premultiplied float image composited
+                      over the background in float, rgb = C + (1 - A) * bg,
+                      A = 1. raycast*: the window read back with
+                      GetRGBAPixelData, so 8-bit precision only; A = 1.
+  --size W H          window size in pixels, 1..16384 (default 512 512)
+  --background R,G,B  background colour, components in [0,1] (default 0,0,0)
+
+Mapper
+  --mapper M          do (default): vtkDirectionalOcclusionVolumeMapper.
+                      raycast: vtkOpenGLGPUVolumeRayCastMapper, compositing.
+                      raycast-shadows: the same with VTK's volumetric
+                      shadows: GlobalIlluminationReach 0.5,
+                      VolumetricScatteringBlending 1.0 and shading forced on.
+                      The ray casters run with AutoAdjustSampleDistances and
+                      LockSampleDistanceToInputSpacing off, at the sample
+                      distance the do mapper uses.
+  --sample-distance D slice/sample spacing in world units, >= 0; 0 or absent:
+                      the smallest voxel spacing
+  --cone-angle DEG    occlusion cone half-angle, 0..80 (default 30; do only)
+  --kernel N          cone-kernel taps, 1..64 (default 8; do only)
+  --no-occlusion      plain emission-absorption compositing (do only)
+
+Transfer function
+  --preset NAME       ct-skin, ct-bone or mri (default: ct-skin when the
+                      scalar range goes below -500, else mri). CT presets
+                      are in Hounsfield units, mri follows the scalar range.
+  --tf FILE           transfer-function file layered over the preset
+                      (format: docs/tf-format.md)
+  --shade             Phong shading on (default off)
+
+Camera (by default the camera looks along -y with +z up, after ResetCamera
+on the volume: the CT head is seen from the front, face upright)
+  --azimuth A         degrees about the view-up axis, applied after the
+                      default orientation (default 0)
+  --elevation E       degrees, after the azimuth (default 0)
+  --zoom Z            camera zoom, > 0 (default 1)
+  --parallel          parallel projection
+  --clip ox,oy,oz,nx,ny,nz
+                      clipping plane through (ox,oy,oz) with normal
+                      (nx,ny,nz), world coordinates; keeps the side the
+                      normal points to; repeatable
+
+Modes
+  --frames N          render N frames (1..100000) after one untimed warm-up
+                      frame, turning the camera 1 degree in azimuth per
+                      frame, glFinish after each; the last line printed is
+                      "ms/frame median=X min=Y frames=N". -o is written at
+                      the end only if given.
+  --interactive       trackball camera and a clipping-plane widget (adds one
+                      clipping plane); -o, if given, is written from the
+                      first frame
+  -h, --help          show this text
+
+On success prints "wrote FILE (WxH, mapper=M, slices=S, sample-distance=D)"
+(slices=0 for the ray casters, which sample along rays). On failure prints one
+line "dovr-render: error: ..." on stderr, writes no file and exits with 1,
+or 2 for command-line errors.
+)HELP";
+
+//------------------------------------------------------------------------------
+void Fail(const std::string& message)
+{
+  throw Failure{ ExitError, message };
+}
+
+namespace
+{
+[[noreturn]] void Usage(const std::string& message)
+{
+  throw Failure{ ExitUsage, message + " (see --help)" };
+}
+
+double ToDouble(const std::string& option, const std::string& text)
+{
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || errno != 0 || end != text.c_str() + text.size() || !std::isfinite(v))
+  {
+    Usage(option + ": '" + text + "' is not a number");
+  }
+  return v;
+}
+
+double ToDoubleIn(const std::string& option, const std::string& text, double lo, double hi)
+{
+  const double v = ToDouble(option, text);
+  if (v < lo || v > hi)
+  {
+    char range[128];
+    std::snprintf(range, sizeof(range), "[%g, %g]", lo, hi);
+    Usage(option + ": " + text + " is out of range " + range);
+  }
+  return v;
+}
+
+int ToInt(const std::string& option, const std::string& text, int lo, int hi)
+{
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || errno != 0 || end != text.c_str() + text.size())
+  {
+    Usage(option + ": '" + text + "' is not an integer");
+  }
+  if (v < lo || v > hi)
+  {
+    Usage(option + ": " + text + " is out of range [" + std::to_string(lo) + ", " +
+      std::to_string(hi) + "]");
+  }
+  return static_cast<int>(v);
+}
+
+std::vector<double> ToList(const std::string& option, const std::string& text, size_t count)
+{
+  std::vector<double> values;
+  size_t start = 0;
+  while (true)
+  {
+    const size_t comma = text.find(',', start);
+    values.push_back(ToDouble(option, text.substr(start, comma - start)));
+    if (comma == std::string::npos)
+    {
+      break;
+    }
+    start = comma + 1;
+  }
+  if (values.size() != count)
+  {
+    Usage(option + ": expected " + std::to_string(count) + " comma-separated numbers, got '" +
+      text + "'");
+  }
+  return values;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+Options ParseCommandLine(int argc, char* argv[])
+{
+  Options opt;
+  bool sawPositional = false;
+  bool optionsEnded = false;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    // The next value of an option that takes one.
+    auto value = [&](int n = 0) -> std::string {
+      if (i + 1 + n >= argc)
+      {
+        Usage(arg + " needs " + (n == 0 ? std::string("a value") : std::to_string(n + 1) + " values"));
+      }
+      return argv[i + 1 + n];
+    };
+
+    if (optionsEnded || arg.empty() || arg[0] != '-' || arg == "-")
+    {
+      if (sawPositional)
+      {
+        Usage("more than one INPUT given ('" + opt.Input + "', '" + arg + "')");
+      }
+      opt.Input = arg;
+      sawPositional = true;
+    }
+    else if (arg == "--")
+    {
+      optionsEnded = true;
+    }
+    else if (arg == "-h" || arg == "--help")
+    {
+      std::cout << HelpText;
+      std::exit(0);
+    }
+    else if (arg == "-o")
+    {
+      opt.Png = value();
+      opt.PngGiven = true;
+      ++i;
+    }
+    else if (arg == "--exr")
+    {
+      opt.Exr = value();
+      ++i;
+    }
+    else if (arg == "--size")
+    {
+      const std::string w = value(0), h = value(1);
+      opt.Width = ToInt(arg, w, 1, 16384);
+      opt.Height = ToInt(arg, h, 1, 16384);
+      i += 2;
+    }
+    else if (arg == "--mapper")
+    {
+      opt.Mapper = value();
+      if (opt.Mapper != "do" && opt.Mapper != "raycast" && opt.Mapper != "raycast-shadows")
+      {
+        Usage("--mapper: unknown mapper '" + opt.Mapper + "' (do, raycast, raycast-shadows)");
+      }
+      ++i;
+    }
+    else if (arg == "--preset")
+    {
+      opt.Preset = value();
+      const auto& names = dovr::PresetNames();
+      if (std::find(names.begin(), names.end(), opt.Preset) == names.end())
+      {
+        std::string list;
+        for (const auto& n : names)
+        {
+          list += (list.empty() ? "" : ", ") + n;
+        }
+        Usage("--preset: unknown preset '" + opt.Preset + "' (" + list + ")");
+      }
+      ++i;
+    }
+    else if (arg == "--tf")
+    {
+      opt.TFFile = value();
+      ++i;
+    }
+    else if (arg == "--cone-angle")
+    {
+      opt.ConeAngle = ToDoubleIn(arg, value(), 0.0, 80.0);
+      ++i;
+    }
+    else if (arg == "--sample-distance")
+    {
+      opt.SampleDistance = ToDoubleIn(arg, value(), 0.0, 1.0e30);
+      ++i;
+    }
+    else if (arg == "--kernel")
+    {
+      opt.Kernel = ToInt(arg, value(), 1, 64);
+      ++i;
+    }
+    else if (arg == "--no-occlusion")
+    {
+      opt.Occlusion = false;
+    }
+    else if (arg == "--shade")
+    {
+      opt.Shade = true;
+    }
+    else if (arg == "--background")
+    {
+      const auto rgb = ToList(arg, value(), 3);
+      for (int c = 0; c < 3; ++c)
+      {
+        if (rgb[c] < 0.0 || rgb[c] > 1.0)
+        {
+          Usage("--background: components must be in [0, 1], got '" + std::string(argv[i + 1]) + "'");
+        }
+        opt.Background[c] = rgb[c];
+      }
+      ++i;
+    }
+    else if (arg == "--azimuth")
+    {
+      opt.Azimuth = ToDouble(arg, value());
+      ++i;
+    }
+    else if (arg == "--elevation")
+    {
+      opt.Elevation = ToDouble(arg, value());
+      ++i;
+    }
+    else if (arg == "--zoom")
+    {
+      opt.Zoom = ToDoubleIn(arg, value(), 1.0e-3, 1.0e3);
+      ++i;
+    }
+    else if (arg == "--parallel")
+    {
+      opt.Parallel = true;
+    }
+    else if (arg == "--clip")
+    {
+      const auto p = ToList(arg, value(), 6);
+      if (p[3] == 0.0 && p[4] == 0.0 && p[5] == 0.0)
+      {
+        Usage("--clip: the normal must not be zero");
+      }
+      opt.Clips.push_back({ p[0], p[1], p[2], p[3], p[4], p[5] });
+      ++i;
+    }
+    else if (arg == "--frames")
+    {
+      opt.Frames = ToInt(arg, value(), 1, 100000);
+      ++i;
+    }
+    else if (arg == "--interactive")
+    {
+      opt.Interactive = true;
+    }
+    else
+    {
+      Usage("unknown option '" + arg + "'");
+    }
+  }
+
+  if (opt.Frames > 0 && opt.Interactive)
+  {
+    Usage("--frames and --interactive cannot be combined");
+  }
+  if (!opt.PngGiven && opt.Exr.empty() && opt.Frames == 0 && !opt.Interactive)
+  {
+    opt.Png = "dovr.png";
+  }
+  if (!opt.Png.empty() && opt.Png == opt.Exr)
+  {
+    Usage("-o and --exr name the same file");
+  }
+  return opt;
+}
+
+} // namespace dovr

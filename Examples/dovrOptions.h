@@ -1,0 +1,68 @@
+/**
+ * The command line of dovr-render: its options, their parser and the --help
+ * text, plus the error type every part of the program throws.
+ */
+
+#ifndef dovrOptions_h
+#define dovrOptions_h
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace dovr
+{
+
+// Exit codes.
+constexpr int ExitError = 1; // bad input, failed render or write
+constexpr int ExitUsage = 2; // bad command line
+
+/** Thrown for every failure; main prints it as one "dovr-render: error:" line. */
+struct Failure
+{
+  int Code;
+  std::string Message;
+};
+
+/** Throws Failure{ ExitError, message }. */
+[[noreturn]] void Fail(const std::string& message);
+
+/** What the command line asked for; defaults as in --help. */
+struct Options
+{
+  std::string Input;
+  std::string Png;
+  bool PngGiven = false;
+  std::string Exr;
+  int Width = 512;
+  int Height = 512;
+  std::string Mapper = "do";
+  std::string Preset; // empty: by scalar range
+  std::string TFFile;
+  double ConeAngle = 30.0;
+  double SampleDistance = 0.0; // 0: smallest spacing
+  int Kernel = 8;
+  bool Occlusion = true;
+  bool Shade = false;
+  std::array<double, 3> Background = { 0.0, 0.0, 0.0 };
+  double Azimuth = 0.0;
+  double Elevation = 0.0;
+  double Zoom = 1.0;
+  bool Parallel = false;
+  std::vector<std::array<double, 6>> Clips;
+  int Frames = 0;
+  bool Interactive = false;
+};
+
+/**
+ * Parses the command line. Throws Failure{ ExitUsage, ... } when it is bad;
+ * prints HelpText and exits for -h/--help.
+ */
+Options ParseCommandLine(int argc, char* argv[]);
+
+/** The --help text. */
+extern const char* const HelpText;
+
+} // namespace dovr
+
+#endif

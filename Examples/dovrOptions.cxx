@@ -33,7 +33,7 @@ Output
                       A = 1. raycast*: the window read back with
                       GetRGBAPixelData, so 8-bit precision only; A = 1.
   --size W H          window size in pixels, 1..16384 (default 512 512)
-  --background R,G,B  background colour, components in [0,1] (default 0,0,0)
+  --background R,G,B  background colour, components in [0,1] (default 0.08,0.08,0.1)
 
 Mapper
   --mapper M          do (default): vtkDirectionalOcclusionVolumeMapper.
@@ -63,7 +63,7 @@ on the volume: the CT head is seen from the front, face upright)
   --azimuth A         degrees about the view-up axis, applied after the
                       default orientation (default 0)
   --elevation E       degrees, after the azimuth (default 0)
-  --zoom Z            camera zoom, > 0 (default 1)
+  --zoom Z            camera zoom, > 0 (default 1.5)
   --parallel          parallel projection
   --clip ox,oy,oz,nx,ny,nz
                       clipping plane through (ox,oy,oz) with normal

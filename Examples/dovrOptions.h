@@ -44,10 +44,10 @@ struct Options
   int Kernel = 8;
   bool Occlusion = true;
   bool Shade = false;
-  std::array<double, 3> Background = { 0.0, 0.0, 0.0 };
+  std::array<double, 3> Background = { 0.08, 0.08, 0.1 };
   double Azimuth = 0.0;
   double Elevation = 0.0;
-  double Zoom = 1.0;
+  double Zoom = 1.5;
   bool Parallel = false;
   std::vector<std::array<double, 6>> Clips;
   int Frames = 0;

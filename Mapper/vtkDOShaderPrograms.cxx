@@ -60,6 +60,10 @@ std::string vtkDOShaderPrograms::SliceFeatures::Defines() const
   {
     d << "#define DOVR_PERSPECTIVE\n";
   }
+  if (this->Jitter)
+  {
+    d << "#define DOVR_JITTER\n";
+  }
   return d.str();
 }
 
@@ -95,6 +99,7 @@ vtkOpenGLQuadHelper* vtkDOShaderPrograms::BindOcclusionProgram(
 {
   SliceFeatures f = features;
   f.Shade = false;
+  f.Jitter = false;
   return this->BindPass(context, vtkDOOcclusionFS, f.Defines());
 }
 
@@ -103,6 +108,7 @@ vtkOpenGLQuadHelper* vtkDOShaderPrograms::BindEyeProgram(
 {
   SliceFeatures f = features;
   f.KernelTaps = 0;
+  f.PrefilteredExtinction = false;
   return this->BindPass(context, vtkDOEyeFS, f.Defines());
 }
 

@@ -43,6 +43,7 @@ public:
     int ClipPlanes = 0;
     bool Cropping = false;
     bool Perspective = true;
+    bool Jitter = false;
 
     std::string Defines() const;
   };

@@ -377,6 +377,7 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
   features.ClipPlanes = static_cast<int>(planes.size());
   features.Cropping = this->Cropping != 0;
   features.Perspective = !geometry->GetParallelProjection();
+  features.Jitter = this->UseJittering;
 
   vtkOpenGLQuadHelper* occlusionQuad =
     occlusion ? this->Programs->BindOcclusionProgram(context, features) : nullptr;
@@ -668,6 +669,7 @@ void vtkDirectionalOcclusionVolumeMapper::PrintSelf(ostream& os, vtkIndent inden
   os << indent << "SlicesPerPass: " << this->SlicesPerPass << "\n";
   os << indent << "SlicesPerOcclusionUpdate: " << this->SlicesPerOcclusionUpdate << "\n";
   os << indent << "DirectionalOcclusion: " << this->DirectionalOcclusion << "\n";
+  os << indent << "UseJittering: " << this->UseJittering << "\n";
   os << indent << "CaptureFloatImage: " << this->CaptureFloatImage << "\n";
   os << indent << "LastNumberOfSlices: " << this->LastNumberOfSlices << "\n";
   os << indent << "LastSampleDistance: " << this->LastSampleDistance << "\n";

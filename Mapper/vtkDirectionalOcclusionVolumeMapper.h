@@ -144,6 +144,18 @@ public:
 
   ///@{
   /**
+   * Each pixel samples its slabs at a fixed offset of its own (interleaved
+   * gradient noise), which turns the wood-grain rings that thin layers show
+   * under slicing into fine, stable noise. On by default; the same frame still
+   * renders identically every time.
+   */
+  vtkSetMacro(UseJittering, bool);
+  vtkGetMacro(UseJittering, bool);
+  vtkBooleanMacro(UseJittering, bool);
+  ///@}
+
+  ///@{
+  /**
    * When on, each render reads the volume's linear, premultiplied float RGBA
    * (before it is composited over the framebuffer) back into FloatImage.
    * Off by default: the read-back stalls the pipeline.
@@ -198,6 +210,7 @@ protected:
   int SlicesPerOcclusionUpdate = 4;
   bool DirectionalOcclusion = true;
   bool CaptureFloatImage = false;
+  bool UseJittering = true;
 
   int LastNumberOfSlices = 0;
   double LastSampleDistance = 0.0;

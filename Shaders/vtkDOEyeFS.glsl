@@ -8,7 +8,9 @@
 // with V the visibility the occlusion passes stored for that slice. The
 // samples are where the pixel's ray crosses the slice planes, so they step by
 // a constant vector; box, clipping planes and opaque geometry bound the steps.
-// Extra option: DOVR_OCCLUSION (else V = 1), DOVR_SHADE.
+// Extra options: DOVR_OCCLUSION (else V = 1), DOVR_SHADE, DOVR_JITTER (each
+// pixel samples its slabs at a fixed offset of its own, which turns the
+// wood-grain rings of thin layers into fine noise).
 
 in vec3 texturePosition; // at the group's first slice
 in vec3 eyePosition;
@@ -102,9 +104,10 @@ void main()
   float rayLength = length(eyeStep);
   vec3 texStep = eyeToTexture * eyeStep;
 
-  // Steps inside the box and on the kept side of every clipping plane.
-  float lo = 0.0;
-  float hi = float(sliceCount - 1);
+  // Steps (t, in slices from the first) inside the group's slabs, the box and
+  // the kept side of every clipping plane.
+  float lo = -0.5;
+  float hi = float(sliceCount) - 0.5;
   for (int a = 0; a < 3; ++a)
   {
     keepNonNegative(texturePosition[a] - boxMin[a], texStep[a], lo, hi);
@@ -124,11 +127,17 @@ void main()
   float sceneStep = (sceneDistance - firstSliceDepth) / sliceSpacing; // in steps
   hi = min(hi, sceneStep + 0.5);
 
-  int first = int(ceil(lo - 1.0e-4));
-  int last = int(floor(hi + 1.0e-4));
+#ifdef DOVR_JITTER
+  // Interleaved gradient noise: a fixed offset in [-1/2, 1/2) within each slab.
+  float offset = fract(52.9829189 * fract(dot(gl_FragCoord.xy, vec2(0.06711056, 0.00583715)))) - 0.5;
+#else
+  float offset = 0.0;
+#endif
+  int first = max(0, int(ceil(lo - offset - 1.0e-4)));
+  int last = min(sliceCount - 1, int(floor(hi - offset + 1.0e-4)));
   for (int j = first; j <= last; ++j)
   {
-    vec3 p = texturePosition + float(j) * texStep;
+    vec3 p = texturePosition + (float(j) + offset) * texStep;
     if (!isOccupied(p))
     {
       j += stepsInBlock(p, texStep); // empty block: jump to its exit
@@ -153,7 +162,7 @@ void main()
 #endif
 #ifdef DOVR_OCCLUSION
       color *= texture(visibilityStack,
-        vec3(gl_FragCoord.xy * stackScale, (float(j) + 0.5) / stackDepth)).r;
+        vec3(gl_FragCoord.xy * stackScale, (float(j) + 0.5 + offset) / stackDepth)).r;
 #endif
       eye += (1.0 - eye.a) * vec4(color * alpha, alpha);
       if (eye.a >= terminationOpacity)

@@ -24,7 +24,8 @@ vtk_add_test_cxx(dovrCxxTests tests
   TestDOScalarTypes.cxx
   TestDOBadInput.cxx
   TestDOSliceGeometry.cxx
-  TestDOUserMatrix.cxx)
+  TestDOUserMatrix.cxx
+  TestDOStateRestore.cxx)
 
 vtk_test_cxx_executable(dovrCxxTests tests
   RENDERING_FACTORY

@@ -95,7 +95,8 @@ std::string DefaultInput()
   }
   std::cerr << "dovr-render: " << path << " is missing; running " << script << "\n";
   // The script's output goes to stderr so that stdout keeps only our summary.
-  auto quote = [](const std::string& s) {
+  auto quote = [](const std::string& s)
+  {
     std::string q = "'";
     for (char c : s)
     {
@@ -103,8 +104,7 @@ std::string DefaultInput()
     }
     return q + "'";
   };
-  const std::string command =
-    "DOVR_DATA_DIR=" + quote(dir) + " bash " + quote(script) + " 1>&2";
+  const std::string command = "DOVR_DATA_DIR=" + quote(dir) + " bash " + quote(script) + " 1>&2";
   const int status = std::system(command.c_str());
   if (status != 0 || !fs::exists(path, ec))
   {
@@ -188,8 +188,9 @@ void WritePng(vtkRenderWindow* window, const std::string& path, const std::strin
 }
 
 // Linear float RGBA of the last frame, alpha 1 (see --help).
-std::vector<float> FloatImage(vtkRenderWindow* window, vtkDirectionalOcclusionVolumeMapper* doMapper,
-  const std::array<double, 3>& bg, int width, int height)
+std::vector<float> FloatImage(vtkRenderWindow* window,
+  vtkDirectionalOcclusionVolumeMapper* doMapper, const std::array<double, 3>& bg, int width,
+  int height)
 {
   const size_t pixels = static_cast<size_t>(width) * height;
   std::vector<float> rgba(4 * pixels);
@@ -379,8 +380,8 @@ int Run(const Options& opt)
     volume->GetBounds(bounds);
     planeRep->SetPlaceFactor(1.0);
     planeRep->PlaceWidget(bounds);
-    planeRep->SetOrigin(0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
-      0.5 * (bounds[4] + bounds[5]));
+    planeRep->SetOrigin(
+      0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5]));
     // Facing the default camera and keeping the front half: pushing the plane
     // peels the head from the face inwards.
     planeRep->SetNormal(0.0, 1.0, 0.0);

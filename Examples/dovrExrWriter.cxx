@@ -46,8 +46,8 @@ bool WriteExrRgba(
     {
       header.channels().insert(names[c], Imf::Channel(Imf::FLOAT));
       frameBuffer.insert(names[c],
-        Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(planes.data() + c * pixels),
-          sizeof(float), sizeof(float) * width));
+        Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(planes.data() + c * pixels), sizeof(float),
+          sizeof(float) * width));
     }
     Imf::OutputFile file(path.c_str(), header);
     file.setFrameBuffer(frameBuffer);

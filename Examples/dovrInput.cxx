@@ -9,8 +9,8 @@
 #include "vtkImageData.h"
 #include "vtkImageShiftScale.h"
 #include "vtkImageWriter.h"
-#include "vtkMetaImageReader.h"
 #include "vtkLogger.h"
+#include "vtkMetaImageReader.h"
 #include "vtkNIFTIImageReader.h"
 #include "vtkNew.h"
 #include "vtkNrrdReader.h"
@@ -34,7 +34,8 @@ namespace
 {
 bool EndsWith(const std::string& s, const std::string& suffix)
 {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+    s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 // "ERROR: In file.cxx, line 12\nvtkFoo (0x1234): text\n\n" -> "text".
@@ -78,7 +79,8 @@ public:
     this->Callback->SetClientData(this);
     this->Callback->SetCallback(&ErrorTrap::OnError);
     this->AlgorithmTag = algorithm->AddObserver(vtkCommand::ErrorEvent, this->Callback);
-    this->ExecutiveTag = algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, this->Callback);
+    this->ExecutiveTag =
+      algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, this->Callback);
     this->PreviousWindow = vtkOutputWindow::GetInstance();
     vtkOutputWindow::SetInstance(this->Window);
     // vtkLogger prints errors of objects without observers straight to stderr.
@@ -368,8 +370,8 @@ bool ValidateVolume(vtkImageData* image, std::string& error)
   }
   if (scalars->GetNumberOfTuples() != image->GetNumberOfPoints())
   {
-    error = "the scalars have " + std::to_string(scalars->GetNumberOfTuples()) +
-      " values for " + std::to_string(image->GetNumberOfPoints()) + " points";
+    error = "the scalars have " + std::to_string(scalars->GetNumberOfTuples()) + " values for " +
+      std::to_string(image->GetNumberOfPoints()) + " points";
     return false;
   }
   return true;

@@ -174,10 +174,12 @@ Options ParseCommandLine(int argc, char* argv[])
   {
     const std::string arg = argv[i];
     // The next value of an option that takes one.
-    auto value = [&](int n = 0) -> std::string {
+    auto value = [&](int n = 0) -> std::string
+    {
       if (i + 1 + n >= argc)
       {
-        Usage(arg + " needs " + (n == 0 ? std::string("a value") : std::to_string(n + 1) + " values"));
+        Usage(
+          arg + " needs " + (n == 0 ? std::string("a value") : std::to_string(n + 1) + " values"));
       }
       return argv[i + 1 + n];
     };
@@ -277,7 +279,8 @@ Options ParseCommandLine(int argc, char* argv[])
       {
         if (rgb[c] < 0.0 || rgb[c] > 1.0)
         {
-          Usage("--background: components must be in [0, 1], got '" + std::string(argv[i + 1]) + "'");
+          Usage(
+            "--background: components must be in [0, 1], got '" + std::string(argv[i + 1]) + "'");
         }
         opt.Background[c] = rgb[c];
       }

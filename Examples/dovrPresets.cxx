@@ -95,8 +95,9 @@ bool ReadTransferFunctionFile(const std::string& path, TransferFunction& tf, std
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
   {
-    error = path + (std::filesystem::exists(path, ec) ? ": not a regular file"
-                                                       : ": no such transfer-function file");
+    error = path +
+      (std::filesystem::exists(path, ec) ? ": not a regular file"
+                                         : ": no such transfer-function file");
     return false;
   }
   std::ifstream in(path);
@@ -113,7 +114,8 @@ bool ReadTransferFunctionFile(const std::string& path, TransferFunction& tf, std
   while (std::getline(in, line))
   {
     ++lineNumber;
-    auto fail = [&](const std::string& message) {
+    auto fail = [&](const std::string& message)
+    {
       error = path + ":" + std::to_string(lineNumber) + ": " + message;
       return false;
     };
@@ -161,7 +163,8 @@ bool ReadTransferFunctionFile(const std::string& path, TransferFunction& tf, std
       values.push_back(v);
     }
 
-    auto expect = [&](size_t n) {
+    auto expect = [&](size_t n)
+    {
       if (values.size() != n)
       {
         return fail("'" + keyword + "' takes " + std::to_string(n) + " number" +
@@ -169,7 +172,8 @@ bool ReadTransferFunctionFile(const std::string& path, TransferFunction& tf, std
       }
       return true;
     };
-    auto inUnit = [&](double v, const char* what) {
+    auto inUnit = [&](double v, const char* what)
+    {
       if (v < 0.0 || v > 1.0)
       {
         return fail(std::string(what) + " must be in [0, 1]");
@@ -224,9 +228,9 @@ bool ReadTransferFunctionFile(const std::string& path, TransferFunction& tf, std
       {
         return false;
       }
-      (keyword == "ambient" ? parsed.Ambient
-                            : keyword == "diffuse" ? parsed.Diffuse : parsed.Specular) =
-        values[0];
+      (keyword == "ambient"      ? parsed.Ambient
+          : keyword == "diffuse" ? parsed.Diffuse
+                                 : parsed.Specular) = values[0];
     }
     else // specular-power
     {
@@ -271,7 +275,8 @@ void LayerTransferFunction(TransferFunction& base, const TransferFunction& overr
   {
     base.Gradient = overrides.Gradient;
   }
-  auto layer = [](auto& to, const auto& from) {
+  auto layer = [](auto& to, const auto& from)
+  {
     if (from)
     {
       to = from;

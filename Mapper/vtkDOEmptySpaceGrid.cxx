@@ -33,13 +33,16 @@ bool vtkDOEmptySpaceGrid::Update(vtkOpenGLRenderWindow* context, vtkDataArray* s
     vtkIdType id = 0;
     for (int k = 0; k < dims[2]; ++k)
     {
-      const int k0 = std::max(0, (k - 1) / BlockSize), k1 = std::min(this->Blocks[2] - 1, (k + 1) / BlockSize);
+      const int k0 = std::max(0, (k - 1) / BlockSize),
+                k1 = std::min(this->Blocks[2] - 1, (k + 1) / BlockSize);
       for (int j = 0; j < dims[1]; ++j)
       {
-        const int j0 = std::max(0, (j - 1) / BlockSize), j1 = std::min(this->Blocks[1] - 1, (j + 1) / BlockSize);
+        const int j0 = std::max(0, (j - 1) / BlockSize),
+                  j1 = std::min(this->Blocks[1] - 1, (j + 1) / BlockSize);
         for (int i = 0; i < dims[0]; ++i, ++id)
         {
-          const int i0 = std::max(0, (i - 1) / BlockSize), i1 = std::min(this->Blocks[0] - 1, (i + 1) / BlockSize);
+          const int i0 = std::max(0, (i - 1) / BlockSize),
+                    i1 = std::min(this->Blocks[0] - 1, (i + 1) / BlockSize);
           const float v = static_cast<float>(scalars->GetComponent(id, 0));
           for (int bk = k0; bk <= k1; ++bk)
           {
@@ -47,7 +50,8 @@ bool vtkDOEmptySpaceGrid::Update(vtkOpenGLRenderWindow* context, vtkDataArray* s
             {
               for (int bi = i0; bi <= i1; ++bi)
               {
-                const size_t b = (static_cast<size_t>(bk) * this->Blocks[1] + bj) * this->Blocks[0] + bi;
+                const size_t b =
+                  (static_cast<size_t>(bk) * this->Blocks[1] + bj) * this->Blocks[0] + bi;
                 this->BlockMin[b] = std::min(this->BlockMin[b], v);
                 this->BlockMax[b] = std::max(this->BlockMax[b], v);
               }
@@ -74,7 +78,8 @@ bool vtkDOEmptySpaceGrid::Update(vtkOpenGLRenderWindow* context, vtkDataArray* s
     nextVisible[i] = opacity[i] > 0.0f ? i : nextVisible[i + 1];
   }
   const double width = tableRange[1] - tableRange[0];
-  auto entry = [&](double s, bool roundUp) {
+  auto entry = [&](double s, bool roundUp)
+  {
     const double x = width > 0.0 ? (s - tableRange[0]) / width * (n - 1) : 0.0;
     const double e = roundUp ? std::ceil(x) : std::floor(x);
     return static_cast<int>(std::min<double>(n - 1, std::max<double>(0.0, e)));
@@ -172,7 +177,7 @@ void vtkDOEmptySpaceGrid::ReleaseGraphicsResources(vtkWindow* window)
 void vtkDOEmptySpaceGrid::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Blocks: " << this->Blocks[0] << " " << this->Blocks[1] << " "
-     << this->Blocks[2] << "\n";
+  os << indent << "Blocks: " << this->Blocks[0] << " " << this->Blocks[1] << " " << this->Blocks[2]
+     << "\n";
   os << indent << "OccupiedFraction: " << this->GetOccupiedFraction() << "\n";
 }

@@ -28,7 +28,8 @@ bool vtkDOExtinctionVolume::Update(vtkOpenGLRenderWindow* context, vtkDataArray*
   }
 
   const int n = static_cast<int>(opacity.size());
-  const double scale = tableRange[1] > tableRange[0] ? (n - 1) / (tableRange[1] - tableRange[0]) : 0.0;
+  const double scale =
+    tableRange[1] > tableRange[0] ? (n - 1) / (tableRange[1] - tableRange[0]) : 0.0;
 
   const size_t blocks = static_cast<size_t>(this->Blocks[0]) * this->Blocks[1] * this->Blocks[2];
   std::vector<float> sum(blocks, 0.0f);
@@ -38,12 +39,14 @@ bool vtkDOExtinctionVolume::Update(vtkOpenGLRenderWindow* context, vtkDataArray*
   {
     for (int j = 0; j < dims[1]; ++j)
     {
-      const size_t row = (static_cast<size_t>(k / Factor) * this->Blocks[1] + j / Factor) * this->Blocks[0];
+      const size_t row =
+        (static_cast<size_t>(k / Factor) * this->Blocks[1] + j / Factor) * this->Blocks[0];
       for (int i = 0; i < dims[0]; ++i, ++id)
       {
         // The opacity table is linear between entries, like the GPU lookup;
         // the optical depth per unit distance is -ln(1 - a).
-        const double x = std::min<double>(n - 1, std::max(0.0, (scalars->GetComponent(id, 0) - tableRange[0]) * scale));
+        const double x = std::min<double>(
+          n - 1, std::max(0.0, (scalars->GetComponent(id, 0) - tableRange[0]) * scale));
         const int e = std::min(n - 2, static_cast<int>(x));
         const double t = x - e;
         const double a = (1.0 - t) * opacity[e] + t * opacity[e + 1];
@@ -96,6 +99,6 @@ void vtkDOExtinctionVolume::ReleaseGraphicsResources(vtkWindow* window)
 void vtkDOExtinctionVolume::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Blocks: " << this->Blocks[0] << " " << this->Blocks[1] << " "
-     << this->Blocks[2] << "\n";
+  os << indent << "Blocks: " << this->Blocks[0] << " " << this->Blocks[1] << " " << this->Blocks[2]
+     << "\n";
 }

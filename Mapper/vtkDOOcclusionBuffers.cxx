@@ -70,8 +70,8 @@ void DrawBuffers(vtkOpenGLState* state, int count)
 bool vtkDOOcclusionBuffers::Allocate(vtkOpenGLRenderWindow* context, int width, int height,
   bool occlusion, int occlusionFactor, int stackDepth)
 {
-  const bool same = context == this->Context && width == this->Width &&
-    height == this->Height && occlusion == this->HasOcclusion &&
+  const bool same = context == this->Context && width == this->Width && height == this->Height &&
+    occlusion == this->HasOcclusion &&
     (!occlusion || (occlusionFactor == this->OcclusionFactor && stackDepth == this->StackDepth)) &&
     this->Eye[0]->GetHandle();
   if (same)
@@ -124,8 +124,8 @@ bool vtkDOOcclusionBuffers::Allocate(vtkOpenGLRenderWindow* context, int width, 
   state->PopFramebufferBindings();
   if (!ok)
   {
-    vtkErrorMacro("Could not create the float render targets of "
-      << width << "x" << height << " pixels: " << status);
+    vtkErrorMacro("Could not create the float render targets of " << width << "x" << height
+                                                                  << " pixels: " << status);
     this->ReleaseGraphicsResources(context);
   }
   return ok;
@@ -283,8 +283,8 @@ void vtkDOOcclusionBuffers::BindOcclusionTarget(int k, int firstLayer, int layer
   // layer, so the stack layers are attached here directly.
   for (int m = 0; m < layers; ++m)
   {
-    glFramebufferTextureLayer(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT1 + m,
-      this->Stack->GetHandle(), 0, firstLayer + m);
+    glFramebufferTextureLayer(
+      GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT1 + m, this->Stack->GetHandle(), 0, firstLayer + m);
   }
   DrawBuffers(this->Context->GetState(), 1 + layers);
 }
@@ -311,7 +311,7 @@ void vtkDOOcclusionBuffers::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Size: " << this->Width << "x" << this->Height << "\n";
   os << indent << "Occlusion: " << (this->HasOcclusion ? "on" : "off") << ", "
-     << this->OcclusionWidth << "x" << this->OcclusionHeight << " (factor "
-     << this->OcclusionFactor << ")\n";
+     << this->OcclusionWidth << "x" << this->OcclusionHeight << " (factor " << this->OcclusionFactor
+     << ")\n";
   os << indent << "StackDepth: " << this->StackDepth << "\n";
 }

@@ -56,8 +56,7 @@ public:
    * use and bound (ready for uniforms). nullptr, with an error, if it does not
    * compile.
    */
-  vtkOpenGLQuadHelper* BindOcclusionProgram(
-    vtkOpenGLRenderWindow* context, const SliceFeatures& f);
+  vtkOpenGLQuadHelper* BindOcclusionProgram(vtkOpenGLRenderWindow* context, const SliceFeatures& f);
   vtkOpenGLQuadHelper* BindEyeProgram(vtkOpenGLRenderWindow* context, const SliceFeatures& f);
 
   /// The composite program, bound.

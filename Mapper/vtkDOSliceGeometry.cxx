@@ -49,8 +49,8 @@ bool vtkDOSliceGeometry::Update(vtkImageData* image, vtkMatrix4x4* volumeMatrix,
 
   int extent[6];
   image->GetExtent(extent);
-  const glm::dvec3 dims(extent[1] - extent[0] + 1, extent[3] - extent[2] + 1,
-    extent[5] - extent[4] + 1);
+  const glm::dvec3 dims(
+    extent[1] - extent[0] + 1, extent[3] - extent[2] + 1, extent[5] - extent[4] + 1);
 
   // texture -> index (voxel centres at (i + 1/2) / n) -> physical -> world -> eye
   glm::dmat4 textureToIndex(1.0);
@@ -79,8 +79,7 @@ bool vtkDOSliceGeometry::Update(vtkImageData* image, vtkMatrix4x4* volumeMatrix,
     indexToTexture[a][a] = 1.0 / dims[a];
   }
   this->GradientToEye = glm::transpose(glm::inverse(glm::dmat3(textureToEye) * indexToTexture));
-  this->GradientToWorld =
-    glm::transpose(glm::inverse(glm::dmat3(textureToWorld) * indexToTexture));
+  this->GradientToWorld = glm::transpose(glm::inverse(glm::dmat3(textureToWorld) * indexToTexture));
 
   for (int a = 0; a < 3; ++a)
   {

@@ -82,10 +82,7 @@ public:
   AffinePatch GetEyePatch(int i, const std::array<double, 4>& pixels) const;
   AffinePatch GetTexturePatch(int i, const std::array<double, 4>& pixels) const;
   AffinePatch GetEyePatch(int i) const { return this->GetEyePatch(i, this->RectPixels()); }
-  AffinePatch GetTexturePatch(int i) const
-  {
-    return this->GetTexturePatch(i, this->RectPixels());
-  }
+  AffinePatch GetTexturePatch(int i) const { return this->GetTexturePatch(i, this->RectPixels()); }
 
   /// The screen rectangle as (x0, y0, x1, y1).
   std::array<double, 4> RectPixels() const

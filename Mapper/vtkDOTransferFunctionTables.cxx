@@ -16,8 +16,8 @@ vtkDOTransferFunctionTables::~vtkDOTransferFunctionTables() = default;
 
 namespace
 {
-bool Upload(vtkTextureObject* texture, vtkOpenGLRenderWindow* context, int width, int components,
-  float* data)
+bool Upload(
+  vtkTextureObject* texture, vtkOpenGLRenderWindow* context, int width, int components, float* data)
 {
   texture->SetContext(context);
   texture->ReleaseGraphicsResources(context);
@@ -99,8 +99,7 @@ bool vtkDOTransferFunctionTables::Update(
     return false;
   }
 
-  this->UsesGradientOpacity = property->GetTransferFunctionMode() ==
-      vtkVolumeProperty::TF_1D &&
+  this->UsesGradientOpacity = property->GetTransferFunctionMode() == vtkVolumeProperty::TF_1D &&
     property->HasGradientOpacity(0) && !property->GetDisableGradientOpacity(0);
   std::vector<float> gradient(GradientTableSize, 1.0f);
   this->GradientRange[0] = 0.0;

@@ -39,8 +39,8 @@ public:
    * Rebuild the tables if `property` or `scalarRange` changed since the last
    * build. Returns false if a texture could not be created.
    */
-  bool Update(vtkOpenGLRenderWindow* context, vtkVolumeProperty* property,
-    const double scalarRange[2]);
+  bool Update(
+    vtkOpenGLRenderWindow* context, vtkVolumeProperty* property, const double scalarRange[2]);
 
   vtkTextureObject* GetColorOpacityTexture() { return this->ColorOpacity; }
   vtkTextureObject* GetGradientOpacityTexture() { return this->GradientOpacity; }

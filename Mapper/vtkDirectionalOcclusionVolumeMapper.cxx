@@ -85,8 +85,8 @@ bool vtkDirectionalOcclusionVolumeMapper::UpdateResources(vtkOpenGLRenderWindow*
   int occlusionFactor)
 {
   // Each piece re-does its work only when what it depends on changed.
-  if (!this->VolumeTexture->Update(context, input, scalars,
-        property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION) ||
+  if (!this->VolumeTexture->Update(
+        context, input, scalars, property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION) ||
     !this->Tables->Update(context, property, this->VolumeTexture->GetScalarRange()))
   {
     return false;
@@ -102,8 +102,8 @@ bool vtkDirectionalOcclusionVolumeMapper::UpdateResources(vtkOpenGLRenderWindow*
     (!this->UsesPrefilteredExtinction() ||
       this->Extinction->Update(
         context, scalars, dims, scalarsTime, opacity, tableRange, tablesTime)) &&
-    this->Buffers->Allocate(context, size[0], size[1], this->DirectionalOcclusion,
-      occlusionFactor, this->StackDepth(size, occlusionFactor));
+    this->Buffers->Allocate(context, size[0], size[1], this->DirectionalOcclusion, occlusionFactor,
+      this->StackDepth(size, occlusionFactor));
 }
 
 bool vtkDirectionalOcclusionVolumeMapper::UsesPrefilteredExtinction()
@@ -133,14 +133,13 @@ bool vtkDirectionalOcclusionVolumeMapper::ValidateInput(vtkImageData* input, vtk
   input->GetDimensions(dims);
   if (input->GetNumberOfPoints() == 0 || dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
   {
-    vtkErrorMacro("The input image is empty or flat (" << dims[0] << "x" << dims[1] << "x"
-                                                       << dims[2]
-                                                       << "); at least 2 points per axis needed.");
+    vtkErrorMacro("The input image is empty or flat ("
+      << dims[0] << "x" << dims[1] << "x" << dims[2] << "); at least 2 points per axis needed.");
     return false;
   }
   int cellFlag = 0;
-  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(input, this->ScalarMode,
-    this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
+    input, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
   if (!scalars || cellFlag)
   {
     vtkErrorMacro("The input has no point scalars to render"
@@ -212,15 +211,14 @@ void vtkDirectionalOcclusionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vo
   context->MakeCurrent();
 
   int cellFlag = 0;
-  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(input, this->ScalarMode,
-    this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
+    input, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
   vtkVolumeProperty* property = vol->GetProperty();
 
   int size[2], origin[2];
   ren->GetTiledSizeAndOrigin(size, size + 1, origin, origin + 1);
-  const double sampleDistance = this->SampleDistance > 0.0
-    ? this->SampleDistance
-    : this->ComputeSampleDistance(input, vol);
+  const double sampleDistance =
+    this->SampleDistance > 0.0 ? this->SampleDistance : this->ComputeSampleDistance(input, vol);
   this->LastSampleDistance = sampleDistance;
 
   vtkNew<vtkDOSliceGeometry> geometry;
@@ -232,11 +230,11 @@ void vtkDirectionalOcclusionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vo
 
   double contentBox[6];
   const bool hasContent = this->EmptySpace->GetOccupiedBox(contentBox);
-  const bool visible = hasContent && geometry->Update(input, vol->GetMatrix(), ren->GetActiveCamera(),
-    ren->GetTiledAspectRatio(), size, sampleDistance, this->MaximumNumberOfSlices,
-    occlusionFactor, hasContent ? contentBox : nullptr);
-  if (visible && geometry->GetSliceSpacing() > sampleDistance * 1.000001 &&
-    !this->WarnedSliceLimit)
+  const bool visible = hasContent &&
+    geometry->Update(input, vol->GetMatrix(), ren->GetActiveCamera(), ren->GetTiledAspectRatio(),
+      size, sampleDistance, this->MaximumNumberOfSlices, occlusionFactor,
+      hasContent ? contentBox : nullptr);
+  if (visible && geometry->GetSliceSpacing() > sampleDistance * 1.000001 && !this->WarnedSliceLimit)
   {
     vtkWarningMacro("MaximumNumberOfSlices (" << this->MaximumNumberOfSlices
                                               << ") reached: slices spread to "
@@ -397,8 +395,8 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
   vtkDOOcclusionBuffers* buffers = this->Buffers;
   std::vector<vtkTextureObject*> textures = { this->VolumeTexture->GetTexture(),
     this->Tables->GetColorOpacityTexture(), this->Tables->GetGradientOpacityTexture(),
-    this->EmptySpace->GetTexture(),
-    buffers->GetDepthTexture(), buffers->GetEyeTexture(0), buffers->GetEyeTexture(1) };
+    this->EmptySpace->GetTexture(), buffers->GetDepthTexture(), buffers->GetEyeTexture(0),
+    buffers->GetEyeTexture(1) };
   if (features.PrefilteredExtinction)
   {
     textures.push_back(this->Extinction->GetTexture());
@@ -441,8 +439,7 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
   {
     SetMat3(eyeProgram, "gradientToEye", geometry->GetIndexGradientToEye());
     const double* range = this->VolumeTexture->GetScalarRange();
-    eyeProgram->SetUniformf(
-      "gradientThreshold", static_cast<float>(1e-4 * (range[1] - range[0])));
+    eyeProgram->SetUniformf("gradientThreshold", static_cast<float>(1e-4 * (range[1] - range[0])));
     this->SetLightingUniforms(ren, vol, eyeProgram);
   }
 
@@ -480,7 +477,8 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
   }
 
   auto setPatch = [](vtkShaderProgram* program, const vtkDOSliceGeometry::AffinePatch& eye,
-                    const vtkDOSliceGeometry::AffinePatch& tex) {
+                    const vtkDOSliceGeometry::AffinePatch& tex)
+  {
     SetVec3(program, "eyeOrigin", eye.Origin);
     SetVec3(program, "eyeU", eye.U);
     SetVec3(program, "eyeV", eye.V);

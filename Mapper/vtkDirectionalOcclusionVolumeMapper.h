@@ -24,10 +24,10 @@
 
 #include "dovrDirectionalOcclusionModule.h" // for export macro
 #include "vtkNew.h"                         // for vtkNew
-#include "vtkWeakPointer.h"                  // for vtkWeakPointer
+#include "vtkWeakPointer.h"                 // for vtkWeakPointer
 
-#include <vector> // for std::vector
 #include "vtkVolumeMapper.h"
+#include <vector> // for std::vector
 
 
 class vtkDOConeKernel;

@@ -67,8 +67,8 @@ int TestDOConeAngle(int, char*[])
         worst[pass] = std::max(worst[pass], std::abs(f[i] - (a - 0.5 * a * a)));
       }
     }
-    std::cout << "cone 0: largest |C - (A - A^2/2)| " << worst[0] << " at spacing h, "
-              << worst[1] << " at h/2\n";
+    std::cout << "cone 0: largest |C - (A - A^2/2)| " << worst[0] << " at spacing h, " << worst[1]
+              << " at h/2\n";
     if (worst[1] > 0.02)
     {
       return dovrTest::Fail("ConeAngle 0 is not the hard occlusion of the model");
@@ -90,7 +90,8 @@ int TestDOConeAngle(int, char*[])
   camera->SetViewUp(0, 1, 0);
   scene.Renderer->ResetCamera();
   // Brightness of the backdrop just right of the plate's silhouette.
-  auto besidePlate = [&](double angle) {
+  auto besidePlate = [&](double angle)
+  {
     scene.Mapper->SetConeAngle(angle);
     const std::vector<float> f = scene.RenderFloat();
     double sum = 0.0;

@@ -16,8 +16,8 @@ int TestDOCropping(int argc, char* argv[])
   double b[6];
   head->GetBounds(b);
   scene.Mapper->CroppingOn();
-  scene.Mapper->SetCroppingRegionPlanes(b[0], 0.5 * (b[0] + b[1]), b[2], 0.5 * (b[2] + b[3]),
-    b[4], 0.5 * (b[4] + b[5]));
+  scene.Mapper->SetCroppingRegionPlanes(
+    b[0], 0.5 * (b[0] + b[1]), b[2], 0.5 * (b[2] + b[3]), b[4], 0.5 * (b[4] + b[5]));
   scene.Mapper->SetCroppingRegionFlagsToSubVolume();
   scene.FrontView();
   scene.Renderer->GetActiveCamera()->Azimuth(-30.0);

@@ -4,9 +4,9 @@
 
 int TestDOScalarTypes(int, char*[])
 {
-  const int types[] = { VTK_CHAR, VTK_SIGNED_CHAR, VTK_UNSIGNED_CHAR, VTK_SHORT,
-    VTK_UNSIGNED_SHORT, VTK_INT, VTK_UNSIGNED_INT, VTK_LONG, VTK_UNSIGNED_LONG, VTK_LONG_LONG,
-    VTK_UNSIGNED_LONG_LONG, VTK_FLOAT, VTK_DOUBLE };
+  const int types[] = { VTK_CHAR, VTK_SIGNED_CHAR, VTK_UNSIGNED_CHAR, VTK_SHORT, VTK_UNSIGNED_SHORT,
+    VTK_INT, VTK_UNSIGNED_INT, VTK_LONG, VTK_UNSIGNED_LONG, VTK_LONG_LONG, VTK_UNSIGNED_LONG_LONG,
+    VTK_FLOAT, VTK_DOUBLE };
   // Whole numbers in 0 .. 100, the same in every type.
   auto values = dovrTest::MakeBall(24, VTK_DOUBLE, 100.0);
   vtkDataArray* v = values->GetPointData()->GetScalars();
@@ -30,7 +30,8 @@ int TestDOScalarTypes(int, char*[])
     const std::vector<float> f = scene.RenderFloat();
     if (dovrTest::Mean(f) <= 0.0)
     {
-      return dovrTest::Fail(std::string("nothing rendered for type ") + vtkImageScalarTypeNameMacro(type));
+      return dovrTest::Fail(
+        std::string("nothing rendered for type ") + vtkImageScalarTypeNameMacro(type));
     }
     if (reference.empty())
     {

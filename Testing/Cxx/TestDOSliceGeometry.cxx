@@ -42,14 +42,15 @@ int TestDOSliceGeometry(int, char*[])
   failures += Check(g->GetNumberOfSlices() == 60, "slice count from depth / spacing");
   failures += Check(std::abs(g->GetSliceDepth(0) - 85.25) < 1e-9, "first slice half a step in");
   const auto& rect = g->GetScreenRect();
-  failures += Check(rect[0] > 0 && rect[1] > 0 && rect[0] + rect[2] < 200 &&
-      rect[1] + rect[3] < 100,
-    "rectangle inside the viewport for a box fully in view");
+  failures +=
+    Check(rect[0] > 0 && rect[1] > 0 && rect[0] + rect[2] < 200 && rect[1] + rect[3] < 100,
+      "rectangle inside the viewport for a box fully in view");
 
   // The eye patch of a slice must project back onto the rectangle's corners.
   const vtkDOSliceGeometry::AffinePatch eye = g->GetEyePatch(10);
   vtkMatrix4x4* p = camera->GetProjectionTransformMatrix(2.0, -1, 1);
-  auto ndcX = [&](const vtkDOSliceGeometry::Vec3& e) {
+  auto ndcX = [&](const vtkDOSliceGeometry::Vec3& e)
+  {
     const double in[4] = { e.x, e.y, e.z, 1.0 };
     double out[4];
     p->MultiplyPoint(in, out);
@@ -57,9 +58,9 @@ int TestDOSliceGeometry(int, char*[])
   };
   const double expected = 2.0 * rect[0] / 200 - 1.0;
   failures += Check(std::abs(ndcX(eye.Origin) - expected) < 1e-9, "patch origin at the rectangle");
-  failures += Check(
-    std::abs(ndcX(eye.Origin + eye.U) - (2.0 * (rect[0] + rect[2]) / 200 - 1.0)) < 1e-9,
-    "patch U spans the rectangle");
+  failures +=
+    Check(std::abs(ndcX(eye.Origin + eye.U) - (2.0 * (rect[0] + rect[2]) / 200 - 1.0)) < 1e-9,
+      "patch U spans the rectangle");
   failures += Check(std::abs(eye.Origin.z + g->GetSliceDepth(10)) < 1e-9, "patch at slice depth");
 
   // Texture coordinates of voxel centres: the box is [0.5/n, 1 - 0.5/n].

@@ -14,8 +14,8 @@
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkPolyDataMapper2D.h"
-#include "vtkProperty2D.h"
 #include "vtkProperty.h"
+#include "vtkProperty2D.h"
 #include "vtkSphereSource.h"
 
 int TestDOStateRestore(int, char*[])
@@ -63,7 +63,8 @@ int TestDOStateRestore(int, char*[])
   scene.Renderer->AddActor2D(overlay);
 
   // The square (left half, pixels 34..45 of 80) and the whole right half.
-  auto afterVolume = [&]() {
+  auto afterVolume = [&]()
+  {
     const std::vector<float> rgb = scene.RenderRGB();
     std::vector<float> half;
     for (int y = 0; y < 80; ++y)

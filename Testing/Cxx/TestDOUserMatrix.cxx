@@ -14,7 +14,8 @@ int TestDOUserMatrix(int, char*[])
   b->SetSpacing(1.0 / 31, 1.0 / 31, 1.0 / 31);
   b->SetOrigin(-0.5, -0.5, -0.5);
 
-  auto render = [](vtkImageData* image, vtkTransform* transform) {
+  auto render = [](vtkImageData* image, vtkTransform* transform)
+  {
     dovrTest::Scene scene(image, 80, 80);
     dovrTest::ApplyWhite(scene.Property, 1.0, 0.3);
     scene.Property->SetScalarOpacityUnitDistance(0.1);

@@ -25,7 +25,9 @@ vtk_add_test_cxx(dovrCxxTests tests
   TestDOBadInput.cxx
   TestDOSliceGeometry.cxx
   TestDOUserMatrix.cxx
-  TestDOStateRestore.cxx)
+  TestDOStateRestore.cxx
+  TestDOClippedOcclusion.cxx
+  TestDOGradientOpacityAndInterpolation.cxx)
 
 vtk_test_cxx_executable(dovrCxxTests tests
   RENDERING_FACTORY

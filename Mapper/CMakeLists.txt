@@ -31,7 +31,7 @@ endforeach ()
 vtk_module_add_module(DOVR::DirectionalOcclusion
   CLASSES          vtkDirectionalOcclusionVolumeMapper
   PRIVATE_CLASSES  ${private_classes}
-  SOURCES          ${shader_sources}
-  PRIVATE_HEADERS  ${shader_headers})
+  SOURCES          ${shader_sources} vtkDOTextures.cxx
+  PRIVATE_HEADERS  ${shader_headers} vtkDOTextures.h)
 vtk_module_link(DOVR::DirectionalOcclusion PRIVATE glm::glm)
 vtk_module_compile_options(DOVR::DirectionalOcclusion PRIVATE ${DOVR_WARNING_FLAGS})

@@ -1,5 +1,7 @@
 #include "vtkDOEmptySpaceGrid.h"
 
+#include "vtkDOTextures.h"
+
 #include "vtkDataArray.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -112,22 +114,12 @@ bool vtkDOEmptySpaceGrid::Update(vtkOpenGLRenderWindow* context, vtkDataArray* s
     }
   }
 
-  this->Texture->SetContext(context);
-  this->Texture->ReleaseGraphicsResources(context);
-  this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
-  this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
-  this->Texture->SetWrapR(vtkTextureObject::ClampToEdge);
-  this->Texture->SetMinificationFilter(vtkTextureObject::Nearest);
-  this->Texture->SetMagnificationFilter(vtkTextureObject::Nearest);
-  if (!this->Texture->Create3DFromRaw(this->Blocks[0], this->Blocks[1], this->Blocks[2], 1,
-        VTK_UNSIGNED_CHAR, this->Occupied.data()))
+  if (!vtkDOTextures::Create3D(
+        this->Texture, context, this->Blocks, 1, VTK_UNSIGNED_CHAR, this->Occupied.data(), false))
   {
     vtkErrorMacro("Could not create the empty-space texture.");
     return false;
   }
-  this->Texture->Activate();
-  this->Texture->SendParameters();
-  this->Texture->Deactivate();
   this->OccupancyScalarsTime = this->RangesTime;
   this->OccupancyOpacityTime = opacityTime;
   return true;

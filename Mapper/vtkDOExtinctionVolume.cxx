@@ -1,5 +1,7 @@
 #include "vtkDOExtinctionVolume.h"
 
+#include "vtkDOTextures.h"
+
 #include "vtkDataArray.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -60,22 +62,12 @@ bool vtkDOExtinctionVolume::Update(vtkOpenGLRenderWindow* context, vtkDataArray*
     sum[b] = count[b] ? sum[b] / count[b] : 0.0f;
   }
 
-  this->Texture->SetContext(context);
-  this->Texture->ReleaseGraphicsResources(context);
-  this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
-  this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
-  this->Texture->SetWrapR(vtkTextureObject::ClampToEdge);
-  this->Texture->SetMinificationFilter(vtkTextureObject::Linear);
-  this->Texture->SetMagnificationFilter(vtkTextureObject::Linear);
-  if (!this->Texture->Create3DFromRaw(
-        this->Blocks[0], this->Blocks[1], this->Blocks[2], 1, VTK_FLOAT, sum.data()))
+  if (!vtkDOTextures::Create3D(
+        this->Texture, context, this->Blocks, 1, VTK_FLOAT, sum.data(), true))
   {
     vtkErrorMacro("Could not create the extinction texture.");
     return false;
   }
-  this->Texture->Activate();
-  this->Texture->SendParameters();
-  this->Texture->Deactivate();
   this->ScalarsTime = scalarsTime;
   this->OpacityTime = opacityTime;
   return true;

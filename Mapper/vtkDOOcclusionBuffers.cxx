@@ -1,5 +1,7 @@
 #include "vtkDOOcclusionBuffers.h"
 
+#include "vtkDOTextures.h"
+
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -13,36 +15,6 @@ vtkDOOcclusionBuffers::~vtkDOOcclusionBuffers() = default;
 
 namespace
 {
-void SetSampling(vtkTextureObject* texture, vtkOpenGLRenderWindow* context, bool linear)
-{
-  texture->SetContext(context);
-  texture->SetWrapS(vtkTextureObject::ClampToEdge);
-  texture->SetWrapT(vtkTextureObject::ClampToEdge);
-  texture->SetWrapR(vtkTextureObject::ClampToEdge);
-  const int filter = linear ? vtkTextureObject::Linear : vtkTextureObject::Nearest;
-  texture->SetMinificationFilter(filter);
-  texture->SetMagnificationFilter(filter);
-}
-
-void SendParameters(vtkTextureObject* texture)
-{
-  texture->Activate();
-  texture->SendParameters();
-  texture->Deactivate();
-}
-
-bool Allocate2D(vtkTextureObject* texture, vtkOpenGLRenderWindow* context, int width, int height,
-  int components, bool linear)
-{
-  SetSampling(texture, context, linear);
-  if (!texture->Allocate2D(width, height, components, VTK_FLOAT))
-  {
-    return false;
-  }
-  SendParameters(texture);
-  return true;
-}
-
 bool Complete(const char*& status)
 {
   return vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_DRAW_FRAMEBUFFER, status);
@@ -97,7 +69,7 @@ bool vtkDOOcclusionBuffers::Allocate(vtkOpenGLRenderWindow* context, int width, 
   bool ok = true;
   for (int k = 0; k < 2 && ok; ++k)
   {
-    ok = Allocate2D(this->Eye[k], context, width, height, 4, false);
+    ok = vtkDOTextures::Allocate2D(this->Eye[k], context, width, height, 4, false);
     if (ok)
     {
       this->EyeTargets[k]->SetContext(context);
@@ -137,20 +109,20 @@ bool vtkDOOcclusionBuffers::AllocateOcclusion()
   for (int k = 0; k < 2; ++k)
   {
     // Read between texels by the cone kernel, so filtered linearly.
-    if (!Allocate2D(
+    if (!vtkDOTextures::Allocate2D(
           this->Occlusion[k], context, this->OcclusionWidth, this->OcclusionHeight, 1, true))
     {
       return false;
     }
     this->OcclusionTargets[k]->SetContext(context);
   }
-  SetSampling(this->Stack, context, true);
+  vtkDOTextures::SetSampling(this->Stack, context, true);
   if (!this->Stack->Allocate3D(
         this->OcclusionWidth, this->OcclusionHeight, this->StackDepth, 1, VTK_FLOAT))
   {
     return false;
   }
-  SendParameters(this->Stack);
+  vtkDOTextures::SendParameters(this->Stack);
   return true;
 }
 
@@ -159,7 +131,7 @@ bool vtkDOOcclusionBuffers::AllocateDepth()
   // A blit copies depth only between equal formats, so the texture takes the
   // format of the scene's depth buffer (DepthFormat), found at capture time.
   vtkOpenGLRenderWindow* context = this->Context;
-  SetSampling(this->Depth, context, false);
+  vtkDOTextures::SetSampling(this->Depth, context, false);
   bool ok = false;
   switch (this->DepthFormat)
   {
@@ -171,7 +143,8 @@ bool vtkDOOcclusionBuffers::AllocateDepth()
       ok = this->Depth->AllocateDepth(this->Width, this->Height, this->DepthFormat);
       break;
   }
-  if (!ok || !Allocate2D(this->DepthColor, context, this->Width, this->Height, 4, false))
+  if (!ok ||
+    !vtkDOTextures::Allocate2D(this->DepthColor, context, this->Width, this->Height, 4, false))
   {
     return false;
   }

@@ -1,5 +1,7 @@
 #include "vtkDOTransferFunctionTables.h"
 
+#include "vtkDOTextures.h"
+
 #include "vtkColorTransferFunction.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -16,25 +18,6 @@ vtkDOTransferFunctionTables::~vtkDOTransferFunctionTables() = default;
 
 namespace
 {
-bool Upload(
-  vtkTextureObject* texture, vtkOpenGLRenderWindow* context, int width, int components, float* data)
-{
-  texture->SetContext(context);
-  texture->ReleaseGraphicsResources(context);
-  texture->SetWrapS(vtkTextureObject::ClampToEdge);
-  texture->SetWrapT(vtkTextureObject::ClampToEdge);
-  texture->SetMinificationFilter(vtkTextureObject::Linear);
-  texture->SetMagnificationFilter(vtkTextureObject::Linear);
-  if (!texture->Create2DFromRaw(width, 1, components, VTK_FLOAT, data))
-  {
-    return false;
-  }
-  texture->Activate();
-  texture->SendParameters();
-  texture->Deactivate();
-  return true;
-}
-
 void TextureMapping(const double range[2], int size, float& scale, float& shift)
 {
   const double width = range[1] - range[0];
@@ -93,7 +76,7 @@ bool vtkDOTransferFunctionTables::Update(
   {
     this->OpacityValues[i] = table[4 * i + 3];
   }
-  if (!Upload(this->ColorOpacity, context, n, 4, table.data()))
+  if (!vtkDOTextures::CreateTable(this->ColorOpacity, context, n, 4, table.data()))
   {
     vtkErrorMacro("Could not create the colour/opacity table texture.");
     return false;
@@ -119,7 +102,8 @@ bool vtkDOTransferFunctionTables::Update(
       gradient[i] = static_cast<float>(std::min(1.0, std::max(0.0, g[i])));
     }
   }
-  if (!Upload(this->GradientOpacity, context, GradientTableSize, 1, gradient.data()))
+  if (!vtkDOTextures::CreateTable(
+        this->GradientOpacity, context, GradientTableSize, 1, gradient.data()))
   {
     vtkErrorMacro("Could not create the gradient opacity table texture.");
     return false;

@@ -1,5 +1,7 @@
 #include "vtkDOVolumeTexture.h"
 
+#include "vtkDOTextures.h"
+
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkObjectFactory.h"
@@ -18,6 +20,7 @@ bool vtkDOVolumeTexture::Update(vtkOpenGLRenderWindow* context, vtkImageData* im
   int dims[3];
   image->GetDimensions(dims);
   this->Texture->SetContext(context);
+  const bool linear = linearInterpolation;
 
   const bool changed = !this->Texture->GetHandle() || scalars != this->UploadedArray ||
     scalars->GetMTime() > this->UploadTime || image->GetMTime() > this->UploadTime ||
@@ -53,11 +56,7 @@ bool vtkDOVolumeTexture::Update(vtkOpenGLRenderWindow* context, vtkImageData* im
     }
     scalars->GetRange(this->ScalarRange, 0);
 
-    this->Texture->ReleaseGraphicsResources(context);
-    this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
-    this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
-    this->Texture->SetWrapR(vtkTextureObject::ClampToEdge);
-    if (!this->Texture->Create3DFromRaw(dims[0], dims[1], dims[2], 1, VTK_FLOAT, data))
+    if (!vtkDOTextures::Create3D(this->Texture, context, dims, 1, VTK_FLOAT, data, linear))
     {
       vtkErrorMacro("Could not create the 3D texture of the volume.");
       return false;
@@ -68,14 +67,10 @@ bool vtkDOVolumeTexture::Update(vtkOpenGLRenderWindow* context, vtkImageData* im
     ++this->UploadCount;
   }
 
-  const int filter = linearInterpolation ? vtkTextureObject::Linear : vtkTextureObject::Nearest;
-  if (changed || this->Texture->GetMinificationFilter() != filter)
+  if (this->Texture->GetLinearMagnification() != linear)
   {
-    this->Texture->SetMinificationFilter(filter);
-    this->Texture->SetMagnificationFilter(filter);
-    this->Texture->Activate();
-    this->Texture->SendParameters();
-    this->Texture->Deactivate();
+    vtkDOTextures::SetSampling(this->Texture, context, linear);
+    vtkDOTextures::SendParameters(this->Texture);
   }
   return true;
 }

@@ -8,35 +8,6 @@
 
 namespace
 {
-vtkSmartPointer<vtkImageData> MakeScenery(int n, bool plate)
-{
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(n, n, n);
-  image->SetSpacing(1.0 / (n - 1), 1.0 / (n - 1), 1.0 / (n - 1));
-  image->SetOrigin(-0.5, -0.5, -0.5);
-  image->AllocateScalars(VTK_FLOAT, 1);
-  float* s = static_cast<float*>(image->GetScalarPointer());
-  for (int k = 0; k < n; ++k)
-  {
-    for (int j = 0; j < n; ++j)
-    {
-      for (int i = 0; i < n; ++i)
-      {
-        const double x = i / (n - 1.0) - 0.5, y = j / (n - 1.0) - 0.5, z = k / (n - 1.0) - 0.5;
-        float v = std::abs(z + 0.3) < 0.05 ? 0.5f : 0.0f; // backdrop, far from the camera
-        if (std::abs(z - 0.3) < 0.04 && std::abs(x) < 0.2 && std::abs(y) < 0.2)
-        {
-          // The plate, near the camera; without it, a trace that occludes
-          // nothing but keeps the occupied box, hence the slices, the same.
-          v = plate ? 1.0f : 1e-6f;
-        }
-        *s++ = v;
-      }
-    }
-  }
-  return image;
-}
-
 std::vector<float> Render(vtkImageData* image, bool clip, bool crop)
 {
   dovrTest::Scene scene(image, 96, 96);
@@ -77,8 +48,10 @@ double LargestDifference(const std::vector<float>& a, const std::vector<float>& 
 
 int TestDOClippedOcclusion(int, char*[])
 {
-  auto withPlate = MakeScenery(48, true);
-  auto withoutPlate = MakeScenery(48, false);
+  // Without the plate, a trace that occludes nothing but keeps the occupied
+  // box, hence the slices, the same.
+  auto withPlate = dovrTest::MakePlateAndBackdrop(48, 0.2, 1.0f);
+  auto withoutPlate = dovrTest::MakePlateAndBackdrop(48, 0.2, 1e-6f);
   const std::vector<float> reference = Render(withoutPlate, false, false);
   const std::vector<float> shadowed = Render(withPlate, false, false);
   const std::vector<float> clipped = Render(withPlate, true, false);

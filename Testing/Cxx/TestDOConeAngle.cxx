@@ -8,41 +8,6 @@
 //    0 does not show.
 #include "dovrTestScene.h"
 
-namespace
-{
-// A plate (x, y in [-0.15, 0.15], z near 0.3) in front of a slab (z near -0.3).
-vtkSmartPointer<vtkImageData> MakePlateAndBackdrop(int n)
-{
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(n, n, n);
-  image->SetSpacing(1.0 / (n - 1), 1.0 / (n - 1), 1.0 / (n - 1));
-  image->SetOrigin(-0.5, -0.5, -0.5);
-  image->AllocateScalars(VTK_FLOAT, 1);
-  float* s = static_cast<float*>(image->GetScalarPointer());
-  for (int k = 0; k < n; ++k)
-  {
-    for (int j = 0; j < n; ++j)
-    {
-      for (int i = 0; i < n; ++i)
-      {
-        const double x = i / (n - 1.0) - 0.5, y = j / (n - 1.0) - 0.5, z = k / (n - 1.0) - 0.5;
-        float v = 0.0f;
-        if (std::abs(z + 0.3) < 0.05)
-        {
-          v = 0.5f; // backdrop
-        }
-        if (std::abs(z - 0.3) < 0.04 && std::abs(x) < 0.15 && std::abs(y) < 0.15)
-        {
-          v = 1.0f; // plate
-        }
-        *s++ = v;
-      }
-    }
-  }
-  return image;
-}
-}
-
 int TestDOConeAngle(int, char*[])
 {
   // 1. Hard occlusion identity on a soft ball.
@@ -80,7 +45,7 @@ int TestDOConeAngle(int, char*[])
   }
 
   // 2. The halo beside an occluder.
-  auto scenery = MakePlateAndBackdrop(64);
+  auto scenery = dovrTest::MakePlateAndBackdrop(64, 0.15, 1.0f);
   dovrTest::Scene scene(scenery, 128, 128);
   dovrTest::ApplyWhite(scene.Property, 1.0, 1.0);
   scene.Renderer->GetActiveCamera()->ParallelProjectionOn();

@@ -1,0 +1,63 @@
+#include "vtkDOTextures.h"
+
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkTextureObject.h"
+
+namespace vtkDOTextures
+{
+void SetSampling(vtkTextureObject* texture, vtkOpenGLRenderWindow* context, bool linear)
+{
+  texture->SetContext(context);
+  texture->SetWrapS(vtkTextureObject::ClampToEdge);
+  texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  texture->SetWrapR(vtkTextureObject::ClampToEdge);
+  const int filter = linear ? vtkTextureObject::Linear : vtkTextureObject::Nearest;
+  texture->SetMinificationFilter(filter);
+  texture->SetMagnificationFilter(filter);
+}
+
+void SendParameters(vtkTextureObject* texture)
+{
+  texture->Activate();
+  texture->SendParameters();
+  texture->Deactivate();
+}
+
+bool Create3D(vtkTextureObject* texture, vtkOpenGLRenderWindow* context, const int dims[3],
+  int components, int vtkType, void* data, bool linear)
+{
+  texture->ReleaseGraphicsResources(context);
+  SetSampling(texture, context, linear);
+  if (!texture->Create3DFromRaw(dims[0], dims[1], dims[2], components, vtkType, data))
+  {
+    return false;
+  }
+  SendParameters(texture);
+  return true;
+}
+
+bool CreateTable(
+  vtkTextureObject* texture, vtkOpenGLRenderWindow* context, int width, int components, float* data)
+{
+  texture->ReleaseGraphicsResources(context);
+  SetSampling(texture, context, true);
+  if (!texture->Create2DFromRaw(width, 1, components, VTK_FLOAT, data))
+  {
+    return false;
+  }
+  SendParameters(texture);
+  return true;
+}
+
+bool Allocate2D(vtkTextureObject* texture, vtkOpenGLRenderWindow* context, int width, int height,
+  int components, bool linear)
+{
+  SetSampling(texture, context, linear);
+  if (!texture->Allocate2D(width, height, components, VTK_FLOAT))
+  {
+    return false;
+  }
+  SendParameters(texture);
+  return true;
+}
+}

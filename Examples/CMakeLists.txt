@@ -47,3 +47,10 @@ vtk_module_autoinit(
   MODULES ${dovr_render_vtk_modules})
 
 install(TARGETS dovr-render RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+
+if (DOVR_BUILD_TESTING)
+  # Good and bad command lines; the script says what each case checks.
+  add_test(NAME dovr-render-cli
+    COMMAND bash "${PROJECT_SOURCE_DIR}/Testing/CLI/TestDovrRender.sh" "$<TARGET_FILE:dovr-render>")
+  set_tests_properties(dovr-render-cli PROPERTIES TIMEOUT 300)
+endif ()

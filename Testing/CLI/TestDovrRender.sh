@@ -1,0 +1,101 @@
+#!/usr/bin/env bash
+# Command-line tests of dovr-render: good renders write what they say, and each
+# kind of bad input exits with the documented code, prints exactly one line
+# "dovr-render: error: ..." on stderr and leaves no file behind.
+# Usage: TestDovrRender.sh path/to/dovr-render   (under an X server, e.g. xvfb-run)
+set -u
+bin="$1"
+work="$(mktemp -d)"
+trap 'rm -rf "${work}"' EXIT
+data="${work}/data"
+out="${work}/out"
+mkdir -p "${data}" "${out}"
+passed=0
+failed=0
+
+# A 16^3 uchar volume, its 3-component and single-slice variants, and broken files.
+head -c 4096 /dev/urandom >"${data}/tiny.raw"
+mhd() { # name dims type components datafile
+  printf 'ObjectType = Image\nNDims = 3\nDimSize = %s\nElementType = %s\nElementNumberOfChannels = %s\nElementSpacing = 1 1 1\nElementByteOrderMSB = False\nElementDataFile = %s\n' \
+    "$2" "$3" "$4" "$5" >"${data}/$1"
+}
+mhd tiny.mhd "16 16 16" MET_UCHAR 1 tiny.raw
+head -c 12288 /dev/urandom >"${data}/rgb.raw"
+mhd rgb.mhd "16 16 16" MET_UCHAR 3 rgb.raw
+head -c 256 /dev/urandom >"${data}/slice.raw"
+mhd slice.mhd "16 16 1" MET_UCHAR 1 slice.raw
+mhd noraw.mhd "16 16 16" MET_UCHAR 1 missing.raw
+printf 'this is not a header\n' >"${data}/garbage.mhd"
+printf '<?xml version="1.0"?><VTKFile type="ImageData">' >"${data}/garbage.vti"
+head -c 400 /dev/urandom >"${data}/garbage.nii"
+printf 'opacity 0 0\ncolor 0 1 1\n' >"${data}/short.tf"
+printf 'opacity 0 0.5\nopacity 10 abc\n' >"${data}/nan.tf"
+
+report() { # ok? description detail
+  if [[ "$1" == ok ]]; then
+    passed=$((passed + 1))
+    printf 'ok   %s\n' "$2"
+  else
+    failed=$((failed + 1))
+    printf 'FAIL %s: %s\n' "$2" "$3"
+  fi
+}
+
+bad() { # expected-exit description args...
+  local want="$1" what="$2"
+  shift 2
+  rm -rf "${out:?}"/*
+  "${bin}" "$@" >"${work}/stdout" 2>"${work}/stderr"
+  local rc=$?
+  local lines files
+  lines="$(wc -l <"${work}/stderr")"
+  files="$(find "${out}" -mindepth 1 | wc -l)"
+  if [[ "${rc}" == "${want}" && "${lines}" == 1 && "${files}" == 0 ]] &&
+    grep -q '^dovr-render: error: ' "${work}/stderr"; then
+    report ok "${what} ($(cat "${work}/stderr"))"
+  else
+    report fail "${what}" "exit ${rc} (want ${want}), ${lines} stderr lines, ${files} files left: $(head -c 300 "${work}/stderr")"
+  fi
+}
+
+# Good runs.
+rm -rf "${out:?}"/*
+if "${bin}" "${data}/tiny.mhd" -o "${out}/tiny.png" --exr "${out}/tiny.exr" --size 64 48 \
+  >"${work}/stdout" 2>"${work}/stderr" && [[ -s "${out}/tiny.png" && -s "${out}/tiny.exr" ]] &&
+  grep -q '^wrote .*tiny.png.*(64x48, mapper=do' "${work}/stdout"; then
+  report ok "renders a small volume to PNG and EXR"
+else
+  report fail "renders a small volume to PNG and EXR" "$(cat "${work}/stdout" "${work}/stderr" | head -c 300)"
+fi
+for m in 'do' raycast; do
+  last="$("${bin}" "${data}/tiny.mhd" --mapper "${m}" --frames 2 --size 48 48 2>/dev/null | tail -n 1)"
+  if [[ "${last}" =~ ^ms/frame\ median=[0-9]+\.[0-9]+\ min=[0-9]+\.[0-9]+\ frames=2$ ]]; then
+    report ok "--frames 2 --mapper ${m} ends with the timing line"
+  else
+    report fail "--frames 2 --mapper ${m}" "last line '${last}'"
+  fi
+done
+
+# Bad input: exit 1.
+bad 1 "missing file" "${data}/nope.mhd" -o "${out}/x.png"
+bad 1 "a folder as input" "${data}" -o "${out}/x.png"
+bad 1 "unknown extension" "${data}/tiny.raw" -o "${out}/x.png"
+bad 1 "not a MetaImage header" "${data}/garbage.mhd" -o "${out}/x.png"
+bad 1 "MetaImage without its data file" "${data}/noraw.mhd" -o "${out}/x.png"
+bad 1 "three components" "${data}/rgb.mhd" -o "${out}/x.png"
+bad 1 "a single slice" "${data}/slice.mhd" -o "${out}/x.png"
+bad 1 "broken VTK XML" "${data}/garbage.vti" -o "${out}/x.png"
+bad 1 "broken NIfTI" "${data}/garbage.nii" -o "${out}/x.png"
+bad 1 "TF line with too few values" "${data}/tiny.mhd" --tf "${data}/short.tf" -o "${out}/x.png"
+bad 1 "TF value not a number" "${data}/tiny.mhd" --tf "${data}/nan.tf" -o "${out}/x.png"
+bad 1 "missing TF file" "${data}/tiny.mhd" --tf "${data}/none.tf" -o "${out}/x.png"
+bad 1 "output folder missing" "${data}/tiny.mhd" -o "${out}/no/such/x.png"
+# Command-line errors: exit 2.
+bad 2 "unknown option" "${data}/tiny.mhd" --bogus -o "${out}/x.png"
+bad 2 "value not a number" "${data}/tiny.mhd" --cone-angle wide -o "${out}/x.png"
+bad 2 "value out of range" "${data}/tiny.mhd" --cone-angle 120 -o "${out}/x.png"
+bad 2 "missing value" "${data}/tiny.mhd" -o "${out}/x.png" --size 64
+bad 2 "unknown mapper" "${data}/tiny.mhd" --mapper magic -o "${out}/x.png"
+
+echo "dovr-render: ${passed} passed, ${failed} failed"
+[[ "${failed}" == 0 ]]

@@ -2,6 +2,7 @@
 
 #include "vtkObjectFactory.h"
 
+#include <algorithm>
 #include <cmath>
 
 vtkStandardNewMacro(vtkDOConeKernel);
@@ -26,6 +27,23 @@ const std::vector<float>& vtkDOConeKernel::GetTaps()
   return this->Taps;
 }
 
+void vtkDOConeKernel::SetNumberOfDirections(int count, double theta)
+{
+  const double goldenAngle = M_PI * (3.0 - std::sqrt(5.0));
+  const double oneMinusCos = 1.0 - std::cos(theta);
+  this->Offsets.resize(2 * static_cast<size_t>(count));
+  this->Secants.resize(count);
+  for (int k = 0; k < count; ++k)
+  {
+    const double cosAlpha = 1.0 - oneMinusCos * (k + 0.5) / count;
+    const double tanAlpha = std::sqrt(std::max(0.0, 1.0 - cosAlpha * cosAlpha)) / cosAlpha;
+    const double phi = k * goldenAngle;
+    this->Offsets[2 * k] = static_cast<float>(tanAlpha * std::cos(phi));
+    this->Offsets[2 * k + 1] = static_cast<float>(tanAlpha * std::sin(phi));
+    this->Secants[k] = static_cast<float>(1.0 / cosAlpha);
+  }
+}
+
 double vtkDOConeKernel::MeanSecant(double theta)
 {
   // (1 / (1 - cos t)) * integral_0^t sec(a) sin(a) da = -ln(cos t) / (1 - cos t)
@@ -46,4 +64,5 @@ void vtkDOConeKernel::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfTaps: " << this->NumberOfTaps << "\n";
+  os << indent << "NumberOfDirections: " << this->Secants.size() << "\n";
 }

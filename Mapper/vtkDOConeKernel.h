@@ -1,11 +1,16 @@
 /**
  * @class vtkDOConeKernel
- * @brief Tap positions of the cone kernel that blurs the occlusion buffer.
+ * @brief The cone's discretisation: tap positions of the disk blur, and the
+ * directions of the straight-line occlusion.
  *
- * The taps cover the unit disk with equal area per tap (a Vogel sunflower
- * spiral), so their plain average approximates the mean over the cone's solid
- * angle for the cone half-angles the mapper allows. The mapper scales the unit
- * disk by the cone's radius projected to screen space at each slice.
+ * Disk blur: the taps cover the unit disk with equal area per tap (a Vogel
+ * sunflower spiral); the mapper scales the disk by the cone's radius projected
+ * to screen space at each update.
+ *
+ * Straight lines: directions of equal solid angle on the cone's spherical cap,
+ * cos(alpha_k) = 1 - (1 - cos(theta)) (k + 1/2) / K, phi_k = k times the golden
+ * angle. Each has a lateral offset tan(alpha_k) (cos phi_k, sin phi_k) per unit
+ * of depth and a secant 1 / cos(alpha_k), the path length per unit of depth.
  */
 
 #ifndef vtkDOConeKernel_h
@@ -34,6 +39,15 @@ public:
    */
   const std::vector<float>& GetTaps();
 
+  /// Set the straight-line directions: `count` of them in a cone of half-angle theta (radians).
+  void SetNumberOfDirections(int count, double theta);
+
+  /// Lateral offsets per unit depth, interleaved x, y (2 per direction).
+  const std::vector<float>& GetDirectionOffsets() const { return this->Offsets; }
+
+  /// Path length per unit depth of each direction.
+  const std::vector<float>& GetDirectionSecants() const { return this->Secants; }
+
   /**
    * Mean of 1 / cos(alpha) over the cone of half-angle theta (radians), by solid
    * angle: a ray at angle alpha crosses a slab of thickness ds over ds / cos(alpha),
@@ -57,6 +71,8 @@ private:
   int NumberOfTaps = 8;
   int TapsBuiltFor = 0;
   std::vector<float> Taps;
+  std::vector<float> Offsets;
+  std::vector<float> Secants;
 };
 
 #endif

@@ -9,6 +9,8 @@
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
+#include <algorithm>
+
 vtkStandardNewMacro(vtkDOOcclusionBuffers);
 
 vtkDOOcclusionBuffers::~vtkDOOcclusionBuffers() = default;
@@ -27,6 +29,7 @@ void DrawBuffers(vtkOpenGLState* state, int count)
 {
   unsigned int buffers[8] = { GL_COLOR_ATTACHMENT0, GL_NONE, GL_NONE, GL_NONE, GL_NONE, GL_NONE,
     GL_NONE, GL_NONE };
+  count = std::min(count, 8);
   state->vtkglDrawBuffers(8, buffers);
   for (int i = 1; i < count; ++i)
   {
@@ -40,11 +43,13 @@ void DrawBuffers(vtkOpenGLState* state, int count)
 }
 
 bool vtkDOOcclusionBuffers::Allocate(vtkOpenGLRenderWindow* context, int width, int height,
-  bool occlusion, int occlusionFactor, int stackDepth)
+  bool occlusion, int occlusionFactor, int stackDepth, int stateTargets, int stateComponents)
 {
   const bool same = context == this->Context && width == this->Width && height == this->Height &&
     occlusion == this->HasOcclusion &&
-    (!occlusion || (occlusionFactor == this->OcclusionFactor && stackDepth == this->StackDepth)) &&
+    (!occlusion ||
+      (occlusionFactor == this->OcclusionFactor && stackDepth == this->StackDepth &&
+        stateTargets == this->StateTargets && stateComponents == this->StateComponents)) &&
     this->Eye[0]->GetHandle();
   if (same)
   {
@@ -62,6 +67,8 @@ bool vtkDOOcclusionBuffers::Allocate(vtkOpenGLRenderWindow* context, int width, 
   this->OcclusionWidth = (width + occlusionFactor - 1) / occlusionFactor;
   this->OcclusionHeight = (height + occlusionFactor - 1) / occlusionFactor;
   this->StackDepth = occlusion ? stackDepth : 0;
+  this->StateTargets = stateTargets;
+  this->StateComponents = stateComponents;
 
   vtkOpenGLState* state = context->GetState();
   state->PushFramebufferBindings();
@@ -108,11 +115,14 @@ bool vtkDOOcclusionBuffers::AllocateOcclusion()
   vtkOpenGLRenderWindow* context = this->Context;
   for (int k = 0; k < 2; ++k)
   {
-    // Read between texels by the cone kernel, so filtered linearly.
-    if (!vtkDOTextures::Allocate2D(
-          this->Occlusion[k], context, this->OcclusionWidth, this->OcclusionHeight, 1, true))
+    for (int i = 0; i < this->StateTargets; ++i)
     {
-      return false;
+      // Read between texels by the cone kernel, so filtered linearly.
+      if (!vtkDOTextures::Allocate2D(this->Occlusion[k][i], context, this->OcclusionWidth,
+            this->OcclusionHeight, this->StateComponents, true))
+      {
+        return false;
+      }
     }
     this->OcclusionTargets[k]->SetContext(context);
   }
@@ -236,7 +246,10 @@ void vtkDOOcclusionBuffers::Clear()
     for (int k = 0; k < 2; ++k)
     {
       this->BindOcclusionTarget(k, 0, 1);
-      glClearBufferfv(GL_COLOR, 0, visible);
+      for (int i = 0; i < this->StateTargets; ++i)
+      {
+        glClearBufferfv(GL_COLOR, i, visible);
+      }
     }
   }
 }
@@ -251,15 +264,18 @@ void vtkDOOcclusionBuffers::BindOcclusionTarget(int k, int firstLayer, int layer
 {
   vtkOpenGLFramebufferObject* target = this->OcclusionTargets[k];
   target->Bind(GL_DRAW_FRAMEBUFFER);
-  target->AddColorAttachment(0, this->Occlusion[k]);
+  for (int i = 0; i < this->StateTargets; ++i)
+  {
+    target->AddColorAttachment(i, this->Occlusion[k][i]);
+  }
   // vtkOpenGLFramebufferObject does not re-attach the same texture at another
   // layer, so the stack layers are attached here directly.
   for (int m = 0; m < layers; ++m)
   {
-    glFramebufferTextureLayer(
-      GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT1 + m, this->Stack->GetHandle(), 0, firstLayer + m);
+    glFramebufferTextureLayer(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + this->StateTargets + m,
+      this->Stack->GetHandle(), 0, firstLayer + m);
   }
-  DrawBuffers(this->Context->GetState(), 1 + layers);
+  DrawBuffers(this->Context->GetState(), this->StateTargets + layers);
 }
 
 void vtkDOOcclusionBuffers::ReleaseGraphicsResources(vtkWindow* window)
@@ -269,7 +285,10 @@ void vtkDOOcclusionBuffers::ReleaseGraphicsResources(vtkWindow* window)
     this->EyeTargets[k]->ReleaseGraphicsResources(window);
     this->Eye[k]->ReleaseGraphicsResources(window);
     this->OcclusionTargets[k]->ReleaseGraphicsResources(window);
-    this->Occlusion[k]->ReleaseGraphicsResources(window);
+    for (auto& texture : this->Occlusion[k])
+    {
+      texture->ReleaseGraphicsResources(window);
+    }
   }
   this->Stack->ReleaseGraphicsResources(window);
   this->DepthTarget->ReleaseGraphicsResources(window);

@@ -4,9 +4,10 @@
  *
  * - Eye buffers (full viewport, RGBA32F, premultiplied colour and alpha), two
  *   for ping-pong: each eye pass reads one and writes the other.
- * - Occlusion buffers (the viewport divided by the occlusion sample distance,
- *   R32F), two for ping-pong: the transmittance toward the viewer, carried
- *   from slice to slice and blurred by the cone kernel.
+ * - Occlusion state (the viewport divided by the occlusion sample distance),
+ *   two sets for ping-pong: the transmittance toward the viewer carried from
+ *   slice to slice, one R32F target for the disk blur, or K/4 RGBA32F targets
+ *   holding one transmittance per cone direction for the straight lines.
  * - The visibility stack (R32F 3D texture, one layer per slice of the current
  *   group of slices): each occlusion pass also stores the blurred visibility of
  *   its slice there, for the eye pass that composites the group.
@@ -36,12 +37,13 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /**
-   * (Re)allocate for a viewport of width x height pixels; occlusion buffers of
-   * ceil(size / occlusionFactor) and a stack of `stackDepth` layers, or none
-   * when `occlusion` is off. Does nothing when nothing changed.
+   * (Re)allocate for a viewport of width x height pixels; occlusion state of
+   * ceil(size / occlusionFactor) in `stateTargets` (1 to 4) targets of
+   * `stateComponents` (1 or 4) floats, and a stack of `stackDepth` layers, or
+   * none when `occlusion` is off. Does nothing when nothing changed.
    */
   bool Allocate(vtkOpenGLRenderWindow* context, int width, int height, bool occlusion,
-    int occlusionFactor, int stackDepth);
+    int occlusionFactor, int stackDepth, int stateTargets = 1, int stateComponents = 1);
 
   /**
    * Copy the depth of the framebuffer bound for drawing now, from the
@@ -56,11 +58,18 @@ public:
   /// Bind eye buffer k for drawing.
   void BindEyeTarget(int k);
 
-  /// Bind occlusion buffer k and stack layers firstLayer .. firstLayer + layers - 1 (at most 7).
+  /**
+   * Bind occlusion state set k (attachments 0 .. stateTargets - 1) and stack
+   * layers firstLayer .. firstLayer + layers - 1 (the next attachments; eight in all at most).
+   */
   void BindOcclusionTarget(int k, int firstLayer, int layers);
 
   vtkTextureObject* GetEyeTexture(int k) { return this->Eye[k]; }
-  vtkTextureObject* GetOcclusionTexture(int k) { return this->Occlusion[k]; }
+  vtkTextureObject* GetOcclusionTexture(int k, int target = 0)
+  {
+    return this->Occlusion[k][target];
+  }
+  int GetNumberOfStateTargets() const { return this->StateTargets; }
   vtkTextureObject* GetStackTexture() { return this->Stack; }
   vtkTextureObject* GetDepthTexture() { return this->Depth; }
   vtkOpenGLFramebufferObject* GetEyeFramebuffer(int k) { return this->EyeTargets[k]; }
@@ -92,7 +101,7 @@ private:
   vtkNew<vtkOpenGLFramebufferObject> EyeTargets[2];
   vtkNew<vtkTextureObject> Eye[2];
   vtkNew<vtkOpenGLFramebufferObject> OcclusionTargets[2];
-  vtkNew<vtkTextureObject> Occlusion[2];
+  vtkNew<vtkTextureObject> Occlusion[2][4];
   vtkNew<vtkTextureObject> Stack;
   vtkNew<vtkOpenGLFramebufferObject> DepthTarget;
   vtkNew<vtkTextureObject> Depth;
@@ -105,6 +114,8 @@ private:
   int OcclusionWidth = 0;
   int OcclusionHeight = 0;
   int StackDepth = 0;
+  int StateTargets = 1;
+  int StateComponents = 1;
 };
 
 #endif

@@ -31,6 +31,11 @@ std::string vtkDOShaderPrograms::SliceFeatures::Defines() const
   {
     d << "#define DOVR_KERNEL_TAPS " << this->KernelTaps << "\n";
     d << "#define DOVR_OCCLUSION_STRIDE " << this->OcclusionStride << "\n";
+    if (this->LineDirections > 0)
+    {
+      d << "#define DOVR_STRAIGHT_LINES\n#define DOVR_LINE_DIRECTIONS " << this->LineDirections
+        << "\n";
+    }
     if (this->PrefilteredExtinction)
     {
       d << "#define DOVR_PREFILTERED_EXTINCTION\n";
@@ -108,6 +113,7 @@ vtkOpenGLQuadHelper* vtkDOShaderPrograms::BindEyeProgram(
 {
   SliceFeatures f = features;
   f.KernelTaps = 0;
+  f.LineDirections = 0;
   f.PrefilteredExtinction = false;
   return this->BindPass(context, vtkDOEyeFS, f.Defines());
 }

@@ -37,6 +37,7 @@ public:
     bool Occlusion = true;
     int KernelTaps = 8;
     int OcclusionStride = 1;
+    int LineDirections = 0; // > 0: straight-line occlusion with this many directions
     bool PrefilteredExtinction = false;
     bool Shade = false;
     bool GradientOpacity = false;

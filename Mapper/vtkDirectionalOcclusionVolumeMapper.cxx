@@ -68,11 +68,27 @@ vtkImageData* vtkDirectionalOcclusionVolumeMapper::GetFloatImage()
   return this->FloatImage;
 }
 
+int vtkDirectionalOcclusionVolumeMapper::LineDirections() const
+{
+  if (this->OcclusionMode != STRAIGHT_LINES)
+  {
+    return 0;
+  }
+  return std::min(16, (this->KernelSamples + 3) / 4 * 4);
+}
+
+int vtkDirectionalOcclusionVolumeMapper::OcclusionStride() const
+{
+  // Eight colour attachments: the state targets, then one per slice.
+  const int stateTargets = this->OcclusionMode == STRAIGHT_LINES ? this->LineDirections() / 4 : 1;
+  return std::max(1, std::min(this->SlicesPerOcclusionUpdate, 8 - stateTargets));
+}
+
 int vtkDirectionalOcclusionVolumeMapper::StackDepth(const int size[2], int factor) const
 {
   // Layers of the visibility stack: SlicesPerPass, at most 64 MiB of R32F,
   // a multiple of the occlusion update's slices.
-  const int stride = this->SlicesPerOcclusionUpdate;
+  const int stride = this->OcclusionStride();
   const double layerBytes =
     4.0 * ((size[0] + factor - 1) / factor) * double((size[1] + factor - 1) / factor);
   const int budget = static_cast<int>(64.0 * 1024 * 1024 / std::max(layerBytes, 1.0));
@@ -103,7 +119,8 @@ bool vtkDirectionalOcclusionVolumeMapper::UpdateResources(vtkOpenGLRenderWindow*
       this->Extinction->Update(
         context, scalars, dims, scalarsTime, opacity, tableRange, tablesTime)) &&
     this->Buffers->Allocate(context, size[0], size[1], this->DirectionalOcclusion, occlusionFactor,
-      this->StackDepth(size, occlusionFactor));
+      this->StackDepth(size, occlusionFactor), std::max(1, this->LineDirections() / 4),
+      this->LineDirections() > 0 ? 4 : 1);
 }
 
 bool vtkDirectionalOcclusionVolumeMapper::UsesPrefilteredExtinction()
@@ -368,7 +385,8 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
   vtkDOShaderPrograms::SliceFeatures features;
   features.Occlusion = occlusion;
   features.KernelTaps = this->KernelSamples;
-  features.OcclusionStride = this->SlicesPerOcclusionUpdate;
+  features.LineDirections = this->LineDirections();
+  features.OcclusionStride = this->OcclusionStride();
   features.PrefilteredExtinction = this->UsesPrefilteredExtinction();
   features.Shade = property->GetShade(0) != 0;
   features.GradientOpacity = this->Tables->GetUsesGradientOpacity();
@@ -403,8 +421,13 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
   }
   if (occlusion)
   {
-    textures.push_back(buffers->GetOcclusionTexture(0));
-    textures.push_back(buffers->GetOcclusionTexture(1));
+    for (int k = 0; k < 2; ++k)
+    {
+      for (int i = 0; i < buffers->GetNumberOfStateTargets(); ++i)
+      {
+        textures.push_back(buffers->GetOcclusionTexture(k, i));
+      }
+    }
     textures.push_back(buffers->GetStackTexture());
   }
   for (vtkTextureObject* t : textures)
@@ -456,10 +479,19 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
     this->SetCommonUniforms(program, geometry, clipPlanes, gradient);
     const float inverseSize[2] = { 1.0f / occlusionWidth, 1.0f / occlusionHeight };
     program->SetUniform2f("inverseBufferSize", inverseSize);
-    this->Kernel->SetNumberOfTaps(this->KernelSamples);
-    program->SetUniform2fv("kernelTaps", this->KernelSamples, this->Kernel->GetTaps().data());
-    program->SetUniformf(
-      "occlusionPathScale", static_cast<float>(vtkDOConeKernel::MeanSecant(theta)));
+    if (features.LineDirections > 0)
+    {
+      this->Kernel->SetNumberOfDirections(features.LineDirections, theta);
+      program->SetUniform1fv(
+        "lineSecants", features.LineDirections, this->Kernel->GetDirectionSecants().data());
+    }
+    else
+    {
+      this->Kernel->SetNumberOfTaps(this->KernelSamples);
+      program->SetUniform2fv("kernelTaps", this->KernelSamples, this->Kernel->GetTaps().data());
+      program->SetUniformf(
+        "occlusionPathScale", static_cast<float>(vtkDOConeKernel::MeanSecant(theta)));
+    }
     SetMat3(program, "eyeToTexture", geometry->GetEyeToTextureLinear());
     if (features.PrefilteredExtinction)
     {
@@ -499,7 +531,7 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
       vtkShaderProgram* program = occlusionQuad->Program;
       context->GetShaderCache()->ReadyShaderProgram(program);
       state->vtkglViewport(coarse[0], coarse[1], coarse[2], coarse[3]);
-      const int stride = this->SlicesPerOcclusionUpdate;
+      const int stride = features.OcclusionStride;
       for (int j = 0; j < count; j += stride)
       {
         const int i = first + j;
@@ -510,17 +542,40 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
         const double depth = geometry->GetSliceDepth(i);
         program->SetUniformf("sliceDepth", static_cast<float>(depth));
         program->SetUniformi("sliceCount", count - j);
-        program->SetUniformi(
-          "previousOcclusion", buffers->GetOcclusionTexture(occlusionRead)->GetTextureUnit());
-        // The cone's disk over one update, at the depth of the previous update,
-        // in coarse texels.
+        // Lateral reach of the cone over one update, at the depth of the
+        // previous update, in coarse texels.
         const double span = stride * geometry->GetSliceSpacing();
         const double nearer = std::max(depth - span, 1e-12);
-        const double radius =
-          vtkDOConeKernel::DiskRadius(theta, span) * geometry->PixelsPerWorldUnit(nearer) / f;
-        const float kernelScale[2] = { static_cast<float>(radius / occlusionWidth),
-          static_cast<float>(radius / occlusionHeight) };
-        program->SetUniform2f("kernelScale", kernelScale);
+        const double pixelsPerUnit = geometry->PixelsPerWorldUnit(nearer) / f;
+        if (features.LineDirections > 0)
+        {
+          static const char* const samplers[4] = { "previousLines0", "previousLines1",
+            "previousLines2", "previousLines3" };
+          for (int t = 0; t < features.LineDirections / 4; ++t)
+          {
+            program->SetUniformi(
+              samplers[t], buffers->GetOcclusionTexture(occlusionRead, t)->GetTextureUnit());
+          }
+          // Each direction's line moves span * tan(alpha_k) sideways per update.
+          const std::vector<float>& lateral = this->Kernel->GetDirectionOffsets();
+          std::vector<float> offsets(lateral.size());
+          for (size_t c = 0; c < lateral.size(); c += 2)
+          {
+            offsets[c] = static_cast<float>(lateral[c] * span * pixelsPerUnit / occlusionWidth);
+            offsets[c + 1] =
+              static_cast<float>(lateral[c + 1] * span * pixelsPerUnit / occlusionHeight);
+          }
+          program->SetUniform2fv("lineOffsets", features.LineDirections, offsets.data());
+        }
+        else
+        {
+          program->SetUniformi(
+            "previousOcclusion", buffers->GetOcclusionTexture(occlusionRead)->GetTextureUnit());
+          const double radius = vtkDOConeKernel::DiskRadius(theta, span) * pixelsPerUnit;
+          const float kernelScale[2] = { static_cast<float>(radius / occlusionWidth),
+            static_cast<float>(radius / occlusionHeight) };
+          program->SetUniform2f("kernelScale", kernelScale);
+        }
         occlusionQuad->Render();
         occlusionRead = write;
       }
@@ -666,6 +721,8 @@ void vtkDirectionalOcclusionVolumeMapper::PrintSelf(ostream& os, vtkIndent inden
   os << indent << "OcclusionImageSampleDistance: " << this->OcclusionImageSampleDistance << "\n";
   os << indent << "SlicesPerPass: " << this->SlicesPerPass << "\n";
   os << indent << "SlicesPerOcclusionUpdate: " << this->SlicesPerOcclusionUpdate << "\n";
+  os << indent << "OcclusionMode: "
+     << (this->OcclusionMode == STRAIGHT_LINES ? "STRAIGHT_LINES" : "DISK_BLUR") << "\n";
   os << indent << "DirectionalOcclusion: " << this->DirectionalOcclusion << "\n";
   os << indent << "UseJittering: " << this->UseJittering << "\n";
   os << indent << "CaptureFloatImage: " << this->CaptureFloatImage << "\n";

@@ -72,10 +72,37 @@ public:
   vtkGetMacro(SampleDistance, double);
   ///@}
 
+  /// How the occlusion follows the cone (SetOcclusionMode).
+  enum OcclusionModes
+  {
+    /// Schott et al.'s recursive blur: each update averages the previous
+    /// occlusion over the cone's disk. Paths zig-zag, so the spread grows like
+    /// the square root of the depth; a bias no refinement removes.
+    DISK_BLUR = 0,
+    /// One transmittance per cone direction, each followed along its own
+    /// straight line (shifted per update along its direction): converges to
+    /// the model's cone integral as slices and directions increase.
+    STRAIGHT_LINES = 1
+  };
+
   ///@{
   /**
-   * Number of taps of the cone kernel read by each occlusion update, spread
-   * uniformly over the projected disk. Range [1, 64]; default 8.
+   * The occlusion mode, DISK_BLUR (default) or STRAIGHT_LINES; see
+   * OcclusionModes and docs/shading.md.
+   */
+  vtkSetClampMacro(OcclusionMode, int, DISK_BLUR, STRAIGHT_LINES);
+  vtkGetMacro(OcclusionMode, int);
+  void SetOcclusionModeToDiskBlur() { this->SetOcclusionMode(DISK_BLUR); }
+  void SetOcclusionModeToStraightLines() { this->SetOcclusionMode(STRAIGHT_LINES); }
+  ///@}
+
+  ///@{
+  /**
+   * DISK_BLUR: taps of the cone kernel read by each occlusion update, spread
+   * uniformly over the projected disk. STRAIGHT_LINES: cone directions of
+   * equal solid angle, rounded up to a multiple of 4 and at most 16 (each
+   * takes one fetch per update and a quarter of an RGBA32F buffer).
+   * Range [1, 64]; default 8.
    */
   vtkSetClampMacro(KernelSamples, int, 1, 64);
   vtkGetMacro(KernelSamples, int);
@@ -102,7 +129,8 @@ public:
    * with the disk the cone has at that distance; within an update each pixel
    * attenuates along its own ray, slice by slice, and the visibility of every
    * slice is kept. 1 is Schott et al.'s update, once per slice. Range [1, 7];
-   * default 4. Larger strides cost fewer passes.
+   * default 4; STRAIGHT_LINES with D directions allows at most 8 - D/4. Larger
+   * strides cost fewer passes.
    */
   vtkSetClampMacro(SlicesPerOcclusionUpdate, int, 1, 7);
   vtkGetMacro(SlicesPerOcclusionUpdate, int);
@@ -208,6 +236,7 @@ protected:
   int OcclusionImageSampleDistance = 4;
   int SlicesPerPass = 128;
   int SlicesPerOcclusionUpdate = 4;
+  int OcclusionMode = DISK_BLUR;
   bool DirectionalOcclusion = true;
   bool CaptureFloatImage = false;
   bool UseJittering = true;
@@ -225,6 +254,10 @@ private:
   bool UpdateResources(vtkOpenGLRenderWindow* context, vtkImageData* input, vtkDataArray* scalars,
     vtkVolumeProperty* property, const int size[2], int occlusionFactor);
   int StackDepth(const int size[2], int factor) const;
+  // Straight lines: directions (multiple of 4, <= 16); else 0.
+  int LineDirections() const;
+  // Slices per occlusion update the render targets allow.
+  int OcclusionStride() const;
   // Runs the sweep; returns the eye buffer holding the result, -1 on failure.
   int Sweep(vtkRenderer* ren, vtkVolume* vol, vtkDOSliceGeometry* geometry);
   // Uniforms of vtkDOCommon.glsl, the same for both passes over one frame.

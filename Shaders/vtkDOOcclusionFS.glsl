@@ -3,27 +3,49 @@
 //VTK::Output::Dec
 
 // Occlusion update over DOVR_OCCLUSION_STRIDE consecutive slices (docs/model.md
-// section 2), at the occlusion buffers' resolution:
+// section 2, docs/shading.md), at the occlusion buffers' resolution.
+//
+// Disk blur (Schott et al.; with a stride of 1 exactly the paper's update):
 //   V      = mean of the previous occlusion buffer over the projected cone disk
 //   V_m    = V * prod_{l < m} (1 - alpha_l),  m = 0 .. stride - 1
 //   V'     = V_stride
 // alpha_l is slice l's opacity along the cone (mean secant), sampled where the
-// pixel's ray crosses it. V_m goes to stack layer m of this update, V' to the
-// next occlusion buffer. With a stride of 1 this is Schott et al.'s update.
+// pixel's ray crosses it.
+//
+// Straight lines (DOVR_STRAIGHT_LINES, DOVR_LINE_DIRECTIONS = K directions of
+// equal solid angle in the cone): one transmittance T_k per direction, read
+// where direction k's straight line from this pixel crossed the previous
+// update (an offset per direction), attenuated by each slab with that
+// direction's secant; V_m = mean_k T_k. The T_k go four to an RGBA target.
+//
+// Outputs: the state targets first (1 for the disk, K/4 for the lines), then
+// one stack layer per slice of the update, where the eye pass reads V_m.
 
 in vec3 texturePosition; // at the update's first slice
 in vec3 eyePosition;
 
 //DOVR::Common
 
-uniform sampler2D previousOcclusion;
 uniform vec2 inverseBufferSize;
+uniform float sliceDepth;  // eye distance of the first slice
+uniform mat3 eyeToTexture; // linear part
+uniform int sliceCount;    // slices of this update that exist
+
+#ifdef DOVR_STRAIGHT_LINES
+#define DOVR_STATE_TARGETS (DOVR_LINE_DIRECTIONS / 4)
+uniform sampler2D previousLines0;
+uniform sampler2D previousLines1;
+uniform sampler2D previousLines2;
+uniform sampler2D previousLines3;
+uniform vec2 lineOffsets[DOVR_LINE_DIRECTIONS]; // texture units, this update
+uniform float lineSecants[DOVR_LINE_DIRECTIONS];
+#else
+#define DOVR_STATE_TARGETS 1
+uniform sampler2D previousOcclusion;
 uniform vec2 kernelTaps[DOVR_KERNEL_TAPS]; // unit disk
 uniform vec2 kernelScale;                  // disk radius in texture units (x, y)
 uniform float occlusionPathScale;          // mean secant over the cone
-uniform float sliceDepth;                  // eye distance of the first slice
-uniform mat3 eyeToTexture;                 // linear part
-uniform int sliceCount;                    // slices of this update that exist
+#endif
 
 #ifdef DOVR_PREFILTERED_EXTINCTION
 // Optical depth per unit distance, averaged over 2^3 voxels (the occlusion
@@ -32,66 +54,118 @@ uniform sampler3D extinctionTexture;
 uniform vec3 extinctionTextureScale;
 #endif
 
+// Optical depth (times extinctionScale) of slice m's slab per unit path length.
+float slabDepth(vec3 p, int m)
+{
+  if (m >= sliceCount || !isVisibleSample(p))
+  {
+    return 0.0;
+  }
+#ifdef DOVR_PREFILTERED_EXTINCTION
+  return texture(extinctionTexture, p * extinctionTextureScale).r * extinctionScale;
+#else
+  if (!isOccupied(p))
+  {
+    return 0.0;
+  }
+  vec3 g;
+  float a = clamp(classify(p, g).a, 0.0, 0.999999);
+  float tau = a < 1.0e-3 ? a * (1.0 + a * (0.5 + a / 3.0)) : -log(1.0 - a);
+  return tau * extinctionScale;
+#endif
+}
+
 void main()
 {
   vec2 centre = gl_FragCoord.xy * inverseBufferSize;
+#ifdef DOVR_PERSPECTIVE
+  vec3 eyeStep = eyePosition * (sliceSpacing / sliceDepth);
+#else
+  vec3 eyeStep = vec3(0.0, 0.0, -sliceSpacing);
+#endif
+  float rayLength = length(eyeStep);
+  vec3 texStep = eyeToTexture * eyeStep;
+
+  vec4 outputs[8];
+#ifdef DOVR_STRAIGHT_LINES
+  float t[DOVR_LINE_DIRECTIONS];
+  for (int c = 0; c < 4; ++c)
+  {
+    t[c] = texture(previousLines0, centre + lineOffsets[c])[c];
+  }
+#if DOVR_LINE_DIRECTIONS > 4
+  for (int c = 0; c < 4; ++c)
+  {
+    t[4 + c] = texture(previousLines1, centre + lineOffsets[4 + c])[c];
+  }
+#endif
+#if DOVR_LINE_DIRECTIONS > 8
+  for (int c = 0; c < 4; ++c)
+  {
+    t[8 + c] = texture(previousLines2, centre + lineOffsets[8 + c])[c];
+  }
+#endif
+#if DOVR_LINE_DIRECTIONS > 12
+  for (int c = 0; c < 4; ++c)
+  {
+    t[12 + c] = texture(previousLines3, centre + lineOffsets[12 + c])[c];
+  }
+#endif
+  for (int m = 0; m < DOVR_OCCLUSION_STRIDE; ++m)
+  {
+    float sum = 0.0;
+    for (int k = 0; k < DOVR_LINE_DIRECTIONS; ++k)
+    {
+      sum += t[k];
+    }
+    outputs[DOVR_STATE_TARGETS + m] = vec4(sum / float(DOVR_LINE_DIRECTIONS));
+    float x = slabDepth(texturePosition + float(m) * texStep, m) * rayLength;
+    for (int k = 0; k < DOVR_LINE_DIRECTIONS; ++k)
+    {
+      t[k] *= exp(-x * lineSecants[k]);
+    }
+  }
+  for (int i = 0; i < DOVR_STATE_TARGETS; ++i)
+  {
+    outputs[i] = vec4(t[4 * i], t[4 * i + 1], t[4 * i + 2], t[4 * i + 3]);
+  }
+#else
   float sum = 0.0;
   for (int k = 0; k < DOVR_KERNEL_TAPS; ++k)
   {
     sum += texture(previousOcclusion, centre + kernelTaps[k] * kernelScale).r;
   }
   float visibility = sum / float(DOVR_KERNEL_TAPS);
-
-#ifdef DOVR_PERSPECTIVE
-  vec3 eyeStep = eyePosition * (sliceSpacing / sliceDepth);
-#else
-  vec3 eyeStep = vec3(0.0, 0.0, -sliceSpacing);
-#endif
-  float pathLength = length(eyeStep) * occlusionPathScale;
-  vec3 texStep = eyeToTexture * eyeStep;
-
-  float layer[DOVR_OCCLUSION_STRIDE];
   for (int m = 0; m < DOVR_OCCLUSION_STRIDE; ++m)
   {
-    layer[m] = visibility;
-    vec3 p = texturePosition + float(m) * texStep;
-#ifdef DOVR_PREFILTERED_EXTINCTION
-    if (m < sliceCount && isVisibleSample(p))
-    {
-      float tau = texture(extinctionTexture, p * extinctionTextureScale).r;
-      visibility *= exp(-tau * pathLength * extinctionScale);
-    }
-#else
-    if (m < sliceCount && isOccupied(p) && isVisibleSample(p))
-    {
-      vec3 g;
-      float opacity = classify(p, g).a;
-      if (opacity > 0.0)
-      {
-        visibility *= 1.0 - slabOpacity(opacity, pathLength);
-      }
-    }
-#endif
+    outputs[1 + m] = vec4(visibility);
+    float x = slabDepth(texturePosition + float(m) * texStep, m) * rayLength * occlusionPathScale;
+    visibility *= exp(-x);
   }
-  gl_FragData[0] = vec4(visibility);
-  // One output per stack layer; the indices must be literal for VTK's shader cache.
-  gl_FragData[1] = vec4(layer[0]);
-#if DOVR_OCCLUSION_STRIDE > 1
-  gl_FragData[2] = vec4(layer[1]);
+  outputs[0] = vec4(visibility);
 #endif
-#if DOVR_OCCLUSION_STRIDE > 2
-  gl_FragData[3] = vec4(layer[2]);
+
+  // The output indices must be literal for VTK's shader cache.
+  gl_FragData[0] = outputs[0];
+#if DOVR_STATE_TARGETS + DOVR_OCCLUSION_STRIDE > 1
+  gl_FragData[1] = outputs[1];
 #endif
-#if DOVR_OCCLUSION_STRIDE > 3
-  gl_FragData[4] = vec4(layer[3]);
+#if DOVR_STATE_TARGETS + DOVR_OCCLUSION_STRIDE > 2
+  gl_FragData[2] = outputs[2];
 #endif
-#if DOVR_OCCLUSION_STRIDE > 4
-  gl_FragData[5] = vec4(layer[4]);
+#if DOVR_STATE_TARGETS + DOVR_OCCLUSION_STRIDE > 3
+  gl_FragData[3] = outputs[3];
 #endif
-#if DOVR_OCCLUSION_STRIDE > 5
-  gl_FragData[6] = vec4(layer[5]);
+#if DOVR_STATE_TARGETS + DOVR_OCCLUSION_STRIDE > 4
+  gl_FragData[4] = outputs[4];
 #endif
-#if DOVR_OCCLUSION_STRIDE > 6
-  gl_FragData[7] = vec4(layer[6]);
+#if DOVR_STATE_TARGETS + DOVR_OCCLUSION_STRIDE > 5
+  gl_FragData[5] = outputs[5];
+#endif
+#if DOVR_STATE_TARGETS + DOVR_OCCLUSION_STRIDE > 6
+  gl_FragData[6] = outputs[6];
+#endif
+#if DOVR_STATE_TARGETS + DOVR_OCCLUSION_STRIDE > 7
+  gl_FragData[7] = outputs[7];
 #endif
 }

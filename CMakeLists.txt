@@ -42,6 +42,9 @@ find_package(VTK REQUIRED
     InteractionStyle
     InteractionWidgets
     FiltersSources
+    ChartsCore
+    ViewsContext2D
+    RenderingContextOpenGL2
     TestingRendering
   PATHS "${DOVR_VTK_DIR}"
   NO_DEFAULT_PATH)
@@ -83,6 +86,9 @@ if (DOVR_BUILD_TESTING)
   ExternalData_Add_Target(dovr-data)
 endif ()
 
+add_subdirectory(Accuracy)
+
 if (DOVR_BUILD_EXAMPLES)
   add_subdirectory(Examples)
+  add_subdirectory(Benchmarks)
 endif ()

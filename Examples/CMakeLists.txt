@@ -3,16 +3,24 @@
 
 find_package(OpenEXR REQUIRED)
 
+# Readers and transfer-function presets, shared with the benchmarks.
+add_library(dovrExampleSupport STATIC
+  dovrInput.cxx
+  dovrInput.h
+  dovrPresets.cxx
+  dovrPresets.h)
+target_include_directories(dovrExampleSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(dovrExampleSupport
+  PUBLIC VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore
+  PRIVATE VTK::CommonExecutionModel VTK::ImagingCore VTK::IOImage VTK::IOXML)
+target_compile_options(dovrExampleSupport PRIVATE ${DOVR_WARNING_FLAGS})
+
 add_executable(dovr-render
   dovr-render.cxx
   dovrExrWriter.cxx
   dovrExrWriter.h
-  dovrInput.cxx
-  dovrInput.h
   dovrOptions.cxx
-  dovrOptions.h
-  dovrPresets.cxx
-  dovrPresets.h)
+  dovrOptions.h)
 
 # Only the reader modules needed: linking VTK::IOMPIImage would let the
 # object factory hand out an MPI nrrd reader (docs/datasets.md).
@@ -35,6 +43,7 @@ set(dovr_render_vtk_modules
 target_link_libraries(dovr-render
   PRIVATE
     DOVR::DirectionalOcclusion
+    dovrExampleSupport
     ${dovr_render_vtk_modules}
     OpenEXR::OpenEXR)
 target_compile_definitions(dovr-render

@@ -27,13 +27,14 @@ vtk_add_test_cxx(dovrCxxTests tests
   TestDOUserMatrix.cxx
   TestDOStateRestore.cxx
   TestDOClippedOcclusion.cxx
-  TestDOGradientOpacityAndInterpolation.cxx)
+  TestDOGradientOpacityAndInterpolation.cxx
+  TestDOAgainstReference.cxx)
 
 vtk_test_cxx_executable(dovrCxxTests tests
   RENDERING_FACTORY
   DISABLE_FLOATING_POINT_EXCEPTIONS)
 target_compile_options(dovrCxxTests PRIVATE ${DOVR_WARNING_FLAGS})
-target_link_libraries(dovrCxxTests PRIVATE glm::glm)
+target_link_libraries(dovrCxxTests PRIVATE glm::glm dovrAccuracy)
 
 get_property(dovr_tests DIRECTORY PROPERTY TESTS)
 if (DOVR_DATA_DIR)

@@ -1,0 +1,21 @@
+# Run time against error: the DO mapper's two occlusion modes and VTK's ray
+# caster, each against the CPU reference of the model (Accuracy/). A program,
+# not a test: run it with scripts/bench-accuracy.sh.
+add_executable(dovr-accuracy-bench dovrAccuracyBenchmark.cxx)
+target_link_libraries(dovr-accuracy-bench
+  PRIVATE
+    DOVR::DirectionalOcclusion
+    dovrAccuracy
+    dovrExampleSupport
+    VTK::RenderingVolumeOpenGL2
+    VTK::RenderingOpenGL2
+    VTK::IOImage
+    VTK::ChartsCore
+    VTK::ViewsContext2D
+    VTK::RenderingContextOpenGL2
+    VTK::opengl
+    VTK::glew)
+target_compile_options(dovr-accuracy-bench PRIVATE ${DOVR_WARNING_FLAGS})
+vtk_module_autoinit(TARGETS dovr-accuracy-bench
+  MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::RenderingContextOpenGL2
+    VTK::IOImage)

@@ -1,0 +1,518 @@
+// dovr-accuracy-bench: run time against error against the reference of the
+// model. For each scene (CT head, MRI head, Marschner-Lobb) it renders the
+// CPU reference (cached), then sweeps the DO mapper's two occlusion modes and
+// VTK's GPU ray caster over slice spacing, taps or directions and occlusion
+// resolution; each point gets ms/frame (median of --frames frames, glFinish)
+// and RMSE, max error, PSNR and SSIM of its linear float image against the
+// reference. Plain compositing (DO off, the ray caster) is compared with the
+// reference at V = 1, the same integral. The shadowed ray caster is timed only.
+// Writes DIR/accuracy.csv, DIR/accuracy-<scene>.png (error against time) and
+// error maps of the default settings; prints a summary.
+#include "dovrImageMetrics.h"
+#include "dovrInput.h"
+#include "dovrPresets.h"
+#include "dovrReferenceRenderer.h"
+#include "vtkAxis.h"
+#include "vtkCamera.h"
+#include "vtkChartLegend.h"
+#include "vtkChartXY.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkContextScene.h"
+#include "vtkContextView.h"
+#include "vtkDirectionalOcclusionVolumeMapper.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkOpenGLGPUVolumeRayCastMapper.h"
+#include "vtkPNGWriter.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPlot.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkTable.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtkWindowToImageFilter.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+struct Options
+{
+  std::string Out = "benchmark-results";
+  int Size = 128;
+  int Frames = 5;
+  std::vector<std::string> Scenes = { "ct", "mri", "ml" };
+  bool Quick = false;
+};
+
+struct Scene
+{
+  std::string Name;
+  vtkSmartPointer<vtkImageData> Image;
+  vtkNew<vtkVolumeProperty> Property;
+  double Spacing = 1.0; // smallest voxel spacing: the default slice spacing h
+};
+
+struct Point
+{
+  std::string Scene, Method, Settings;
+  double SampleDistance = 0.0;
+  double Milliseconds = 0.0;
+  dovr::ErrorMetrics Error;
+  bool HasError = true;
+};
+
+std::string DataDirectory()
+{
+  if (const char* dir = std::getenv("DOVR_DATA_DIR"))
+  {
+    return dir;
+  }
+  const char* home = std::getenv("HOME");
+  return std::string(home ? home : ".") + "/.cache/dovr";
+}
+
+// Marschner-Lobb on [-1, 1]^3 (../shared/docs/model.md section 5), 41^3 samples.
+vtkSmartPointer<vtkImageData> MarschnerLobb(int n)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(n, n, n);
+  image->SetSpacing(2.0 / (n - 1), 2.0 / (n - 1), 2.0 / (n - 1));
+  image->SetOrigin(-1, -1, -1);
+  image->AllocateScalars(VTK_FLOAT, 1);
+  float* s = static_cast<float*>(image->GetScalarPointer());
+  const double fM = 6.0, alpha = 0.25;
+  for (int k = 0; k < n; ++k)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        const double x = -1 + 2.0 * i / (n - 1), y = -1 + 2.0 * j / (n - 1),
+                     z = -1 + 2.0 * k / (n - 1);
+        const double r = std::sqrt(x * x + y * y);
+        const double rhoR = std::cos(2 * M_PI * fM * std::cos(M_PI * r / 2));
+        *s++ =
+          static_cast<float>((1 - std::sin(M_PI * z / 2) + alpha * (1 + rhoR)) / (2 * (1 + alpha)));
+      }
+    }
+  }
+  return image;
+}
+
+bool MakeScene(const std::string& name, Scene& scene, std::string& error)
+{
+  scene.Name = name;
+  if (name == "ml")
+  {
+    scene.Image = MarschnerLobb(41);
+    vtkNew<vtkColorTransferFunction> color;
+    color->AddRGBPoint(0.0, 0.9, 0.8, 0.6);
+    color->AddRGBPoint(1.0, 1.0, 1.0, 1.0);
+    vtkNew<vtkPiecewiseFunction> opacity; // a band around the classic iso-value 0.5
+    opacity->AddPoint(0.0, 0.0);
+    opacity->AddPoint(0.4, 0.0);
+    opacity->AddPoint(0.5, 0.5);
+    opacity->AddPoint(0.6, 0.0);
+    opacity->AddPoint(1.0, 0.0);
+    scene.Property->SetColor(color);
+    scene.Property->SetScalarOpacity(opacity);
+    scene.Property->SetInterpolationTypeToLinear();
+    scene.Spacing = 2.0 / 40;
+    scene.Property->SetScalarOpacityUnitDistance(scene.Spacing);
+    return true;
+  }
+  const std::string path =
+    DataDirectory() + (name == "ct" ? "/cranium_ct.mhd" : "/mri_head_t1.nii.gz");
+  scene.Image = dovr::ReadVolume(path, error);
+  if (!scene.Image)
+  {
+    error = path + ": " + error + " (run scripts/fetch-data.sh --all)";
+    return false;
+  }
+  double range[2];
+  scene.Image->GetScalarRange(range);
+  const dovr::TransferFunction tf = dovr::MakePreset(name == "ct" ? "ct-skin" : "mri", range);
+  scene.Spacing = dovr::SmallestSpacing(scene.Image);
+  dovr::ApplyTransferFunction(tf, scene.Spacing, scene.Property);
+  scene.Property->ShadeOff();
+  return true;
+}
+
+// The view every method and the reference share.
+void SetCamera(vtkRenderer* renderer, const std::string& scene)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetFocalPoint(0, 0, 0);
+  if (scene == "ml")
+  {
+    camera->SetPosition(0.6, -1.0, 0.8);
+  }
+  else
+  {
+    camera->SetPosition(0, 1, 0); // CT and MRI heads: the face looks toward +y
+  }
+  camera->SetViewUp(0, 0, 1);
+  camera->SetViewAngle(30);
+  renderer->ResetCamera();
+  camera->Zoom(1.3);
+  renderer->ResetCameraClippingRange();
+}
+
+double TimeFrames(vtkRenderWindow* window, int frames)
+{
+  window->Render(); // warm-up: uploads, shader builds
+  glFinish();
+  std::vector<double> ms;
+  for (int f = 0; f < frames; ++f)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    window->Render();
+    glFinish();
+    ms.push_back(
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::sort(ms.begin(), ms.end());
+  return ms[ms.size() / 2];
+}
+
+// The window's RGB over a black background is the premultiplied colour.
+dovr::ImageRGBA WindowImage(vtkRenderWindow* window)
+{
+  const int* size = window->GetSize();
+  vtkNew<vtkFloatArray> pixels;
+  window->GetRGBAPixelData(0, 0, size[0] - 1, size[1] - 1, 0, pixels);
+  dovr::ImageRGBA image;
+  image.Width = size[0];
+  image.Height = size[1];
+  image.Pixels.assign(pixels->GetPointer(0), pixels->GetPointer(0) + 4 * size[0] * size[1]);
+  return image;
+}
+
+std::string Format(double v, int digits = 4)
+{
+  std::ostringstream s;
+  s << std::setprecision(digits) << v;
+  return s.str();
+}
+
+void WritePlot(const std::string& path, const std::string& title, const std::vector<Point>& points)
+{
+  std::map<std::string, std::vector<const Point*>> byMethod;
+  for (const Point& p : points)
+  {
+    if (p.HasError && std::isfinite(p.Error.RMSE) && p.Error.RMSE > 0)
+    {
+      byMethod[p.Method].push_back(&p);
+    }
+  }
+  vtkNew<vtkContextView> view;
+  view->GetRenderWindow()->SetSize(800, 560);
+  view->GetRenderer()->SetBackground(1, 1, 1);
+  vtkNew<vtkChartXY> chart;
+  view->GetScene()->AddItem(chart);
+  chart->SetTitle(title);
+  chart->SetShowLegend(true);
+  chart->GetAxis(vtkAxis::BOTTOM)->SetTitle("ms / frame");
+  chart->GetAxis(vtkAxis::LEFT)->SetTitle("RMSE against the reference");
+  chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(true);
+  chart->GetAxis(vtkAxis::LEFT)->SetLogScale(true);
+  const double colors[][3] = { { 0.85, 0.2, 0.1 }, { 0.1, 0.4, 0.85 }, { 0.2, 0.65, 0.2 },
+    { 0.55, 0.3, 0.7 }, { 0.9, 0.6, 0.1 } };
+  int c = 0;
+  std::vector<vtkSmartPointer<vtkTable>> tables;
+  for (auto& method : byMethod)
+  {
+    std::sort(method.second.begin(), method.second.end(),
+      [](const Point* a, const Point* b) { return a->Milliseconds < b->Milliseconds; });
+    auto table = vtkSmartPointer<vtkTable>::New();
+    vtkNew<vtkFloatArray> x, y;
+    x->SetName("ms");
+    // Plain compositing is measured against the reference with V = 1.
+    const bool plain = method.first == "do-off" || method.first == "raycast";
+    y->SetName((method.first + (plain ? " (vs V=1)" : " (vs DO)")).c_str());
+    for (const Point* p : method.second)
+    {
+      x->InsertNextValue(static_cast<float>(p->Milliseconds));
+      y->InsertNextValue(static_cast<float>(p->Error.RMSE));
+    }
+    table->AddColumn(x);
+    table->AddColumn(y);
+    vtkPlot* plot = chart->AddPlot(vtkChart::POINTS);
+    plot->SetInputData(table, 0, 1);
+    const double* rgb = colors[c++ % 5];
+    plot->SetColorF(rgb[0], rgb[1], rgb[2]);
+    plot->SetWidth(3.0);
+    tables.push_back(table);
+  }
+  view->GetRenderWindow()->SetMultiSamples(0);
+  view->GetRenderWindow()->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(view->GetRenderWindow());
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputConnection(grab->GetOutputPort());
+  writer->SetFileName(path.c_str());
+  writer->Write();
+}
+}
+
+int main(int argc, char* argv[])
+{
+  Options opt;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string
+    {
+      if (i + 1 >= argc)
+      {
+        std::cerr << "dovr-accuracy-bench: error: " << a << " needs a value\n";
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--out")
+    {
+      opt.Out = next();
+    }
+    else if (a == "--size")
+    {
+      opt.Size = std::max(16, std::atoi(next().c_str()));
+    }
+    else if (a == "--frames")
+    {
+      opt.Frames = std::max(1, std::atoi(next().c_str()));
+    }
+    else if (a == "--scenes")
+    {
+      opt.Scenes.clear();
+      std::stringstream list(next());
+      for (std::string s; std::getline(list, s, ',');)
+      {
+        opt.Scenes.push_back(s);
+      }
+    }
+    else if (a == "--quick")
+    {
+      opt.Quick = true;
+    }
+    else
+    {
+      std::cerr << "usage: dovr-accuracy-bench [--out DIR] [--size N] [--frames F] "
+                   "[--scenes ct,mri,ml] [--quick]\n";
+      return a == "-h" || a == "--help" ? 0 : 2;
+    }
+  }
+  std::filesystem::create_directories(opt.Out);
+
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(opt.Size, opt.Size);
+  window->SetMultiSamples(0);
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(0, 0, 0);
+  window->AddRenderer(renderer);
+
+  std::vector<Point> points;
+  const double background[3] = { 0, 0, 0 };
+  for (const std::string& name : opt.Scenes)
+  {
+    Scene scene;
+    std::string error;
+    if (!MakeScene(name, scene, error))
+    {
+      std::cerr << "dovr-accuracy-bench: error: " << error << "\n";
+      return 1;
+    }
+    const double h = scene.Spacing;
+    vtkNew<vtkDirectionalOcclusionVolumeMapper> mapper;
+    mapper->SetInputData(scene.Image);
+    mapper->SetConeAngle(30.0);
+    vtkNew<vtkVolume> volume;
+    volume->SetMapper(mapper);
+    volume->SetProperty(scene.Property);
+    renderer->RemoveAllViewProps();
+    renderer->AddVolume(volume);
+    SetCamera(renderer, name);
+    window->Render(); // positions the headlight for the reference
+
+    // References: DO (cone 30) and plain compositing (V = 1).
+    dovr::ReferenceSettings ref;
+    ref.ConeAngle = 30.0;
+    ref.ViewStep = h / 4;
+    ref.ShadowStep = h / 2;
+    ref.Directions = opt.Quick ? 16 : 128;
+    const auto t0 = std::chrono::steady_clock::now();
+    const dovr::ImageRGBA refDO =
+      dovr::RenderReferenceCached(renderer, volume, opt.Size, opt.Size, ref, "", &error);
+    ref.Occlusion = false;
+    const dovr::ImageRGBA refPlain =
+      dovr::RenderReferenceCached(renderer, volume, opt.Size, opt.Size, ref, "", &error);
+    if (refDO.Empty() || refPlain.Empty())
+    {
+      std::cerr << "dovr-accuracy-bench: error: reference: " << error << "\n";
+      return 1;
+    }
+    std::cout << name << ": references ready in "
+              << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()
+              << " s (cached after the first run)\n";
+    dovr::WritePNG(refDO, opt.Out + "/reference-" + name + ".png", background);
+
+    std::vector<Point> scenePoints;
+    auto measureDO = [&](const std::string& method, const std::string& settings, double ds,
+                       bool plain, const std::string& errorMap = "")
+    {
+      mapper->SetSampleDistance(ds);
+      mapper->CaptureFloatImageOff();
+      Point p;
+      p.Scene = name;
+      p.Method = method;
+      p.Settings = settings;
+      p.SampleDistance = ds;
+      p.Milliseconds = TimeFrames(window, opt.Frames);
+      mapper->CaptureFloatImageOn();
+      window->Render();
+      const dovr::ImageRGBA image = dovr::FromVTK(mapper->GetFloatImage());
+      p.Error = dovr::Compare(image, plain ? refPlain : refDO);
+      if (!errorMap.empty())
+      {
+        dovr::WriteErrorMap(image, plain ? refPlain : refDO, opt.Out + "/" + errorMap, 0.1);
+        dovr::WritePNG(image, opt.Out + "/image-" + errorMap, background);
+      }
+      scenePoints.push_back(p);
+      std::cout << "  " << method << " " << settings << ": " << Format(p.Milliseconds)
+                << " ms, RMSE " << Format(p.Error.RMSE) << ", SSIM " << Format(p.Error.SSIM)
+                << "\n";
+    };
+    auto configure = [&](int mode, int samples, int f, int stride)
+    {
+      mapper->SetDirectionalOcclusion(true);
+      mapper->SetOcclusionMode(mode);
+      mapper->SetKernelSamples(samples);
+      mapper->SetOcclusionImageSampleDistance(f);
+      mapper->SetSlicesPerOcclusionUpdate(stride);
+    };
+    auto settings = [](double dsOverH, int samples, int f, int stride, const char* what)
+    {
+      std::ostringstream s;
+      s << "ds=" << dsOverH << "h " << what << "=" << samples << " f=" << f << " S=" << stride;
+      return s.str();
+    };
+
+    // Disk blur: the defaults, then the paper's update (full resolution, every slice).
+    configure(vtkDirectionalOcclusionVolumeMapper::DISK_BLUR, 8, 4, 4);
+    measureDO("do-disk", settings(1, 8, 4, 4, "taps") + " (default)", h, false,
+      "errormap-" + name + "-disk-default.png");
+    for (double r : { 1.0, 0.5 })
+    {
+      configure(vtkDirectionalOcclusionVolumeMapper::DISK_BLUR, 16, 1, 1);
+      measureDO("do-disk", settings(r, 16, 1, 1, "taps"), r * h, false);
+    }
+    // Straight lines: slices, directions and occlusion resolution.
+    bool first = true;
+    for (double r :
+      opt.Quick ? std::vector<double>{ 1.0, 0.5 } : std::vector<double>{ 1.0, 0.5, 0.25 })
+    {
+      configure(vtkDirectionalOcclusionVolumeMapper::STRAIGHT_LINES, 8, 4, 4);
+      measureDO("do-lines", settings(r, 8, 4, 4, "dirs"), r * h, false,
+        first ? "errormap-" + name + "-lines-f4.png" : "");
+      configure(vtkDirectionalOcclusionVolumeMapper::STRAIGHT_LINES, 8, 2, 4);
+      measureDO("do-lines", settings(r, 8, 2, 4, "dirs"), r * h, false);
+      configure(vtkDirectionalOcclusionVolumeMapper::STRAIGHT_LINES, 16, 1, 4);
+      measureDO("do-lines", settings(r, 16, 1, 4, "dirs"), r * h, false,
+        first ? "errormap-" + name + "-lines-f1.png" : "");
+      first = false;
+    }
+    configure(vtkDirectionalOcclusionVolumeMapper::STRAIGHT_LINES, 16, 1, 1);
+    measureDO("do-lines", settings(0.25, 16, 1, 1, "dirs"), 0.25 * h, false);
+    // Plain compositing with the slicer, against V = 1.
+    mapper->SetDirectionalOcclusion(false);
+    for (double r : { 1.0, 0.5, 0.25 })
+    {
+      std::ostringstream s;
+      s << "ds=" << r << "h";
+      measureDO("do-off", s.str(), r * h, true);
+    }
+
+    // VTK's ray caster: plain compositing against V = 1; the shadowed one timed.
+    vtkNew<vtkOpenGLGPUVolumeRayCastMapper> raycaster;
+    raycaster->SetInputData(scene.Image);
+    raycaster->AutoAdjustSampleDistancesOff();
+    raycaster->LockSampleDistanceToInputSpacingOff();
+    volume->SetMapper(raycaster);
+    for (double r : { 2.0, 1.0, 0.5, 0.25 })
+    {
+      raycaster->SetSampleDistance(r * h);
+      Point p;
+      p.Scene = name;
+      p.Method = "raycast";
+      std::ostringstream s;
+      s << "ds=" << r << "h";
+      p.Settings = s.str();
+      p.SampleDistance = r * h;
+      p.Milliseconds = TimeFrames(window, opt.Frames);
+      p.Error = dovr::Compare(WindowImage(window), refPlain);
+      scenePoints.push_back(p);
+      std::cout << "  raycast " << p.Settings << ": " << Format(p.Milliseconds) << " ms, RMSE "
+                << Format(p.Error.RMSE) << ", SSIM " << Format(p.Error.SSIM) << " (8-bit window)\n";
+    }
+    raycaster->SetSampleDistance(h);
+    raycaster->SetGlobalIlluminationReach(0.5f);
+    raycaster->SetVolumetricScatteringBlending(1.0f);
+    scene.Property->ShadeOn();
+    {
+      Point p;
+      p.Scene = name;
+      p.Method = "raycast-shadows";
+      p.Settings = "ds=1h reach=0.5 blending=1";
+      p.SampleDistance = h;
+      p.Milliseconds = TimeFrames(window, opt.Frames);
+      p.HasError = false;
+      scenePoints.push_back(p);
+      std::cout << "  raycast-shadows: " << Format(p.Milliseconds) << " ms (time only)\n";
+    }
+    scene.Property->ShadeOff();
+    volume->SetMapper(mapper);
+    renderer->RemoveAllViewProps();
+
+    WritePlot(opt.Out + "/accuracy-" + name + ".png",
+      name + ": error against run time (" + std::to_string(opt.Size) + "^2, llvmpipe)",
+      scenePoints);
+    points.insert(points.end(), scenePoints.begin(), scenePoints.end());
+  }
+
+  std::ofstream csv(opt.Out + "/accuracy.csv");
+  csv << "scene,method,settings,sample_distance,ms_per_frame,rmse,max_abs,psnr,ssim\n";
+  for (const Point& p : points)
+  {
+    csv << p.Scene << "," << p.Method << ",\"" << p.Settings << "\"," << p.SampleDistance << ","
+        << p.Milliseconds << ",";
+    if (p.HasError)
+    {
+      csv << p.Error.RMSE << "," << p.Error.MaxAbs << "," << p.Error.PSNR << "," << p.Error.SSIM;
+    }
+    else
+    {
+      csv << ",,,";
+    }
+    csv << "\n";
+  }
+  std::cout << "wrote " << opt.Out << "/accuracy.csv and the plots\n";
+  return 0;
+}

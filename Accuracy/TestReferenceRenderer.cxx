@@ -1,6 +1,7 @@
 // Checks of the CPU reference renderer (dovrReferenceRenderer.h) against closed
 // forms, identities of the model and its own convergence; no OpenGL.
 #include "dovrReferenceRenderer.h"
+#include "dovrSyntheticVolumes.h"
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -57,31 +58,6 @@ vtkSmartPointer<vtkImageData> MakeConstant(int n, float value)
   image->AllocateScalars(VTK_FLOAT, 1);
   float* s = static_cast<float*>(image->GetScalarPointer());
   std::fill(s, s + static_cast<size_t>(n) * n * n, value);
-  return image;
-}
-
-/// The mapper tests' soft ball (Testing/Cxx/dovrTestScene.h MakeBall): radius 0.35.
-vtkSmartPointer<vtkImageData> MakeBall(int n)
-{
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(n, n, n);
-  image->SetSpacing(1.0 / (n - 1), 1.0 / (n - 1), 1.0 / (n - 1));
-  image->SetOrigin(-0.5, -0.5, -0.5);
-  image->AllocateScalars(VTK_FLOAT, 1);
-  float* s = static_cast<float*>(image->GetScalarPointer());
-  for (int k = 0; k < n; ++k)
-  {
-    for (int j = 0; j < n; ++j)
-    {
-      for (int i = 0; i < n; ++i)
-      {
-        const double x = i / (n - 1.0) - 0.5, y = j / (n - 1.0) - 0.5, z = k / (n - 1.0) - 0.5;
-        const double r = std::sqrt(x * x + y * y + z * z);
-        const double v = 1.0 / (1.0 + std::exp((r - 0.35) * 60.0));
-        *s++ = static_cast<float>(std::round(v * 100.0) / 100.0);
-      }
-    }
-  }
   return image;
 }
 
@@ -221,7 +197,7 @@ int TestClosedForm()
 // (b) ConeAngle 0, white emission: C = A - A^2 / 2 at every pixel.
 int TestHardOcclusion()
 {
-  auto image = MakeBall(24);
+  auto image = dovr::MakeBall(24);
   Scene scene(image);
   scene.White(0.3);
   dovr::ReferenceSettings settings;
@@ -274,7 +250,7 @@ int TestHardOcclusion()
 // (c) Halving the steps and doubling the directions shrinks the change.
 int TestSelfConvergence()
 {
-  auto image = MakeBall(16);
+  auto image = dovr::MakeBall(16);
   Scene scene(image);
   scene.White(0.3);
   dovr::ReferenceSettings settings;
@@ -324,7 +300,7 @@ int TestSelfConvergence()
 // (d) A clipping plane (and the same cut by cropping) removing the x < 0 half of the ball.
 int TestClipping()
 {
-  auto image = MakeBall(24);
+  auto image = dovr::MakeBall(24);
   Scene scene(image);
   scene.White(0.3);
   dovr::ReferenceSettings settings;
@@ -391,7 +367,7 @@ int TestClipping()
 // Shade: ambient 1 alone equals no shading; a light from +x brightens the +x half.
 int TestShade()
 {
-  auto image = MakeBall(24);
+  auto image = dovr::MakeBall(24);
   Scene scene(image);
   scene.White(0.3);
   dovr::ReferenceSettings settings;
@@ -440,7 +416,7 @@ int TestShade()
 // (e) The key follows the inputs; the cache gives back the rendered image.
 int TestKeyAndCache()
 {
-  auto image = MakeBall(16);
+  auto image = dovr::MakeBall(16);
   Scene scene(image);
   scene.White(0.3);
   dovr::ReferenceSettings settings;

@@ -4,6 +4,7 @@
 // Run with --help for the options.
 
 #include "dovrReferenceRenderer.h"
+#include "dovrSyntheticVolumes.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkCamera.h"
@@ -124,30 +125,6 @@ double Seconds(std::chrono::steady_clock::time_point start)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-/// The soft ball of the mapper's tests (Testing/Cxx/dovrTestScene.h MakeBall).
-vtkSmartPointer<vtkImageData> MakeBall(int n)
-{
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(n, n, n);
-  image->SetSpacing(1.0 / (n - 1), 1.0 / (n - 1), 1.0 / (n - 1));
-  image->SetOrigin(-0.5, -0.5, -0.5);
-  image->AllocateScalars(VTK_FLOAT, 1);
-  float* s = static_cast<float*>(image->GetScalarPointer());
-  for (int k = 0; k < n; ++k)
-  {
-    for (int j = 0; j < n; ++j)
-    {
-      for (int i = 0; i < n; ++i)
-      {
-        const double x = i / (n - 1.0) - 0.5, y = j / (n - 1.0) - 0.5, z = k / (n - 1.0) - 0.5;
-        const double r = std::sqrt(x * x + y * y + z * z);
-        const double v = 1.0 / (1.0 + std::exp((r - 0.35) * 60.0));
-        *s++ = static_cast<float>(std::round(v * 100.0) / 100.0);
-      }
-    }
-  }
-  return image;
-}
 
 void Difference(const dovr::ImageRGBA& a, const dovr::ImageRGBA& b, double& rmse, double& maxAbs)
 {
@@ -169,7 +146,7 @@ void Difference(const dovr::ImageRGBA& a, const dovr::ImageRGBA& b, double& rmse
 
 int Convergence(int threads)
 {
-  auto image = MakeBall(32);
+  auto image = dovr::MakeBall(32);
   vtkNew<NullVolumeMapper> mapper;
   mapper->SetInputData(image);
   vtkNew<vtkColorTransferFunction> color;

@@ -35,12 +35,12 @@ namespace dovr
 {
 struct ReferenceSettings
 {
-  double ConeAngle = 30.0;   // degrees, as the mapper's ConeAngle
-  bool Occlusion = true;     // false: V = 1 (plain emission-absorption)
-  double ViewStep = 0.25;    // world units
-  double ShadowStep = 0.5;   // world units
-  int Directions = 64;       // cone directions
-  int Threads = 0;           // 0: std::thread::hardware_concurrency()
+  double ConeAngle = 30.0; // degrees, as the mapper's ConeAngle
+  bool Occlusion = true;   // false: V = 1 (plain emission-absorption)
+  double ViewStep = 0.25;  // world units
+  double ShadowStep = 0.5; // world units
+  int Directions = 64;     // cone directions
+  int Threads = 0;         // 0: std::thread::hardware_concurrency()
 };
 
 /**

@@ -12,6 +12,7 @@
 #include "dovrInput.h"
 #include "dovrPresets.h"
 #include "dovrReferenceRenderer.h"
+#include "dovrSyntheticVolumes.h"
 #include "vtkAxis.h"
 #include "vtkCamera.h"
 #include "vtkChartLegend.h"
@@ -89,40 +90,12 @@ std::string DataDirectory()
   return std::string(home ? home : ".") + "/.cache/dovr";
 }
 
-// Marschner-Lobb on [-1, 1]^3 (../shared/docs/model.md section 5), 41^3 samples.
-vtkSmartPointer<vtkImageData> MarschnerLobb(int n)
-{
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(n, n, n);
-  image->SetSpacing(2.0 / (n - 1), 2.0 / (n - 1), 2.0 / (n - 1));
-  image->SetOrigin(-1, -1, -1);
-  image->AllocateScalars(VTK_FLOAT, 1);
-  float* s = static_cast<float*>(image->GetScalarPointer());
-  const double fM = 6.0, alpha = 0.25;
-  for (int k = 0; k < n; ++k)
-  {
-    for (int j = 0; j < n; ++j)
-    {
-      for (int i = 0; i < n; ++i)
-      {
-        const double x = -1 + 2.0 * i / (n - 1), y = -1 + 2.0 * j / (n - 1),
-                     z = -1 + 2.0 * k / (n - 1);
-        const double r = std::sqrt(x * x + y * y);
-        const double rhoR = std::cos(2 * M_PI * fM * std::cos(M_PI * r / 2));
-        *s++ =
-          static_cast<float>((1 - std::sin(M_PI * z / 2) + alpha * (1 + rhoR)) / (2 * (1 + alpha)));
-      }
-    }
-  }
-  return image;
-}
-
 bool MakeScene(const std::string& name, Scene& scene, std::string& error)
 {
   scene.Name = name;
   if (name == "ml")
   {
-    scene.Image = MarschnerLobb(41);
+    scene.Image = dovr::MakeMarschnerLobb(41); // model.md section 5
     vtkNew<vtkColorTransferFunction> color;
     color->AddRGBPoint(0.0, 0.9, 0.8, 0.6);
     color->AddRGBPoint(1.0, 1.0, 1.0, 1.0);

@@ -3,6 +3,7 @@
 #ifndef dovrTestScene_h
 #define dovrTestScene_h
 
+#include "dovrSyntheticVolumes.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDirectionalOcclusionVolumeMapper.h"
@@ -77,62 +78,9 @@ inline void ApplyCTSkin(vtkVolumeProperty* property)
   property->ShadeOff();
 }
 
-/// A ball of radius 0.35 n in an n^3 volume, value 1 inside, smooth edge; type `vtkType`.
-inline vtkSmartPointer<vtkImageData> MakeBall(int n, int vtkType = VTK_FLOAT, double scale = 1.0)
-{
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(n, n, n);
-  image->SetSpacing(1.0 / (n - 1), 1.0 / (n - 1), 1.0 / (n - 1));
-  image->SetOrigin(-0.5, -0.5, -0.5);
-  image->AllocateScalars(vtkType, 1);
-  vtkDataArray* s = image->GetPointData()->GetScalars();
-  vtkIdType id = 0;
-  for (int k = 0; k < n; ++k)
-  {
-    for (int j = 0; j < n; ++j)
-    {
-      for (int i = 0; i < n; ++i, ++id)
-      {
-        const double x = i / (n - 1.0) - 0.5, y = j / (n - 1.0) - 0.5, z = k / (n - 1.0) - 0.5;
-        const double r = std::sqrt(x * x + y * y + z * z);
-        const double v = 1.0 / (1.0 + std::exp((r - 0.35) * 60.0));
-        s->SetComponent(id, 0, std::round(v * scale * 100.0) / 100.0);
-      }
-    }
-  }
-  return image;
-}
-
-/**
- * A glowing backdrop (value 0.5, z near -0.3) and a square plate (value
- * `plate`, |x|, |y| < halfWidth, z near 0.3) in an n^3 volume on [-0.5, 0.5]^3.
- */
-inline vtkSmartPointer<vtkImageData> MakePlateAndBackdrop(int n, double halfWidth, float plate)
-{
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(n, n, n);
-  image->SetSpacing(1.0 / (n - 1), 1.0 / (n - 1), 1.0 / (n - 1));
-  image->SetOrigin(-0.5, -0.5, -0.5);
-  image->AllocateScalars(VTK_FLOAT, 1);
-  float* s = static_cast<float*>(image->GetScalarPointer());
-  for (int k = 0; k < n; ++k)
-  {
-    for (int j = 0; j < n; ++j)
-    {
-      for (int i = 0; i < n; ++i)
-      {
-        const double x = i / (n - 1.0) - 0.5, y = j / (n - 1.0) - 0.5, z = k / (n - 1.0) - 0.5;
-        float v = std::abs(z + 0.3) < 0.05 ? 0.5f : 0.0f;
-        if (std::abs(z - 0.3) < 0.04 && std::abs(x) < halfWidth && std::abs(y) < halfWidth)
-        {
-          v = plate;
-        }
-        *s++ = v;
-      }
-    }
-  }
-  return image;
-}
+// Synthetic volumes (Accuracy/dovrSyntheticVolumes.h).
+using dovr::MakeBall;
+using dovr::MakePlateAndBackdrop;
 
 /// White emission, opacity ramping with the value in [0, valueMax].
 inline void ApplyWhite(vtkVolumeProperty* property, double valueMax = 1.0, double opacity = 0.2)

@@ -45,7 +45,13 @@ bool vtkDOEmptySpaceGrid::Update(vtkOpenGLRenderWindow* context, vtkDataArray* s
         {
           const int i0 = std::max(0, (i - 1) / BlockSize),
                     i1 = std::min(this->Blocks[0] - 1, (i + 1) / BlockSize);
-          const float v = static_cast<float>(scalars->GetComponent(id, 0));
+          const double raw = scalars->GetComponent(id, 0);
+          if (std::isnan(raw))
+          {
+            continue; // empty space for the shaders
+          }
+          // Infinities were clamped to the finite range on upload.
+          const float v = static_cast<float>(std::min(tableRange[1], std::max(tableRange[0], raw)));
           for (int bk = k0; bk <= k1; ++bk)
           {
             for (int bj = j0; bj <= j1; ++bj)

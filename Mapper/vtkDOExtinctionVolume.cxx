@@ -47,8 +47,13 @@ bool vtkDOExtinctionVolume::Update(vtkOpenGLRenderWindow* context, vtkDataArray*
       {
         // The opacity table is linear between entries, like the GPU lookup;
         // the optical depth per unit distance is -ln(1 - a).
-        const double x = std::min<double>(
-          n - 1, std::max(0.0, (scalars->GetComponent(id, 0) - tableRange[0]) * scale));
+        const double v = scalars->GetComponent(id, 0);
+        if (std::isnan(v))
+        {
+          ++count[row + i / Factor]; // empty space, as in the shaders
+          continue;
+        }
+        const double x = std::min<double>(n - 1, std::max(0.0, (v - tableRange[0]) * scale));
         const int e = std::min(n - 2, static_cast<int>(x));
         const double t = x - e;
         const double a = (1.0 - t) * opacity[e] + t * opacity[e + 1];

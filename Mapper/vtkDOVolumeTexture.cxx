@@ -8,6 +8,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkTextureObject.h"
 
+#include <cmath>
 #include <vector>
 
 vtkStandardNewMacro(vtkDOVolumeTexture);
@@ -39,9 +40,20 @@ bool vtkDOVolumeTexture::Update(vtkOpenGLRenderWindow* context, vtkImageData* im
 
     const vtkIdType count = static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2];
     const int components = scalars->GetNumberOfComponents();
+    // The transfer functions span the finite values; infinities are clamped
+    // to them and NaN stays NaN, which the shaders treat as empty space.
+    double full[2];
+    scalars->GetRange(full, 0);
+    scalars->GetFiniteRange(this->ScalarRange, 0);
+    if (!(this->ScalarRange[0] <= this->ScalarRange[1]))
+    {
+      this->ScalarRange[0] = 0.0;
+      this->ScalarRange[1] = 1.0;
+    }
+    const bool infinite = !std::isfinite(full[0]) || !std::isfinite(full[1]);
     std::vector<float> values;
     float* data = nullptr;
-    if (scalars->GetDataType() == VTK_FLOAT && components == 1)
+    if (scalars->GetDataType() == VTK_FLOAT && components == 1 && !infinite)
     {
       data = static_cast<float*>(scalars->GetVoidPointer(0));
     }
@@ -50,11 +62,12 @@ bool vtkDOVolumeTexture::Update(vtkOpenGLRenderWindow* context, vtkImageData* im
       values.resize(static_cast<size_t>(count));
       for (vtkIdType i = 0; i < count; ++i)
       {
-        values[i] = static_cast<float>(scalars->GetComponent(i, 0));
+        const double v = scalars->GetComponent(i, 0);
+        values[i] = static_cast<float>(
+          std::isinf(v) ? (v > 0 ? this->ScalarRange[1] : this->ScalarRange[0]) : v);
       }
       data = values.data();
     }
-    scalars->GetRange(this->ScalarRange, 0);
 
     if (!vtkDOTextures::Create3D(this->Texture, context, dims, 1, VTK_FLOAT, data, linear))
     {

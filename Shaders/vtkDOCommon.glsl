@@ -123,12 +123,20 @@ vec3 indexGradient(vec3 p)
 vec4 classify(vec3 p, out vec3 g)
 {
   float s = texture(volumeTexture, p).r;
-  vec4 tf = texture(colorOpacityTable, vec2(s * scalarToTable.x + scalarToTable.y, 0.5));
   g = vec3(0.0);
+  if (isnan(s))
+  {
+    return vec4(0.0); // NaN voxels (and what interpolates them) are empty
+  }
+  vec4 tf = texture(colorOpacityTable, vec2(s * scalarToTable.x + scalarToTable.y, 0.5));
 #ifdef DOVR_GRADIENT
   if (tf.a > 0.0)
   {
     g = indexGradient(p);
+    if (any(isnan(g)) || any(isinf(g)))
+    {
+      g = vec3(0.0); // beside a NaN voxel: no direction to light by
+    }
   }
 #endif
 #ifdef DOVR_GRADIENT_OPACITY

@@ -28,7 +28,8 @@ vtk_add_test_cxx(dovrCxxTests tests
   TestDOStateRestore.cxx
   TestDOClippedOcclusion.cxx
   TestDOGradientOpacityAndInterpolation.cxx
-  TestDOAgainstReference.cxx)
+  TestDOAgainstReference.cxx
+  TestDOOddInput.cxx)
 
 vtk_test_cxx_executable(dovrCxxTests tests
   RENDERING_FACTORY

@@ -115,24 +115,6 @@ double Seconds(std::chrono::steady_clock::time_point start)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-/// RMSE and largest absolute difference over RGB.
-void Difference(const dovr::ImageRGBA& a, const dovr::ImageRGBA& b, double& rmse, double& maxAbs)
-{
-  double sum = 0.0;
-  size_t n = 0;
-  maxAbs = 0.0;
-  for (size_t i = 0; i < a.Pixels.size(); ++i)
-  {
-    if (i % 4 != 3)
-    {
-      const double d = static_cast<double>(a.Pixels[i]) - b.Pixels[i];
-      sum += d * d;
-      maxAbs = std::max(maxAbs, std::abs(d));
-      ++n;
-    }
-  }
-  rmse = n ? std::sqrt(sum / n) : 0.0;
-}
 
 // (a) Occlusion off, a uniform box: A = 1 - exp(-sigma L), C = c A.
 int TestClosedForm()
@@ -278,7 +260,11 @@ int TestSelfConvergence()
     else
     {
       double rmse, maxAbs;
-      Difference(out, previous, rmse, maxAbs);
+      {
+        const dovr::ErrorMetrics m = dovr::Compare(out, previous);
+        rmse = m.RMSE;
+        maxAbs = m.MaxAbs;
+      }
       std::printf("self-convergence level %d: h 1/%d, K %d, %.2f s, RMSE %.3g, max %.3g to the "
                   "previous level\n",
         level, 8 << level, settings.Directions, seconds, rmse, maxAbs);
@@ -393,8 +379,7 @@ int TestShade()
   {
     return Fail("shade: " + error);
   }
-  double rmse, maxAbs;
-  Difference(plain, ambient, rmse, maxAbs);
+  const double maxAbs = dovr::Compare(plain, ambient).MaxAbs;
   double left = 0.0, right = 0.0;
   for (int y = 0; y < size; ++y)
   {

@@ -126,24 +126,6 @@ double Seconds(std::chrono::steady_clock::time_point start)
 }
 
 
-void Difference(const dovr::ImageRGBA& a, const dovr::ImageRGBA& b, double& rmse, double& maxAbs)
-{
-  double sum = 0.0;
-  size_t n = 0;
-  maxAbs = 0.0;
-  for (size_t i = 0; i < a.Pixels.size(); ++i)
-  {
-    if (i % 4 != 3)
-    {
-      const double d = static_cast<double>(a.Pixels[i]) - b.Pixels[i];
-      sum += d * d;
-      maxAbs = std::max(maxAbs, std::abs(d));
-      ++n;
-    }
-  }
-  rmse = n ? std::sqrt(sum / n) : 0.0;
-}
-
 int Convergence(int threads)
 {
   auto image = dovr::MakeBall(32);
@@ -209,7 +191,11 @@ int Convergence(int threads)
     else
     {
       double rmse, maxAbs;
-      Difference(out, previous, rmse, maxAbs);
+      {
+        const dovr::ErrorMetrics m = dovr::Compare(out, previous);
+        rmse = m.RMSE;
+        maxAbs = m.MaxAbs;
+      }
       std::printf("%-5d %-10s %-10s %-4d %9.2f %12.3e %12.3e\n", level, step, step,
         settings.Directions, seconds, rmse, maxAbs);
       if (level > 1 && !(rmse < previousRmse && maxAbs < previousMax))

@@ -8,7 +8,8 @@ find_package(Threads REQUIRED)
 add_library(dovrAccuracy STATIC
   dovrImageMetrics.cxx
   dovrReferenceRenderer.cxx
-  dovrSyntheticVolumes.cxx)
+  dovrSyntheticVolumes.cxx
+  vtkDOInputOnlyVolumeMapper.cxx)
 target_include_directories(dovrAccuracy PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(dovrAccuracy
   PUBLIC

@@ -2,13 +2,13 @@
 // forms, identities of the model and its own convergence; no OpenGL.
 #include "dovrReferenceRenderer.h"
 #include "dovrSyntheticVolumes.h"
+#include "vtkDOInputOnlyVolumeMapper.h"
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
 #include "vtkNew.h"
-#include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPlane.h"
 #include "vtkPointData.h"
@@ -31,17 +31,6 @@
 
 namespace
 {
-/// A volume mapper that draws nothing: holds the input, clipping planes and
-/// cropping for the reference renderer (VTK's own mappers need OpenGL).
-class NullVolumeMapper : public vtkVolumeMapper
-{
-public:
-  static NullVolumeMapper* New();
-  vtkTypeMacro(NullVolumeMapper, vtkVolumeMapper);
-  void Render(vtkRenderer*, vtkVolume*) override {}
-};
-vtkStandardNewMacro(NullVolumeMapper);
-
 int Fail(const std::string& message)
 {
   std::fprintf(stderr, "ERROR: %s\n", message.c_str());
@@ -68,7 +57,7 @@ struct Scene
   vtkNew<vtkCamera> Camera;
   vtkNew<vtkVolume> Volume;
   vtkNew<vtkVolumeProperty> Property;
-  vtkNew<NullVolumeMapper> Mapper;
+  vtkNew<vtkDOInputOnlyVolumeMapper> Mapper;
   vtkNew<vtkColorTransferFunction> Color;
   vtkNew<vtkPiecewiseFunction> Opacity;
 

@@ -5,6 +5,7 @@
 
 #include "dovrReferenceRenderer.h"
 #include "dovrSyntheticVolumes.h"
+#include "vtkDOInputOnlyVolumeMapper.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkCamera.h"
@@ -13,7 +14,6 @@
 #include "vtkImageData.h"
 #include "vtkMetaImageReader.h"
 #include "vtkNew.h"
-#include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
@@ -33,17 +33,6 @@
 
 namespace
 {
-/// A volume mapper that draws nothing: holds the input, clipping planes and
-/// cropping for the reference renderer (VTK's own mappers need OpenGL).
-class NullVolumeMapper : public vtkVolumeMapper
-{
-public:
-  static NullVolumeMapper* New();
-  vtkTypeMacro(NullVolumeMapper, vtkVolumeMapper);
-  void Render(vtkRenderer*, vtkVolume*) override {}
-};
-vtkStandardNewMacro(NullVolumeMapper);
-
 const char* const Usage =
   "usage: dovr-reference INPUT.(mhd|mha|vti) -o OUT.exr [options]\n"
   "       dovr-reference --convergence [--threads N]\n"
@@ -129,7 +118,7 @@ double Seconds(std::chrono::steady_clock::time_point start)
 int Convergence(int threads)
 {
   auto image = dovr::MakeBall(32);
-  vtkNew<NullVolumeMapper> mapper;
+  vtkNew<vtkDOInputOnlyVolumeMapper> mapper;
   mapper->SetInputData(image);
   vtkNew<vtkColorTransferFunction> color;
   color->AddRGBPoint(0.0, 1.0, 1.0, 1.0);
@@ -379,7 +368,7 @@ int main(int argc, char* argv[])
   settings.ViewStep = viewStep > 0.0 ? viewStep : 0.25 * smallest;
   settings.ShadowStep = shadowStep > 0.0 ? shadowStep : 0.5 * smallest;
 
-  vtkNew<NullVolumeMapper> mapper;
+  vtkNew<vtkDOInputOnlyVolumeMapper> mapper;
   mapper->SetInputConnection(reader->GetOutputPort());
   vtkNew<vtkColorTransferFunction> color;
   color->AddRGBPoint(range[0], 1.0, 1.0, 1.0);

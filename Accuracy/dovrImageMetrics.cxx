@@ -30,6 +30,19 @@ namespace dovr
 {
 namespace
 {
+/// Moves a fully written `part` file to `path`; removes it on failure.
+bool CommitPart(const std::string& part, const std::string& path)
+{
+  std::error_code ec;
+  std::filesystem::rename(part, path, ec);
+  if (ec)
+  {
+    std::filesystem::remove(part, ec);
+    return false;
+  }
+  return true;
+}
+
 // Rec. 709 luminance weights.
 constexpr double LumR = 0.2126;
 constexpr double LumG = 0.7152;
@@ -231,13 +244,7 @@ bool WriteRGB8(
     std::filesystem::remove(part, ec);
     return false;
   }
-  std::filesystem::rename(part, path, ec);
-  if (ec)
-  {
-    std::filesystem::remove(part, ec);
-    return false;
-  }
-  return true;
+  return CommitPart(part, path);
 }
 
 unsigned char To8Bit(double v)
@@ -375,13 +382,7 @@ bool WriteEXR(const ImageRGBA& image, const std::string& path)
     std::filesystem::remove(part, ec);
     return false;
   }
-  std::filesystem::rename(part, path, ec);
-  if (ec)
-  {
-    std::filesystem::remove(part, ec);
-    return false;
-  }
-  return true;
+  return CommitPart(part, path);
 }
 
 bool ReadEXR(const std::string& path, ImageRGBA& image)

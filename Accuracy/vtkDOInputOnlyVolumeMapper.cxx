@@ -1,0 +1,5 @@
+#include "vtkDOInputOnlyVolumeMapper.h"
+
+#include "vtkObjectFactory.h"
+
+vtkStandardNewMacro(vtkDOInputOnlyVolumeMapper);

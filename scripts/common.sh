@@ -62,6 +62,8 @@ dovr_build_dir() {
   abs_path "${DOVR_BUILD_DIR:-${DOVR_ROOT}/build}"
 }
 
-# Xvfb screen used for every off-screen run.
+# Xvfb screen used for every off-screen run. -noreset: by default Xvfb resets
+# when its last client disconnects and refuses connections while it does, so
+# with parallel tests one test's exit made another's XOpenDisplay fail.
 # shellcheck disable=SC2034 # used by the scripts that source this file
-DOVR_XVFB_SERVER_ARGS="-screen 0 1280x1024x24"
+DOVR_XVFB_SERVER_ARGS="-screen 0 1280x1024x24 -noreset"

@@ -69,6 +69,10 @@ std::string vtkDOShaderPrograms::SliceFeatures::Defines() const
   {
     d << "#define DOVR_JITTER\n";
   }
+  if (this->Bricks > 1)
+  {
+    d << "#define DOVR_BRICKS " << this->Bricks << "\n";
+  }
   return d.str();
 }
 

@@ -45,6 +45,7 @@ public:
     bool Cropping = false;
     bool Perspective = true;
     bool Jitter = false;
+    int Bricks = 1; // > 1: the volume is a grid of this many brick textures
 
     std::string Defines() const;
   };

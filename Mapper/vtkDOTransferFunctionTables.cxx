@@ -18,11 +18,13 @@ vtkDOTransferFunctionTables::~vtkDOTransferFunctionTables() = default;
 
 namespace
 {
-void TextureMapping(const double range[2], int size, float& scale, float& shift)
+// Table coordinate of x is x * scale + shift, centred on the table's texels;
+// x is in units of `unit` (the range is in plain units).
+void TextureMapping(const double range[2], double unit, int size, float& scale, float& shift)
 {
   const double width = range[1] - range[0];
   const double s = width > 0.0 ? (size - 1.0) / (size * width) : 0.0;
-  scale = static_cast<float>(s);
+  scale = static_cast<float>(s * unit);
   shift = static_cast<float>(0.5 / size - range[0] * s);
 }
 }
@@ -117,11 +119,10 @@ bool vtkDOTransferFunctionTables::Update(
   return true;
 }
 
-void vtkDOTransferFunctionTables::GetScalarToTexture(float& scale, float& shift) const
+void vtkDOTransferFunctionTables::GetNormalizedScalarToTexture(float& scale, float& shift) const
 {
-  const double range[2] = { this->Range[0],
-    this->Range[1] > this->Range[0] ? this->Range[1] : this->Range[0] + 1.0 };
-  TextureMapping(range, this->TableSize, scale, shift);
+  const double unitRange[2] = { 0.0, 1.0 };
+  TextureMapping(unitRange, 1.0, this->TableSize, scale, shift);
 }
 
 void vtkDOTransferFunctionTables::GetTableRange(double range[2]) const
@@ -132,7 +133,12 @@ void vtkDOTransferFunctionTables::GetTableRange(double range[2]) const
 
 void vtkDOTransferFunctionTables::GetGradientToTexture(float& scale, float& shift) const
 {
-  TextureMapping(this->GradientRange, GradientTableSize, scale, shift);
+  double range[2];
+  this->GetTableRange(range);
+  // Halves, so that the span of the whole double range stays finite.
+  const double halfSpan = 0.5 * range[1] - 0.5 * range[0];
+  const double halfGradient[2] = { 0.5 * this->GradientRange[0], 0.5 * this->GradientRange[1] };
+  TextureMapping(halfGradient, halfSpan, GradientTableSize, scale, shift);
 }
 
 void vtkDOTransferFunctionTables::ReleaseGraphicsResources(vtkWindow* window)

@@ -46,12 +46,16 @@ public:
   vtkTextureObject* GetGradientOpacityTexture() { return this->GradientOpacity; }
 
   /**
-   * Texture coordinate of scalar s in the colour/opacity table is
-   * s * scale + shift, centred on the table's texels.
+   * Texture coordinate in the colour/opacity table of a scalar normalised
+   * over GetTableRange() (0 at its start, 1 at its end, as vtkDOVolumeTexture
+   * stores them) is s * scale + shift, centred on the table's texels.
    */
-  void GetScalarToTexture(float& scale, float& shift) const;
+  void GetNormalizedScalarToTexture(float& scale, float& shift) const;
 
-  /// Same mapping for a gradient magnitude in the gradient opacity table.
+  /**
+   * The same for a gradient magnitude in normalised scalar units in the
+   * gradient opacity table (whose range is in data units).
+   */
   void GetGradientToTexture(float& scale, float& shift) const;
 
   /// Scalar opacity entries of the last build, over GetTableRange().

@@ -1,19 +1,31 @@
 /**
  * @class vtkDOVolumeTexture
- * @brief The input scalars as a single-channel 32-bit float 3D texture.
+ * @brief The input scalars as single-channel 32-bit float 3D textures: one,
+ * or a grid of bricks when the volume is too large for one.
  *
- * Every VTK scalar type is converted to float on upload, so the shader sees the
- * original scalar values and the transfer-function tables are indexed in data
- * units. The upload happens only when the scalars (or the image) changed since
- * the last one, or after ReleaseGraphicsResources.
+ * Every VTK scalar type is converted on upload to float normalised over the
+ * finite scalar range, (v - min) / (max - min), computed in double: float
+ * keeps its full precision over any range (a 1e9 offset, the whole range of
+ * double or long long) and the transfer-function tables, built over the same
+ * range, are indexed by the normalised value directly. A volume longer than the context's GL_MAX_3D_TEXTURE_SIZE along an
+ * axis, or larger than the brick memory limit, is split into at most
+ * MaximumNumberOfBricks bricks along a grid. Neighbouring bricks share their
+ * boundary plane of voxels, so every interpolation cell (and every gradient
+ * tap, which picks its brick per sample) lies inside one brick: no seams. The
+ * upload happens only when the scalars (or the image) changed since the last
+ * one, or after ReleaseGraphicsResources.
  */
 
 #ifndef vtkDOVolumeTexture_h
 #define vtkDOVolumeTexture_h
 
 #include "dovrDirectionalOcclusionModule.h" // for export macro
-#include "vtkNew.h"                         // for vtkNew
 #include "vtkObject.h"
+#include "vtkSmartPointer.h" // for vtkSmartPointer
+
+#include <array>  // for std::array
+#include <string> // for std::string
+#include <vector> // for std::vector
 
 class vtkDataArray;
 class vtkImageData;
@@ -28,20 +40,48 @@ public:
   vtkTypeMacro(vtkDOVolumeTexture, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// Most bricks one volume is split into (each takes a texture unit).
+  static constexpr int MaximumNumberOfBricks = 8;
+
+  /// How a volume is split: bricks per axis and voxel intervals per brick.
+  struct BrickGrid
+  {
+    std::array<int, 3> Counts = { { 1, 1, 1 } };
+    std::array<int, 3> Step = { { 1, 1, 1 } };
+    int GetNumberOfBricks() const { return this->Counts[0] * this->Counts[1] * this->Counts[2]; }
+  };
+
   /**
-   * Uploads `scalars` (component 0) of `image` if they changed, and sets the
-   * filtering (linear or nearest). Returns false, with an error, when the
-   * volume cannot be held in a 3D texture of this context.
+   * The fewest bricks for `dims` with no side over `maxSide` voxels and no
+   * brick over `maxBytes` of floats. False when that needs more than
+   * MaximumNumberOfBricks.
+   */
+  static bool ComputeBrickGrid(const int dims[3], int maxSide, double maxBytes, BrickGrid& grid);
+
+  /**
+   * Uploads `scalars` (component 0) of `image` if they changed or the brick
+   * limit did, and sets the filtering (linear or nearest). Returns false, with
+   * the reason in `error` (for the mapper to report), when the volume cannot be
+   * held in this context's textures.
    */
   bool Update(vtkOpenGLRenderWindow* context, vtkImageData* image, vtkDataArray* scalars,
-    bool linearInterpolation);
+    bool linearInterpolation, double brickMemoryLimitBytes, std::string& error);
 
-  vtkTextureObject* GetTexture() { return this->Texture; }
+  int GetNumberOfBricks() const { return static_cast<int>(this->Bricks.size()); }
+  vtkTextureObject* GetTexture(int brick = 0);
+  const BrickGrid& GetBrickGrid() const { return this->Grid; }
+
+  /**
+   * Volume texture coordinates p map to brick `brick`'s coordinates as
+   * p * scale + shift.
+   */
+  void GetBrickTransform(int brick, float scale[3], float shift[3]) const;
 
   /// Dimensions of the uploaded volume.
   const int* GetDimensions() const { return this->UploadedDimensions; }
 
-  /// Range of the uploaded scalars.
+  /// Finite range of the uploaded scalars; normalised 0 and 1 map to it
+  /// (a constant volume normalises over [min, min + 1]).
   const double* GetScalarRange() const { return this->ScalarRange; }
 
   /// Number of uploads so far (for tests of the caching).
@@ -57,7 +97,18 @@ private:
   vtkDOVolumeTexture(const vtkDOVolumeTexture&) = delete;
   void operator=(const vtkDOVolumeTexture&) = delete;
 
-  vtkNew<vtkTextureObject> Texture;
+  struct Brick
+  {
+    vtkSmartPointer<vtkTextureObject> Texture;
+    std::array<int, 3> Offset;
+    std::array<int, 3> Size;
+  };
+  bool Upload(vtkOpenGLRenderWindow* context, vtkDataArray* scalars, const int dims[3], bool linear,
+    double brickMemoryLimitBytes, std::string& error);
+
+  std::vector<Brick> Bricks;
+  BrickGrid Grid;
+  double BrickMemoryLimit = 0.0;
   vtkTimeStamp UploadTime;
   vtkDataArray* UploadedArray = nullptr; // identity only, never dereferenced
   int UploadedDimensions[3] = { 0, 0, 0 };

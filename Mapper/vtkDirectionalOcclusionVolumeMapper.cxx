@@ -101,9 +101,15 @@ bool vtkDirectionalOcclusionVolumeMapper::UpdateResources(vtkOpenGLRenderWindow*
   int occlusionFactor)
 {
   // Each piece re-does its work only when what it depends on changed.
-  if (!this->VolumeTexture->Update(
-        context, input, scalars, property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION) ||
-    !this->Tables->Update(context, property, this->VolumeTexture->GetScalarRange()))
+  std::string error;
+  if (!this->VolumeTexture->Update(context, input, scalars,
+        property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION,
+        this->BrickMemoryLimit * 1024.0 * 1024.0, error))
+  {
+    vtkErrorMacro(<< error);
+    return false;
+  }
+  if (!this->Tables->Update(context, property, this->VolumeTexture->GetScalarRange()))
   {
     return false;
   }
@@ -125,8 +131,32 @@ bool vtkDirectionalOcclusionVolumeMapper::UpdateResources(vtkOpenGLRenderWindow*
 
 bool vtkDirectionalOcclusionVolumeMapper::UsesPrefilteredExtinction()
 {
-  return this->DirectionalOcclusion && this->OcclusionImageSampleDistance > 1 &&
-    !this->Tables->GetUsesGradientOpacity();
+  if (!this->DirectionalOcclusion || this->OcclusionImageSampleDistance < 2 ||
+    this->Tables->GetUsesGradientOpacity())
+  {
+    return false;
+  }
+  // The blocks' texture is one brick: too large, and the occlusion passes
+  // point-sample the volume instead.
+  const int* dims = this->VolumeTexture->GetDimensions();
+  const int f = vtkDOExtinctionVolume::Factor;
+  const int maxSide = this->Context ? vtkTextureObject::GetMaximumTextureSize3D(this->Context) : 0;
+  double bytes = 4.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    const int blocks = (dims[a] + f - 1) / f;
+    if (maxSide > 0 && blocks > maxSide)
+    {
+      return false;
+    }
+    bytes *= blocks;
+  }
+  return bytes <= this->BrickMemoryLimit * 1024.0 * 1024.0;
+}
+
+int vtkDirectionalOcclusionVolumeMapper::GetNumberOfBricks()
+{
+  return this->VolumeTexture->GetNumberOfBricks();
 }
 
 int vtkDirectionalOcclusionVolumeMapper::GetNumberOfVolumeUploads()
@@ -303,11 +333,38 @@ void vtkDirectionalOcclusionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vo
 void vtkDirectionalOcclusionVolumeMapper::SetCommonUniforms(vtkShaderProgram* program,
   vtkDOSliceGeometry* geometry, const std::vector<float>& clipPlanes, bool gradient)
 {
-  program->SetUniformi("volumeTexture", this->VolumeTexture->GetTexture()->GetTextureUnit());
+  vtkDOVolumeTexture* volume = this->VolumeTexture;
+  program->SetUniformi("volumeTexture", volume->GetTexture(0)->GetTextureUnit());
+  const int bricks = volume->GetNumberOfBricks();
+  if (bricks > 1)
+  {
+    static const char* const samplers[vtkDOVolumeTexture::MaximumNumberOfBricks] = { nullptr,
+      "volumeBrick1", "volumeBrick2", "volumeBrick3", "volumeBrick4", "volumeBrick5",
+      "volumeBrick6", "volumeBrick7" };
+    std::vector<float> scales(3 * bricks), shifts(3 * bricks);
+    for (int b = 0; b < bricks; ++b)
+    {
+      if (b > 0)
+      {
+        program->SetUniformi(samplers[b], volume->GetTexture(b)->GetTextureUnit());
+      }
+      volume->GetBrickTransform(b, &scales[3 * b], &shifts[3 * b]);
+    }
+    program->SetUniform3fv("brickScale", bricks, reinterpret_cast<float(*)[3]>(scales.data()));
+    program->SetUniform3fv("brickShift", bricks, reinterpret_cast<float(*)[3]>(shifts.data()));
+    const vtkDOVolumeTexture::BrickGrid& grid = volume->GetBrickGrid();
+    const int* dims = volume->GetDimensions();
+    const float dimensions[3] = { float(dims[0]), float(dims[1]), float(dims[2]) };
+    const float step[3] = { float(grid.Step[0]), float(grid.Step[1]), float(grid.Step[2]) };
+    program->SetUniform3f("volumeDimensions", dimensions);
+    program->SetUniform3f("brickStep", step);
+    const float counts[3] = { float(grid.Counts[0]), float(grid.Counts[1]), float(grid.Counts[2]) };
+    program->SetUniform3f("brickCounts", counts);
+  }
   program->SetUniformi(
     "colorOpacityTable", this->Tables->GetColorOpacityTexture()->GetTextureUnit());
   float scale, shift;
-  this->Tables->GetScalarToTexture(scale, shift);
+  this->Tables->GetNormalizedScalarToTexture(scale, shift);
   const float scalarToTable[2] = { scale, shift };
   program->SetUniform2f("scalarToTable", scalarToTable);
   const double unitDistance = std::max(this->Tables->GetUnitDistance(), 1e-12);
@@ -394,6 +451,7 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
   features.Cropping = this->Cropping != 0;
   features.Perspective = !geometry->GetParallelProjection();
   features.Jitter = this->UseJittering;
+  features.Bricks = this->VolumeTexture->GetNumberOfBricks();
 
   vtkOpenGLQuadHelper* occlusionQuad =
     occlusion ? this->Programs->BindOcclusionProgram(context, features) : nullptr;
@@ -411,10 +469,13 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
   state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 
   vtkDOOcclusionBuffers* buffers = this->Buffers;
-  std::vector<vtkTextureObject*> textures = { this->VolumeTexture->GetTexture(),
-    this->Tables->GetColorOpacityTexture(), this->Tables->GetGradientOpacityTexture(),
-    this->EmptySpace->GetTexture(), buffers->GetDepthTexture(), buffers->GetEyeTexture(0),
-    buffers->GetEyeTexture(1) };
+  std::vector<vtkTextureObject*> textures = { this->Tables->GetColorOpacityTexture(),
+    this->Tables->GetGradientOpacityTexture(), this->EmptySpace->GetTexture(),
+    buffers->GetDepthTexture(), buffers->GetEyeTexture(0), buffers->GetEyeTexture(1) };
+  for (int b = 0; b < features.Bricks; ++b)
+  {
+    textures.push_back(this->VolumeTexture->GetTexture(b));
+  }
   if (features.PrefilteredExtinction)
   {
     textures.push_back(this->Extinction->GetTexture());
@@ -429,6 +490,15 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
       }
     }
     textures.push_back(buffers->GetStackTexture());
+  }
+  GLint units = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &units);
+  if (static_cast<int>(textures.size()) > units)
+  {
+    vtkErrorMacro("This frame needs " << textures.size() << " textures (" << features.Bricks
+                                      << " volume bricks) but the context has " << units
+                                      << " texture units; raise BrickMemoryLimit.");
+    return -1;
   }
   for (vtkTextureObject* t : textures)
   {
@@ -461,8 +531,8 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
   if (features.Shade)
   {
     SetMat3(eyeProgram, "gradientToEye", geometry->GetIndexGradientToEye());
-    const double* range = this->VolumeTexture->GetScalarRange();
-    eyeProgram->SetUniformf("gradientThreshold", static_cast<float>(1e-4 * (range[1] - range[0])));
+    // Normalised scalar units: 1e-4 of the range per voxel.
+    eyeProgram->SetUniformf("gradientThreshold", 1e-4f);
     this->SetLightingUniforms(ren, vol, eyeProgram);
   }
 
@@ -725,6 +795,7 @@ void vtkDirectionalOcclusionVolumeMapper::PrintSelf(ostream& os, vtkIndent inden
      << (this->OcclusionMode == STRAIGHT_LINES ? "STRAIGHT_LINES" : "DISK_BLUR") << "\n";
   os << indent << "DirectionalOcclusion: " << this->DirectionalOcclusion << "\n";
   os << indent << "UseJittering: " << this->UseJittering << "\n";
+  os << indent << "BrickMemoryLimit: " << this->BrickMemoryLimit << " MiB\n";
   os << indent << "CaptureFloatImage: " << this->CaptureFloatImage << "\n";
   os << indent << "LastNumberOfSlices: " << this->LastNumberOfSlices << "\n";
   os << indent << "LastSampleDistance: " << this->LastSampleDistance << "\n";

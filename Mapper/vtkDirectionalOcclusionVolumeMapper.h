@@ -219,6 +219,22 @@ public:
   int GetNumberOfTableBuilds();
   ///@}
 
+  ///@{
+  /**
+   * Largest 3D texture, in MiB, that holds the volume or one brick of it.
+   * A volume over this (as 32-bit floats), or longer than the context's
+   * GL_MAX_3D_TEXTURE_SIZE along an axis, is split into at most 8 bricks
+   * that share their boundary voxels, so the picture has no seams; one that
+   * would need more is refused with an error. Range [1, 1048576]; default
+   * 512.
+   */
+  vtkSetClampMacro(BrickMemoryLimit, int, 1, 1048576);
+  vtkGetMacro(BrickMemoryLimit, int);
+  ///@}
+
+  /// Number of bricks of the volume texture (0 before the first upload).
+  int GetNumberOfBricks();
+
   /// Most clipping planes one render takes.
   static constexpr int MaximumNumberOfClippingPlanes = 16;
 
@@ -240,6 +256,7 @@ protected:
   bool DirectionalOcclusion = true;
   bool CaptureFloatImage = false;
   bool UseJittering = true;
+  int BrickMemoryLimit = 512;
 
   int LastNumberOfSlices = 0;
   double LastSampleDistance = 0.0;

@@ -1,9 +1,10 @@
 // Shared by the occlusion and eye passes: the volume, its transfer functions,
 // the empty-space grid, what hides part of it (box, clipping planes, cropping),
 // and the opacity of one slab. Options arrive as #defines: DOVR_GRADIENT, DOVR_GRADIENT_OPACITY,
-// DOVR_CLIP_PLANES, DOVR_CROPPING, DOVR_PERSPECTIVE.
+// DOVR_CLIP_PLANES, DOVR_CROPPING, DOVR_PERSPECTIVE, DOVR_BRICKS.
+// Scalars are stored normalised to [0, 1] over their finite range.
 
-uniform sampler3D volumeTexture;
+uniform sampler3D volumeTexture; // the volume, or its first brick
 uniform sampler2D colorOpacityTable;
 uniform vec2 scalarToTable;    // table coordinate = s * x + y
 uniform float extinctionScale; // 1 / ScalarOpacityUnitDistance
@@ -104,17 +105,101 @@ bool isVisibleSample(vec3 p)
   return insideCropping(p);
 }
 
+#ifdef DOVR_BRICKS
+// A grid of bricks that share their boundary voxels: the brick holding the
+// sample's interpolation cell is chosen per sample.
+#if DOVR_BRICKS > 1
+uniform sampler3D volumeBrick1;
+#endif
+#if DOVR_BRICKS > 2
+uniform sampler3D volumeBrick2;
+#endif
+#if DOVR_BRICKS > 3
+uniform sampler3D volumeBrick3;
+#endif
+#if DOVR_BRICKS > 4
+uniform sampler3D volumeBrick4;
+#endif
+#if DOVR_BRICKS > 5
+uniform sampler3D volumeBrick5;
+#endif
+#if DOVR_BRICKS > 6
+uniform sampler3D volumeBrick6;
+#endif
+#if DOVR_BRICKS > 7
+uniform sampler3D volumeBrick7;
+#endif
+uniform vec3 volumeDimensions;
+uniform vec3 brickStep;                // voxel intervals per brick along each axis
+uniform vec3 brickCounts;            // bricks along each axis
+uniform vec3 brickScale[DOVR_BRICKS]; // volume texture coordinate -> brick's
+uniform vec3 brickShift[DOVR_BRICKS];
+
+float sampleVolume(vec3 p)
+{
+  vec3 b = clamp(floor((p * volumeDimensions - 0.5) / brickStep), vec3(0.0), brickCounts - 1.0);
+  int i = int(b.x + brickCounts.x * (b.y + brickCounts.y * b.z) + 0.5);
+  vec3 q = p * brickScale[i] + brickShift[i];
+  // Samplers cannot be indexed by a varying value in GLSL 1.50.
+#if DOVR_BRICKS > 1
+  if (i == 1)
+  {
+    return textureLod(volumeBrick1, q, 0.0).r;
+  }
+#endif
+#if DOVR_BRICKS > 2
+  if (i == 2)
+  {
+    return textureLod(volumeBrick2, q, 0.0).r;
+  }
+#endif
+#if DOVR_BRICKS > 3
+  if (i == 3)
+  {
+    return textureLod(volumeBrick3, q, 0.0).r;
+  }
+#endif
+#if DOVR_BRICKS > 4
+  if (i == 4)
+  {
+    return textureLod(volumeBrick4, q, 0.0).r;
+  }
+#endif
+#if DOVR_BRICKS > 5
+  if (i == 5)
+  {
+    return textureLod(volumeBrick5, q, 0.0).r;
+  }
+#endif
+#if DOVR_BRICKS > 6
+  if (i == 6)
+  {
+    return textureLod(volumeBrick6, q, 0.0).r;
+  }
+#endif
+#if DOVR_BRICKS > 7
+  if (i == 7)
+  {
+    return textureLod(volumeBrick7, q, 0.0).r;
+  }
+#endif
+  return textureLod(volumeTexture, q, 0.0).r;
+}
+#else
+float sampleVolume(vec3 p)
+{
+  return texture(volumeTexture, p).r;
+}
+#endif
+
 #ifdef DOVR_GRADIENT
-// Central differences, in scalar units per voxel along each index axis.
+// Central differences, in normalised scalar units per voxel along each index axis.
 vec3 indexGradient(vec3 p)
 {
   return 0.5 * vec3(
-    texture(volumeTexture, p + vec3(texelSize.x, 0.0, 0.0)).r -
-      texture(volumeTexture, p - vec3(texelSize.x, 0.0, 0.0)).r,
-    texture(volumeTexture, p + vec3(0.0, texelSize.y, 0.0)).r -
-      texture(volumeTexture, p - vec3(0.0, texelSize.y, 0.0)).r,
-    texture(volumeTexture, p + vec3(0.0, 0.0, texelSize.z)).r -
-      texture(volumeTexture, p - vec3(0.0, 0.0, texelSize.z)).r);
+    sampleVolume(p + vec3(texelSize.x, 0.0, 0.0)) - sampleVolume(p - vec3(texelSize.x, 0.0, 0.0)),
+    sampleVolume(p + vec3(0.0, texelSize.y, 0.0)) - sampleVolume(p - vec3(0.0, texelSize.y, 0.0)),
+    sampleVolume(p + vec3(0.0, 0.0, texelSize.z)) - sampleVolume(p - vec3(0.0, 0.0, texelSize.z)));
 }
 #endif
 
@@ -122,7 +207,7 @@ vec3 indexGradient(vec3 p)
 // gradient when one is computed.
 vec4 classify(vec3 p, out vec3 g)
 {
-  float s = texture(volumeTexture, p).r;
+  float s = sampleVolume(p);
   g = vec3(0.0);
   if (isnan(s))
   {

@@ -29,7 +29,8 @@ vtk_add_test_cxx(dovrCxxTests tests
   TestDOClippedOcclusion.cxx
   TestDOGradientOpacityAndInterpolation.cxx
   TestDOAgainstReference.cxx
-  TestDOOddInput.cxx)
+  TestDOOddInput.cxx
+  TestDOBricks.cxx)
 
 vtk_test_cxx_executable(dovrCxxTests tests
   RENDERING_FACTORY

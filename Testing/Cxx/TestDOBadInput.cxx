@@ -1,33 +1,14 @@
 // Bad input gives one clear error and draws nothing; it never crashes.
 #include "dovrTestScene.h"
 
-#include "vtkCallbackCommand.h"
-#include "vtkCommand.h"
-
 namespace
 {
-struct ErrorCatcher
-{
-  int Count = 0;
-  std::string Last;
-  static void Callback(vtkObject*, unsigned long, void* self, void* data)
-  {
-    auto* me = static_cast<ErrorCatcher*>(self);
-    ++me->Count;
-    me->Last = data ? static_cast<const char*>(data) : "";
-  }
-};
-
 int Expect(const char* what, vtkImageData* image, const char* words, int components = 1)
 {
   (void)components;
   dovrTest::Scene scene(image, 48, 48);
   dovrTest::ApplyWhite(scene.Property);
-  ErrorCatcher catcher;
-  vtkNew<vtkCallbackCommand> callback;
-  callback->SetCallback(ErrorCatcher::Callback);
-  callback->SetClientData(&catcher);
-  scene.Mapper->AddObserver(vtkCommand::ErrorEvent, callback);
+  dovrTest::ErrorCatcher catcher(scene.Mapper);
   scene.Renderer->ResetCamera();
   scene.Window->Render();
   std::cout << what << ": " << catcher.Count << " error(s): " << catcher.Last;

@@ -4,8 +4,10 @@
 #define dovrTestScene_h
 
 #include "dovrSyntheticVolumes.h"
+#include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkCommand.h"
 #include "vtkDirectionalOcclusionVolumeMapper.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -200,6 +202,37 @@ inline double Mean(const std::vector<float>& v)
   }
   return v.empty() ? 0.0 : sum / v.size();
 }
+
+/// Counts the error events of one object and keeps the last message.
+struct ErrorCatcher
+{
+  int Count = 0;
+  std::string Last;
+  vtkNew<vtkCallbackCommand> Callback;
+
+  vtkObject* Watched;
+  unsigned long Tag;
+
+  explicit ErrorCatcher(vtkObject* watched)
+    : Watched(watched)
+  {
+    this->Callback->SetCallback(&ErrorCatcher::OnError);
+    this->Callback->SetClientData(this);
+    this->Tag = watched->AddObserver(vtkCommand::ErrorEvent, this->Callback);
+  }
+
+  ~ErrorCatcher() { this->Watched->RemoveObserver(this->Tag); }
+
+  ErrorCatcher(const ErrorCatcher&) = delete;
+  ErrorCatcher& operator=(const ErrorCatcher&) = delete;
+
+  static void OnError(vtkObject*, unsigned long, void* self, void* data)
+  {
+    auto* me = static_cast<ErrorCatcher*>(self);
+    ++me->Count;
+    me->Last = data ? static_cast<const char*>(data) : "";
+  }
+};
 
 /// Prints "ERROR: message" (which ctest's fail regex catches) and returns 1.
 inline int Fail(const std::string& message)

@@ -235,7 +235,8 @@ void vtkDOOcclusionBuffers::Clear()
   state->vtkglDisable(GL_SCISSOR_TEST);
   state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   const float transparent[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
-  const float visible[4] = { 1.0f, 1.0f, 1.0f, 1.0f };
+  // Nothing in front yet: zero occlusion (disk) or optical depth (lines).
+  const float unoccluded[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
   for (int k = 0; k < 2; ++k)
   {
     this->BindEyeTarget(k);
@@ -248,7 +249,7 @@ void vtkDOOcclusionBuffers::Clear()
       this->BindOcclusionTarget(k, 0, 1);
       for (int i = 0; i < this->StateTargets; ++i)
       {
-        glClearBufferfv(GL_COLOR, i, visible);
+        glClearBufferfv(GL_COLOR, i, unoccluded);
       }
     }
   }

@@ -5,16 +5,18 @@
  * - Eye buffers (full viewport, RGBA32F, premultiplied colour and alpha), two
  *   for ping-pong: each eye pass reads one and writes the other.
  * - Occlusion state (the viewport divided by the occlusion sample distance),
- *   two sets for ping-pong: the transmittance toward the viewer carried from
- *   slice to slice, one R32F target for the disk blur, or K/4 RGBA32F targets
- *   holding one transmittance per cone direction for the straight lines.
+ *   two sets for ping-pong: what occludes the view toward the viewer, carried
+ *   from slice to slice, one R32F target of occlusion 1 - V for the disk blur,
+ *   or K/4 RGBA32F targets holding one optical depth per cone direction for
+ *   the straight lines. Both start at 0 and grow by sums, which keep their
+ *   float precision over thousands of faint slices.
  * - The visibility stack (R32F 3D texture, one layer per slice of the current
  *   group of slices): each occlusion pass also stores the blurred visibility of
  *   its slice there, for the eye pass that composites the group.
  * - A copy of the scene's depth buffer, to stop at opaque geometry.
  *
- * All are 32-bit float: the occlusion multiplies thousands of factors close
- * to one, which 8- or 16-bit targets cannot hold.
+ * All are 32-bit float: the occlusion accumulates thousands of small
+ * contributions, which 8- or 16-bit targets cannot hold.
  */
 
 #ifndef vtkDOOcclusionBuffers_h

@@ -60,14 +60,23 @@ uniform sampler2D gradientOpacityTable;
 uniform vec2 gradientToTable;
 #endif
 
-// Opacity a per unit distance -> opacity over `distance` units, through the
-// optical depth, with series where 1 - a or 1 - exp(-x) would cancel.
-float slabOpacity(float a, float distance)
+// 1 - exp(-x) for x >= 0 (-expm1(-x)), with a series where it would cancel.
+float oneMinusExp(float x)
+{
+  return x < 1.0e-3 ? x * (1.0 - x * (0.5 - x / 6.0)) : 1.0 - exp(-x);
+}
+
+// Optical depth of opacity a per unit distance, -log(1 - a) (-log1p(-a)).
+float opticalDepth(float a)
 {
   a = clamp(a, 0.0, 0.999999);
-  float tau = a < 1.0e-3 ? a * (1.0 + a * (0.5 + a / 3.0)) : -log(1.0 - a);
-  float x = tau * distance * extinctionScale;
-  return x < 1.0e-3 ? x * (1.0 - x * (0.5 - x / 6.0)) : 1.0 - exp(-x);
+  return a < 1.0e-3 ? a * (1.0 + a * (0.5 + a / 3.0)) : -log(1.0 - a);
+}
+
+// Opacity a per unit distance -> opacity over `distance` units.
+float slabOpacity(float a, float distance)
+{
+  return oneMinusExp(opticalDepth(a) * distance * extinctionScale);
 }
 
 bool insideCropping(vec3 p)

@@ -10,13 +10,17 @@
 //   V_m    = V * prod_{l < m} (1 - alpha_l),  m = 0 .. stride - 1
 //   V'     = V_stride
 // alpha_l is slice l's opacity along the cone (mean secant), sampled where the
-// pixel's ray crosses it.
+// pixel's ray crosses it. The buffer holds O = 1 - V, so that thousands of
+// faint slices (V a hair below 1) add up in float instead of rounding away:
+// O' = O + (1 - O) alpha, and the mean of O is 1 - the mean of V.
 //
 // Straight lines (DOVR_STRAIGHT_LINES, DOVR_LINE_DIRECTIONS = K directions of
-// equal solid angle in the cone): one transmittance T_k per direction, read
+// equal solid angle in the cone): one optical depth tau_k per direction, read
 // where direction k's straight line from this pixel crossed the previous
-// update (an offset per direction), attenuated by each slab with that
-// direction's secant; V_m = mean_k T_k. The T_k go four to an RGBA target.
+// update (an offset per direction), grown by each slab times that direction's
+// secant; V_m = mean_k exp(-tau_k). Sums of optical depth keep their precision
+// where products of transmittances near 1 would not. The tau_k go four to an
+// RGBA target.
 //
 // Outputs: the state targets first (1 for the disk, K/4 for the lines), then
 // one stack layer per slice of the update, where the eye pass reads V_m.
@@ -69,9 +73,7 @@ float slabDepth(vec3 p, int m)
     return 0.0;
   }
   vec3 g;
-  float a = clamp(classify(p, g).a, 0.0, 0.999999);
-  float tau = a < 1.0e-3 ? a * (1.0 + a * (0.5 + a / 3.0)) : -log(1.0 - a);
-  return tau * extinctionScale;
+  return opticalDepth(classify(p, g).a) * extinctionScale;
 #endif
 }
 
@@ -116,13 +118,13 @@ void main()
     float sum = 0.0;
     for (int k = 0; k < DOVR_LINE_DIRECTIONS; ++k)
     {
-      sum += t[k];
+      sum += exp(-t[k]);
     }
     outputs[DOVR_STATE_TARGETS + m] = vec4(sum / float(DOVR_LINE_DIRECTIONS));
     float x = slabDepth(texturePosition + float(m) * texStep, m) * rayLength;
     for (int k = 0; k < DOVR_LINE_DIRECTIONS; ++k)
     {
-      t[k] *= exp(-x * lineSecants[k]);
+      t[k] += x * lineSecants[k];
     }
   }
   for (int i = 0; i < DOVR_STATE_TARGETS; ++i)
@@ -135,14 +137,14 @@ void main()
   {
     sum += texture(previousOcclusion, centre + kernelTaps[k] * kernelScale).r;
   }
-  float visibility = sum / float(DOVR_KERNEL_TAPS);
+  float occlusion = sum / float(DOVR_KERNEL_TAPS);
   for (int m = 0; m < DOVR_OCCLUSION_STRIDE; ++m)
   {
-    outputs[1 + m] = vec4(visibility);
+    outputs[1 + m] = vec4(1.0 - occlusion);
     float x = slabDepth(texturePosition + float(m) * texStep, m) * rayLength * occlusionPathScale;
-    visibility *= exp(-x);
+    occlusion += (1.0 - occlusion) * oneMinusExp(x);
   }
-  outputs[0] = vec4(visibility);
+  outputs[0] = vec4(occlusion);
 #endif
 
   // The output indices must be literal for VTK's shader cache.

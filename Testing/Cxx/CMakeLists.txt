@@ -30,7 +30,8 @@ vtk_add_test_cxx(dovrCxxTests tests
   TestDOGradientOpacityAndInterpolation.cxx
   TestDOAgainstReference.cxx
   TestDOOddInput.cxx
-  TestDOBricks.cxx)
+  TestDOBricks.cxx
+  TestDOStressSlices.cxx)
 
 vtk_test_cxx_executable(dovrCxxTests tests
   RENDERING_FACTORY

@@ -46,7 +46,7 @@ Mapper
                       distance the do mapper uses.
   --sample-distance D slice/sample spacing in world units, >= 0; 0 or absent:
                       the smallest voxel spacing
-  --cone-angle DEG    occlusion cone half-angle, 0..80 (default 30; do only)
+  --cone-angle DEG    occlusion cone half-angle, 0..89 (default 30; do only)
   --kernel N          cone-kernel taps, 1..64 (default 8; do only)
   --no-occlusion      plain emission-absorption compositing (do only)
 
@@ -251,7 +251,7 @@ Options ParseCommandLine(int argc, char* argv[])
     }
     else if (arg == "--cone-angle")
     {
-      opt.ConeAngle = ToDoubleIn(arg, value(), 0.0, 80.0);
+      opt.ConeAngle = ToDoubleIn(arg, value(), 0.0, 89.0);
       ++i;
     }
     else if (arg == "--sample-distance")

@@ -55,10 +55,11 @@ public:
   ///@{
   /**
    * Half-angle, in degrees, of the cone toward the viewer over which the
-   * occlusion is averaged. Range [0, 80]; default 30. 0 gives hard
-   * occlusion along the view ray only.
+   * occlusion is averaged. Range [0, 89]; default 30. 0 gives hard
+   * occlusion along the view ray only; near 90 the cone's disk is far wider
+   * than the image, whose border then stands for what lies beyond it.
    */
-  vtkSetClampMacro(ConeAngle, double, 0.0, 80.0);
+  vtkSetClampMacro(ConeAngle, double, 0.0, 89.0);
   vtkGetMacro(ConeAngle, double);
   ///@}
 

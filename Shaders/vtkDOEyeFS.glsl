@@ -104,10 +104,21 @@ void main()
   float rayLength = length(eyeStep);
   vec3 texStep = eyeToTexture * eyeStep;
 
-  // Steps (t, in slices from the first) inside the group's slabs, the box and
-  // the kept side of every clipping plane.
-  float lo = -0.5;
-  float hi = float(sliceCount) - 0.5;
+#ifdef DOVR_JITTER
+  // Interleaved gradient noise: a fixed offset in [-1/2, 1/2) within each slab.
+  float offset = fract(52.9829189 * fract(dot(gl_FragCoord.xy, vec2(0.06711056, 0.00583715)))) - 0.5;
+#else
+  float offset = 0.0;
+#endif
+
+  // Sample j stands for the slab t in [j + offset - 1/2, j + offset + 1/2] (t in
+  // slices from the group's first). [lo, hi]: the part of the ray inside the
+  // group's slabs, the box, the kept side of every clipping plane and in front
+  // of opaque geometry. A slab cut by a bound is sampled in the middle of what
+  // is left, with its opacity over that length, so bounds between slices
+  // cost no accuracy (a homogeneous block is exact with any slice count).
+  float lo = offset - 0.5;
+  float hi = float(sliceCount) + offset - 0.5;
   for (int a = 0; a < 3; ++a)
   {
     keepNonNegative(texturePosition[a] - boxMin[a], texStep[a], lo, hi);
@@ -124,20 +135,20 @@ void main()
   float zNdc = 2.0 * texelFetch(sceneDepth, pixel, 0).r - 1.0;
   float sceneDistance = -(depthCoefficients.y - zNdc * depthCoefficients.w) /
     (zNdc * depthCoefficients.z - depthCoefficients.x);
-  float sceneStep = (sceneDistance - firstSliceDepth) / sliceSpacing; // in steps
-  hi = min(hi, sceneStep + 0.5);
+  // The depth is that of the slab's centre ray through the pixel.
+  hi = min(hi, (sceneDistance - firstSliceDepth) / sliceSpacing);
 
-#ifdef DOVR_JITTER
-  // Interleaved gradient noise: a fixed offset in [-1/2, 1/2) within each slab.
-  float offset = fract(52.9829189 * fract(dot(gl_FragCoord.xy, vec2(0.06711056, 0.00583715)))) - 0.5;
-#else
-  float offset = 0.0;
-#endif
-  int first = max(0, int(ceil(lo - offset - 1.0e-4)));
-  int last = min(sliceCount - 1, int(floor(hi - offset + 1.0e-4)));
+  int first = max(0, int(floor(lo - offset + 0.5)));
+  int last = min(sliceCount - 1, int(ceil(hi - offset - 0.5)));
   for (int j = first; j <= last; ++j)
   {
-    vec3 p = texturePosition + (float(j) + offset) * texStep;
+    float t0 = max(lo, float(j) + offset - 0.5);
+    float t1 = min(hi, float(j) + offset + 0.5);
+    if (t1 <= t0)
+    {
+      continue;
+    }
+    vec3 p = texturePosition + 0.5 * (t0 + t1) * texStep;
     if (!isOccupied(p))
     {
       j += stepsInBlock(p, texStep); // empty block: jump to its exit
@@ -153,9 +164,7 @@ void main()
     vec4 tf = classify(p, g);
     if (tf.a > 0.0)
     {
-      // Part of the slab in front of opaque geometry.
-      float inFront = clamp(sceneStep - float(j) + 0.5, 0.0, 1.0);
-      float alpha = slabOpacity(tf.a, rayLength * inFront);
+      float alpha = slabOpacity(tf.a, rayLength * (t1 - t0));
       vec3 color = tf.rgb;
 #ifdef DOVR_SHADE
       color = shade(color, g, toViewer);

@@ -31,13 +31,14 @@ vtk_add_test_cxx(dovrCxxTests tests
   TestDOAgainstReference.cxx
   TestDOOddInput.cxx
   TestDOBricks.cxx
-  TestDOStressSlices.cxx)
+  TestDOStressSlices.cxx
+  TestDOStressScenes.cxx)
 
 vtk_test_cxx_executable(dovrCxxTests tests
   RENDERING_FACTORY
   DISABLE_FLOATING_POINT_EXCEPTIONS)
 target_compile_options(dovrCxxTests PRIVATE ${DOVR_WARNING_FLAGS})
-target_link_libraries(dovrCxxTests PRIVATE glm::glm dovrAccuracy)
+target_link_libraries(dovrCxxTests PRIVATE glm::glm dovrAccuracy VTK::opengl VTK::glew)
 
 get_property(dovr_tests DIRECTORY PROPERTY TESTS)
 if (DOVR_DATA_DIR)

@@ -34,16 +34,6 @@ int CheckGrid(const int dims[3], int side, double bytes, bool possible, int bric
   }
   return 0;
 }
-
-double MaxDifference(const std::vector<float>& a, const std::vector<float>& b)
-{
-  double worst = a.size() == b.size() ? 0.0 : 1e9;
-  for (size_t i = 0; i < a.size() && i < b.size(); ++i)
-  {
-    worst = std::max(worst, double(std::abs(a[i] - b[i])));
-  }
-  return worst;
-}
 }
 
 int TestDOBricks(int, char*[])
@@ -76,7 +66,7 @@ int TestDOBricks(int, char*[])
       scene.Mapper->SetBrickMemoryLimit(1);
       const std::vector<float> bricked = scene.RenderFloat();
       const int bricks = scene.Mapper->GetNumberOfBricks();
-      const double difference = MaxDifference(whole, bricked);
+      const double difference = dovrTest::MaxDifference(whole, bricked);
       std::cout << "mode " << mode << ": " << wholeBricks << " brick(s) vs " << bricks
                 << ", largest difference " << difference << ", mean " << dovrTest::Mean(whole)
                 << "\n";

@@ -3,9 +3,11 @@
 // and sigma = -ln(1 - a) / u, the opacity is A = 1 - exp(-sigma l); with hard
 // occlusion (ConeAngle 0, full-resolution occlusion, one slice per update) the
 // white emission gives C = (1 - T^2) / 2 with T = 1 - A, whatever the slicing
-// (docs/model.md). Checked: every pixel finite and in [0, 1] for 1 and 2
-// slices; the error falls as slices grow and is small at 4096; a very faint
-// medium (a = 1e-6) over 4096 slices keeps its relative accuracy (no
+// (docs/model.md). Checked: every pixel finite and in [0, 1]; the opacity is
+// exact for any slice count, 1 and 2 included (slabs cut by the box are
+// weighted by what is left of them, so a homogeneous block shows no banding);
+// the occluded colour's error falls as slices grow and is small at 4096; a very
+// faint medium (a = 1e-6) over 4096 slices keeps its relative accuracy (no
 // precision loss in the sums); opacity 1 saturates.
 #include "dovrTestScene.h"
 
@@ -15,10 +17,10 @@ namespace
 {
 struct Errors
 {
-  double Alpha = 0.0;     // RMS error of A
-  double Color = 0.0;     // RMS error of C (occlusion on)
-  double Relative = 0.0;  // largest relative error of A
-  bool InRange = true;    // finite and within [0, 1], colour <= alpha
+  double Alpha = 0.0;    // RMS error of A
+  double Color = 0.0;    // RMS error of C (occlusion on)
+  double Relative = 0.0; // largest relative error of A
+  bool InRange = true;   // finite and within [0, 1], colour <= alpha
   int Slices = 0;
 };
 
@@ -160,6 +162,16 @@ int TestDOStressSlices(int, char*[])
       failures += e.InRange ? 0 : 1;
       errors.push_back(std::max(e.Alpha, e.Color));
     }
+    if (!occlusion)
+    {
+      // Exact, up to float rounding, whatever the slicing.
+      if (*std::max_element(errors.begin(), errors.end()) > 1e-5)
+      {
+        std::cerr << "ERROR: the opacity of a homogeneous block depends on the slicing\n";
+        ++failures;
+      }
+      continue;
+    }
     // Converges: each of 16, 128, 1024 and 4096 slices beats the one before.
     for (size_t i = 3; i < errors.size(); ++i)
     {
@@ -181,7 +193,7 @@ int TestDOStressSlices(int, char*[])
   {
     const Errors e = cube.Render(1e-6, 4096, occlusion);
     report("opacity 1e-6,", 4096, e);
-    if (!e.InRange || e.Relative > 1e-2)
+    if (!e.InRange || e.Relative > 1e-3)
     {
       std::cerr << "ERROR: the faint medium loses precision over 4096 slices\n";
       ++failures;

@@ -20,7 +20,9 @@
 #include "vtkSmartPointer.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
+#include "vtk_glew.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -233,6 +235,29 @@ struct ErrorCatcher
     me->Last = data ? static_cast<const char*>(data) : "";
   }
 };
+
+/// Number of pending OpenGL errors of the window's context (clears them).
+inline int CountGLErrors(vtkRenderWindow* window)
+{
+  window->MakeCurrent();
+  int count = 0;
+  while (glGetError() != GL_NO_ERROR && count < 100)
+  {
+    ++count;
+  }
+  return count;
+}
+
+/// Largest absolute difference of two pictures (1e9 if their sizes differ).
+inline double MaxDifference(const std::vector<float>& a, const std::vector<float>& b)
+{
+  double worst = a.size() == b.size() ? 0.0 : 1e9;
+  for (size_t i = 0; i < a.size() && i < b.size(); ++i)
+  {
+    worst = std::max(worst, double(std::abs(a[i] - b[i])));
+  }
+  return worst;
+}
 
 /// Prints "ERROR: message" (which ctest's fail regex catches) and returns 1.
 inline int Fail(const std::string& message)

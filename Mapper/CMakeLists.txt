@@ -32,6 +32,6 @@ vtk_module_add_module(DOVR::DirectionalOcclusion
   CLASSES          vtkDirectionalOcclusionVolumeMapper
   PRIVATE_CLASSES  ${private_classes}
   SOURCES          ${shader_sources} vtkDOTextures.cxx
-  PRIVATE_HEADERS  ${shader_headers} vtkDOTextures.h)
+  PRIVATE_HEADERS  ${shader_headers} vtkDOTextures.h vtkDOScalarNormalization.h)
 vtk_module_link(DOVR::DirectionalOcclusion PRIVATE glm::glm)
 vtk_module_compile_options(DOVR::DirectionalOcclusion PRIVATE ${DOVR_WARNING_FLAGS})

@@ -1,5 +1,6 @@
 #include "vtkDOEmptySpaceGrid.h"
 
+#include "vtkDOScalarNormalization.h"
 #include "vtkDOTextures.h"
 
 #include "vtkDataArray.h"
@@ -19,6 +20,7 @@ bool vtkDOEmptySpaceGrid::Update(vtkOpenGLRenderWindow* context, vtkDataArray* s
   const int dims[3], vtkMTimeType scalarsTime, const std::vector<float>& opacity,
   const double tableRange[2], vtkMTimeType opacityTime)
 {
+  const vtkDOScalarNormalization normalize(tableRange);
   const bool newRanges = scalarsTime != this->RangesTime || dims[0] != this->Dimensions[0] ||
     dims[1] != this->Dimensions[1] || dims[2] != this->Dimensions[2] || this->BlockMin.empty();
   if (newRanges)
@@ -50,8 +52,8 @@ bool vtkDOEmptySpaceGrid::Update(vtkOpenGLRenderWindow* context, vtkDataArray* s
           {
             continue; // empty space for the shaders
           }
-          // Infinities were clamped to the finite range on upload.
-          const float v = static_cast<float>(std::min(tableRange[1], std::max(tableRange[0], raw)));
+          // Normalised like the texture; infinities clamp to the finite range.
+          const float v = static_cast<float>(std::min(1.0, std::max(0.0, normalize(raw))));
           for (int bk = k0; bk <= k1; ++bk)
           {
             for (int bj = j0; bj <= j1; ++bj)
@@ -85,10 +87,9 @@ bool vtkDOEmptySpaceGrid::Update(vtkOpenGLRenderWindow* context, vtkDataArray* s
   {
     nextVisible[i] = opacity[i] > 0.0f ? i : nextVisible[i + 1];
   }
-  const double width = tableRange[1] - tableRange[0];
   auto entry = [&](double s, bool roundUp)
   {
-    const double x = width > 0.0 ? (s - tableRange[0]) / width * (n - 1) : 0.0;
+    const double x = s * (n - 1);
     const double e = roundUp ? std::ceil(x) : std::floor(x);
     return static_cast<int>(std::min<double>(n - 1, std::max<double>(0.0, e)));
   };

@@ -1,5 +1,6 @@
 #include "vtkDOExtinctionVolume.h"
 
+#include "vtkDOScalarNormalization.h"
 #include "vtkDOTextures.h"
 
 #include "vtkDataArray.h"
@@ -30,8 +31,7 @@ bool vtkDOExtinctionVolume::Update(vtkOpenGLRenderWindow* context, vtkDataArray*
   }
 
   const int n = static_cast<int>(opacity.size());
-  const double scale =
-    tableRange[1] > tableRange[0] ? (n - 1) / (tableRange[1] - tableRange[0]) : 0.0;
+  const vtkDOScalarNormalization normalize(tableRange);
 
   const size_t blocks = static_cast<size_t>(this->Blocks[0]) * this->Blocks[1] * this->Blocks[2];
   std::vector<float> sum(blocks, 0.0f);
@@ -53,7 +53,7 @@ bool vtkDOExtinctionVolume::Update(vtkOpenGLRenderWindow* context, vtkDataArray*
           ++count[row + i / Factor]; // empty space, as in the shaders
           continue;
         }
-        const double x = std::min<double>(n - 1, std::max(0.0, (v - tableRange[0]) * scale));
+        const double x = std::min<double>(n - 1, std::max(0.0, normalize(v) * (n - 1)));
         const int e = std::min(n - 2, static_cast<int>(x));
         const double t = x - e;
         const double a = (1.0 - t) * opacity[e] + t * opacity[e + 1];

@@ -1,5 +1,6 @@
 #include "vtkDOTransferFunctionTables.h"
 
+#include "vtkDOScalarNormalization.h"
 #include "vtkDOTextures.h"
 
 #include "vtkColorTransferFunction.h"
@@ -46,23 +47,47 @@ bool vtkDOTransferFunctionTables::Update(
   this->Range[1] = scalarRange[1];
   // A constant volume still needs a table that spans something.
   const double x1 = this->Range[1] > this->Range[0] ? this->Range[1] : this->Range[0] + 1.0;
+  // Entry i holds the functions at the scalar that normalises to i / (n - 1).
+  // VTK's GetTable steps by (x1 - x0) / (n - 1), which overflows over the
+  // whole double range; then each entry is evaluated on its own.
+  const vtkDOScalarNormalization normalize(this->Range);
+  const bool stepped = normalize.HasFiniteWidth();
+  auto sample = [&](vtkPiecewiseFunction* f, double* out)
+  {
+    if (stepped)
+    {
+      f->GetTable(this->Range[0], x1, n, out);
+      return;
+    }
+    for (int i = 0; i < n; ++i)
+    {
+      out[i] = f->GetValue(normalize.Value(i / (n - 1.0)));
+    }
+  };
 
   std::vector<double> rgb(3 * static_cast<size_t>(n));
   if (property->GetColorChannels(0) == 1)
   {
     std::vector<double> gray(n);
-    property->GetGrayTransferFunction(0)->GetTable(this->Range[0], x1, n, gray.data());
+    sample(property->GetGrayTransferFunction(0), gray.data());
     for (int i = 0; i < n; ++i)
     {
       rgb[3 * i] = rgb[3 * i + 1] = rgb[3 * i + 2] = gray[i];
     }
   }
-  else
+  else if (stepped)
   {
     property->GetRGBTransferFunction(0)->GetTable(this->Range[0], x1, n, rgb.data());
   }
+  else
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      property->GetRGBTransferFunction(0)->GetColor(normalize.Value(i / (n - 1.0)), &rgb[3 * i]);
+    }
+  }
   std::vector<double> opacity(n);
-  property->GetScalarOpacity(0)->GetTable(this->Range[0], x1, n, opacity.data());
+  sample(property->GetScalarOpacity(0), opacity.data());
 
   std::vector<float> table(4 * static_cast<size_t>(n));
   for (int i = 0; i < n; ++i)

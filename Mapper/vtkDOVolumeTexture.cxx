@@ -1,5 +1,6 @@
 #include "vtkDOVolumeTexture.h"
 
+#include "vtkDOScalarNormalization.h"
 #include "vtkDOTextures.h"
 
 #include "vtkDataArray.h"
@@ -18,15 +19,12 @@ vtkStandardNewMacro(vtkDOVolumeTexture);
 namespace
 {
 // Copies one brick of a single-component volume into floats normalised to
-// the range: (v - low) / (high - low), computed on halves so that even the
-// full double range does not overflow. Infinities clamp to 0 and 1, NaN stays
-// NaN (empty space in the shaders).
+// the range. Infinities clamp to 0 and 1, NaN stays NaN (empty space in the
+// shaders).
 template<typename T>
 void CopyBrick(const T* source, const int dims[3], const std::array<int, 3>& offset,
-  const std::array<int, 3>& size, const double range[2], float* out)
+  const std::array<int, 3>& size, const vtkDOScalarNormalization& normalize, float* out)
 {
-  const double halfLow = 0.5 * range[0];
-  const double halfSpan = 0.5 * range[1] - halfLow;
   for (int k = 0; k < size[2]; ++k)
   {
     for (int j = 0; j < size[1]; ++j)
@@ -36,9 +34,8 @@ void CopyBrick(const T* source, const int dims[3], const std::array<int, 3>& off
       for (int i = 0; i < size[0]; ++i)
       {
         const double v = static_cast<double>(row[i]);
-        *out++ = std::isnan(v)
-          ? std::numeric_limits<float>::quiet_NaN()
-          : static_cast<float>(std::min(1.0, std::max(0.0, (0.5 * v - halfLow) / halfSpan)));
+        *out++ = std::isnan(v) ? std::numeric_limits<float>::quiet_NaN()
+                               : static_cast<float>(std::min(1.0, std::max(0.0, normalize(v))));
       }
     }
   }
@@ -143,10 +140,7 @@ bool vtkDOVolumeTexture::Upload(vtkOpenGLRenderWindow* context, vtkDataArray* sc
     this->ScalarRange[0] = 0.0;
     this->ScalarRange[1] = 1.0;
   }
-  // A constant volume still normalises over a span of one.
-  const double normalisation[2] = { this->ScalarRange[0],
-    this->ScalarRange[1] > this->ScalarRange[0] ? this->ScalarRange[1]
-                                                : this->ScalarRange[0] + 1.0 };
+  const vtkDOScalarNormalization normalisation(this->ScalarRange);
 
   std::vector<float> values;
   for (int bz = 0; bz < grid.Counts[2]; ++bz)

@@ -173,7 +173,17 @@ bool vtkDirectionalOcclusionVolumeMapper::ValidateInput(vtkImageData* input, vtk
 {
   if (!input)
   {
-    vtkErrorMacro("No input: connect a vtkImageData.");
+    vtkDataObject* given =
+      this->GetNumberOfInputConnections(0) > 0 ? this->GetInputDataObject(0, 0) : nullptr;
+    if (given)
+    {
+      vtkErrorMacro(
+        "The input is a " << given->GetClassName() << "; this mapper renders vtkImageData only.");
+    }
+    else
+    {
+      vtkErrorMacro("No input: connect a vtkImageData.");
+    }
     return false;
   }
   int dims[3];

@@ -32,7 +32,8 @@ vtk_add_test_cxx(dovrCxxTests tests
   TestDOOddInput.cxx
   TestDOBricks.cxx
   TestDOStressSlices.cxx
-  TestDOStressScenes.cxx)
+  TestDOStressScenes.cxx
+  TestDOInvariants.cxx)
 
 vtk_test_cxx_executable(dovrCxxTests tests
   RENDERING_FACTORY

@@ -6,6 +6,7 @@
 #include "vtkDataArray.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkSMPTools.h"
 #include "vtkTextureObject.h"
 
 #include <algorithm>
@@ -15,6 +16,62 @@
 vtkStandardNewMacro(vtkDOEmptySpaceGrid);
 
 vtkDOEmptySpaceGrid::~vtkDOEmptySpaceGrid() = default;
+
+namespace
+{
+// Normalised value range of each block's one-voxel-wider box (what linear
+// interpolation inside the block can reach), NaN voxels left out. Blocks
+// with nothing but NaN keep an empty range (min > max).
+template<typename T>
+void BlockRanges(const T* values, const int dims[3], const int blocks[3],
+  const vtkDOScalarNormalization& normalize, float* blockMin, float* blockMax)
+{
+  const int size = vtkDOEmptySpaceGrid::BlockSize;
+  vtkSMPTools::For(0, blocks[2],
+    [&](vtkIdType firstSlab, vtkIdType endSlab)
+    {
+      for (int bk = static_cast<int>(firstSlab); bk < endSlab; ++bk)
+      {
+        const int k0 = std::max(0, size * bk - 1), k1 = std::min(dims[2] - 1, size * bk + size);
+        for (int bj = 0; bj < blocks[1]; ++bj)
+        {
+          const int j0 = std::max(0, size * bj - 1), j1 = std::min(dims[1] - 1, size * bj + size);
+          for (int bi = 0; bi < blocks[0]; ++bi)
+          {
+            const int i0 = std::max(0, size * bi - 1), i1 = std::min(dims[0] - 1, size * bi + size);
+            bool any = false;
+            T lo = T(), hi = T();
+            for (int k = k0; k <= k1; ++k)
+            {
+              for (int j = j0; j <= j1; ++j)
+              {
+                const T* row = values + (static_cast<size_t>(k) * dims[1] + j) * dims[0];
+                for (int i = i0; i <= i1; ++i)
+                {
+                  const T v = row[i];
+                  if (!(v == v))
+                  {
+                    continue; // NaN: empty space for the shaders
+                  }
+                  lo = any ? std::min(lo, v) : v;
+                  hi = any ? std::max(hi, v) : v;
+                  any = true;
+                }
+              }
+            }
+            if (any)
+            {
+              // Normalised like the texture; infinities clamp to [0, 1].
+              const size_t b = (static_cast<size_t>(bk) * blocks[1] + bj) * blocks[0] + bi;
+              blockMin[b] = static_cast<float>(std::min(1.0, std::max(0.0, normalize(lo))));
+              blockMax[b] = static_cast<float>(std::min(1.0, std::max(0.0, normalize(hi))));
+            }
+          }
+        }
+      }
+    });
+}
+}
 
 bool vtkDOEmptySpaceGrid::Update(vtkOpenGLRenderWindow* context, vtkDataArray* scalars,
   const int dims[3], vtkMTimeType scalarsTime, const std::vector<float>& opacity,
@@ -33,42 +90,14 @@ bool vtkDOEmptySpaceGrid::Update(vtkOpenGLRenderWindow* context, vtkDataArray* s
     const size_t count = static_cast<size_t>(this->Blocks[0]) * this->Blocks[1] * this->Blocks[2];
     this->BlockMin.assign(count, std::numeric_limits<float>::max());
     this->BlockMax.assign(count, std::numeric_limits<float>::lowest());
-    // Each voxel widens the range of every block whose one-voxel-wider box holds it.
-    vtkIdType id = 0;
-    for (int k = 0; k < dims[2]; ++k)
+    void* data = scalars->GetVoidPointer(0);
+    switch (scalars->GetDataType())
     {
-      const int k0 = std::max(0, (k - 1) / BlockSize),
-                k1 = std::min(this->Blocks[2] - 1, (k + 1) / BlockSize);
-      for (int j = 0; j < dims[1]; ++j)
-      {
-        const int j0 = std::max(0, (j - 1) / BlockSize),
-                  j1 = std::min(this->Blocks[1] - 1, (j + 1) / BlockSize);
-        for (int i = 0; i < dims[0]; ++i, ++id)
-        {
-          const int i0 = std::max(0, (i - 1) / BlockSize),
-                    i1 = std::min(this->Blocks[0] - 1, (i + 1) / BlockSize);
-          const double raw = scalars->GetComponent(id, 0);
-          if (std::isnan(raw))
-          {
-            continue; // empty space for the shaders
-          }
-          // Normalised like the texture; infinities clamp to the finite range.
-          const float v = static_cast<float>(std::min(1.0, std::max(0.0, normalize(raw))));
-          for (int bk = k0; bk <= k1; ++bk)
-          {
-            for (int bj = j0; bj <= j1; ++bj)
-            {
-              for (int bi = i0; bi <= i1; ++bi)
-              {
-                const size_t b =
-                  (static_cast<size_t>(bk) * this->Blocks[1] + bj) * this->Blocks[0] + bi;
-                this->BlockMin[b] = std::min(this->BlockMin[b], v);
-                this->BlockMax[b] = std::max(this->BlockMax[b], v);
-              }
-            }
-          }
-        }
-      }
+      vtkTemplateMacro(BlockRanges(static_cast<const VTK_TT*>(data), dims, this->Blocks, normalize,
+        this->BlockMin.data(), this->BlockMax.data()));
+      default:
+        vtkErrorMacro("Unsupported scalar type " << scalars->GetDataTypeAsString() << ".");
+        return false;
     }
     this->RangesTime = scalarsTime;
   }

@@ -6,6 +6,7 @@
 #include "vtkDataArray.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkSMPTools.h"
 #include "vtkTextureObject.h"
 
 #include <algorithm>
@@ -14,6 +15,58 @@
 vtkStandardNewMacro(vtkDOExtinctionVolume);
 
 vtkDOExtinctionVolume::~vtkDOExtinctionVolume() = default;
+
+namespace
+{
+// Mean optical depth of each block of Factor^3 voxels; NaN voxels count as
+// empty space, as in the shaders.
+template<typename T>
+void BlockMeans(const T* values, const int dims[3], const int blocks[3],
+  const vtkDOScalarNormalization& normalize, const std::vector<double>& depth, float* mean)
+{
+  const int f = vtkDOExtinctionVolume::Factor;
+  const int n = static_cast<int>(depth.size());
+  vtkSMPTools::For(0, blocks[2],
+    [&](vtkIdType firstSlab, vtkIdType endSlab)
+    {
+      for (int bk = static_cast<int>(firstSlab); bk < endSlab; ++bk)
+      {
+        const int k1 = std::min(dims[2], f * bk + f);
+        for (int bj = 0; bj < blocks[1]; ++bj)
+        {
+          const int j1 = std::min(dims[1], f * bj + f);
+          for (int bi = 0; bi < blocks[0]; ++bi)
+          {
+            const int i1 = std::min(dims[0], f * bi + f);
+            double sum = 0.0;
+            int count = 0;
+            for (int k = f * bk; k < k1; ++k)
+            {
+              for (int j = f * bj; j < j1; ++j)
+              {
+                const T* row = values + (static_cast<size_t>(k) * dims[1] + j) * dims[0];
+                for (int i = f * bi; i < i1; ++i, ++count)
+                {
+                  const double v = static_cast<double>(row[i]);
+                  if (std::isnan(v))
+                  {
+                    continue;
+                  }
+                  const double x = std::min<double>(n - 1, std::max(0.0, normalize(v) * (n - 1)));
+                  const int e = std::min(n - 2, static_cast<int>(x));
+                  const double t = x - e;
+                  sum += (1.0 - t) * depth[e] + t * depth[e + 1];
+                }
+              }
+            }
+            mean[(static_cast<size_t>(bk) * blocks[1] + bj) * blocks[0] + bi] =
+              count ? static_cast<float>(sum / count) : 0.0f;
+          }
+        }
+      }
+    });
+}
+}
 
 bool vtkDOExtinctionVolume::Update(vtkOpenGLRenderWindow* context, vtkDataArray* scalars,
   const int dims[3], vtkMTimeType scalarsTime, const std::vector<float>& opacity,
@@ -33,42 +86,27 @@ bool vtkDOExtinctionVolume::Update(vtkOpenGLRenderWindow* context, vtkDataArray*
   const int n = static_cast<int>(opacity.size());
   const vtkDOScalarNormalization normalize(tableRange);
 
-  const size_t blocks = static_cast<size_t>(this->Blocks[0]) * this->Blocks[1] * this->Blocks[2];
-  std::vector<float> sum(blocks, 0.0f);
-  std::vector<unsigned char> count(blocks, 0);
-  vtkIdType id = 0;
-  for (int k = 0; k < dims[2]; ++k)
+  // Optical depth per unit distance of each table entry, -ln(1 - a),
+  // interpolated between entries like the table itself.
+  std::vector<double> depth(n);
+  for (int e = 0; e < n; ++e)
   {
-    for (int j = 0; j < dims[1]; ++j)
-    {
-      const size_t row =
-        (static_cast<size_t>(k / Factor) * this->Blocks[1] + j / Factor) * this->Blocks[0];
-      for (int i = 0; i < dims[0]; ++i, ++id)
-      {
-        // The opacity table is linear between entries, like the GPU lookup;
-        // the optical depth per unit distance is -ln(1 - a).
-        const double v = scalars->GetComponent(id, 0);
-        if (std::isnan(v))
-        {
-          ++count[row + i / Factor]; // empty space, as in the shaders
-          continue;
-        }
-        const double x = std::min<double>(n - 1, std::max(0.0, normalize(v) * (n - 1)));
-        const int e = std::min(n - 2, static_cast<int>(x));
-        const double t = x - e;
-        const double a = (1.0 - t) * opacity[e] + t * opacity[e + 1];
-        sum[row + i / Factor] += static_cast<float>(-std::log1p(-std::min(0.999999, a)));
-        ++count[row + i / Factor];
-      }
-    }
+    depth[e] = -std::log1p(-std::min(0.999999, double(opacity[e])));
   }
-  for (size_t b = 0; b < blocks; ++b)
+  const size_t blocks = static_cast<size_t>(this->Blocks[0]) * this->Blocks[1] * this->Blocks[2];
+  std::vector<float> mean(blocks, 0.0f);
+  void* data = scalars->GetVoidPointer(0);
+  switch (scalars->GetDataType())
   {
-    sum[b] = count[b] ? sum[b] / count[b] : 0.0f;
+    vtkTemplateMacro(BlockMeans(
+      static_cast<const VTK_TT*>(data), dims, this->Blocks, normalize, depth, mean.data()));
+    default:
+      vtkErrorMacro("Unsupported scalar type " << scalars->GetDataTypeAsString() << ".");
+      return false;
   }
 
   if (!vtkDOTextures::Create3D(
-        this->Texture, context, this->Blocks, 1, VTK_FLOAT, sum.data(), true))
+        this->Texture, context, this->Blocks, 1, VTK_FLOAT, mean.data(), true))
   {
     vtkErrorMacro("Could not create the extinction texture.");
     return false;

@@ -19,3 +19,15 @@ target_compile_options(dovr-accuracy-bench PRIVATE ${DOVR_WARNING_FLAGS})
 vtk_module_autoinit(TARGETS dovr-accuracy-bench
   MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::RenderingContextOpenGL2
     VTK::IOImage)
+
+# Large volumes (bricking): first-frame and per-frame time and peak memory. A
+# program, not a test: run it with scripts/bench-large.sh.
+add_executable(dovr-large-bench dovr-large-bench.cxx)
+target_link_libraries(dovr-large-bench
+  PRIVATE
+    DOVR::DirectionalOcclusion
+    VTK::RenderingOpenGL2
+    VTK::opengl
+    VTK::glew)
+target_compile_options(dovr-large-bench PRIVATE ${DOVR_WARNING_FLAGS})
+vtk_module_autoinit(TARGETS dovr-large-bench MODULES VTK::RenderingOpenGL2)

@@ -55,6 +55,30 @@ find_package(glm REQUIRED)
 # Warnings for our own code only.
 set(DOVR_WARNING_FLAGS -Wall -Wextra -Wshadow -Wnon-virtual-dtor)
 
+# Sanitized build (scripts/run-sanitized-tests.sh): DOVR_SANITIZE lists
+# sanitizers, e.g. "address;undefined". Set here, before any target exists, the
+# flags reach every target this project defines (mapper module, Accuracy,
+# Examples, Benchmarks, tests) and none of the imported VTK ones. Empty (the
+# default) adds nothing. UBSan errors abort instead of printing and going on.
+set(DOVR_SANITIZE "" CACHE STRING
+  "Sanitizers for the project's own targets, e.g. address;undefined (empty: none)")
+if (DOVR_SANITIZE)
+  string(REPLACE "," ";" dovr_sanitizers "${DOVR_SANITIZE}")
+  foreach (san IN LISTS dovr_sanitizers)
+    if (NOT san MATCHES "^(address|undefined|leak)$")
+      message(FATAL_ERROR "DOVR_SANITIZE: '${san}' is not one of address, undefined, leak")
+    endif ()
+  endforeach ()
+  list(JOIN dovr_sanitizers "," dovr_sanitizers)
+  set(dovr_sanitize_flags "-fsanitize=${dovr_sanitizers}" -fno-omit-frame-pointer)
+  if (dovr_sanitizers MATCHES "undefined")
+    list(APPEND dovr_sanitize_flags -fno-sanitize-recover=undefined)
+  endif ()
+  add_compile_options(${dovr_sanitize_flags} -g)
+  add_link_options(${dovr_sanitize_flags})
+  message(STATUS "Sanitizers for the project's targets: ${dovr_sanitizers}")
+endif ()
+
 if (DOVR_BUILD_TESTING)
   include(CTest)
   include(ExternalData)

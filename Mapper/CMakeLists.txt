@@ -15,7 +15,8 @@ set(dovr_shaders
   vtkDOCommon
   vtkDOOcclusionFS
   vtkDOEyeFS
-  vtkDOCompositeFS)
+  vtkDOCompositeFS
+  vtkDOSaturationFS)
 set(shader_sources)
 set(shader_headers)
 foreach (shader IN LISTS dovr_shaders)

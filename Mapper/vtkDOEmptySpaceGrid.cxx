@@ -187,6 +187,11 @@ bool vtkDOEmptySpaceGrid::GetOccupiedBox(double box[6]) const
   return true;
 }
 
+int vtkDOEmptySpaceGrid::GetNumberOfEmptyBlocks() const
+{
+  return static_cast<int>(std::count(this->Occupied.begin(), this->Occupied.end(), 0));
+}
+
 double vtkDOEmptySpaceGrid::GetOccupiedFraction() const
 {
   if (this->Occupied.empty())

@@ -62,6 +62,10 @@ public:
   /// Fraction of blocks that hold something visible (for tests and benchmarks).
   double GetOccupiedFraction() const;
 
+  /// Number of blocks, and of those that are fully transparent.
+  int GetNumberOfBlocks() const { return static_cast<int>(this->Occupied.size()); }
+  int GetNumberOfEmptyBlocks() const;
+
   void ReleaseGraphicsResources(vtkWindow* window);
 
 protected:

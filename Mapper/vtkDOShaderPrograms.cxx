@@ -10,6 +10,7 @@
 #include "vtkDOCompositeFS.h"
 #include "vtkDOEyeFS.h"
 #include "vtkDOOcclusionFS.h"
+#include "vtkDOSaturationFS.h"
 #include "vtkDOSliceVS.h"
 
 #include <cstdint>
@@ -69,6 +70,14 @@ std::string vtkDOShaderPrograms::SliceFeatures::Defines() const
   {
     d << "#define DOVR_JITTER\n";
   }
+  if (this->ViewOcclusion)
+  {
+    d << "#define DOVR_VIEW_OCCLUSION\n";
+  }
+  if (this->EmptySpaceSkipping)
+  {
+    d << "#define DOVR_EMPTY_SPACE_SKIPPING\n";
+  }
   if (this->Bricks > 1)
   {
     d << "#define DOVR_BRICKS " << this->Bricks << "\n";
@@ -127,6 +136,11 @@ vtkOpenGLQuadHelper* vtkDOShaderPrograms::BindCompositeProgram(vtkOpenGLRenderWi
   return this->Bind(context, this->Composite, nullptr, vtkDOCompositeFS);
 }
 
+vtkOpenGLQuadHelper* vtkDOShaderPrograms::BindSaturationProgram(vtkOpenGLRenderWindow* context)
+{
+  return this->Bind(context, this->Saturation, nullptr, vtkDOSaturationFS);
+}
+
 void vtkDOShaderPrograms::ReleaseGraphicsResources(vtkWindow* window)
 {
   for (auto& variant : this->Passes)
@@ -142,6 +156,11 @@ void vtkDOShaderPrograms::ReleaseGraphicsResources(vtkWindow* window)
     this->Composite->ReleaseGraphicsResources(window);
   }
   this->Composite.reset();
+  if (this->Saturation)
+  {
+    this->Saturation->ReleaseGraphicsResources(window);
+  }
+  this->Saturation.reset();
 }
 
 void vtkDOShaderPrograms::PrintSelf(ostream& os, vtkIndent indent)

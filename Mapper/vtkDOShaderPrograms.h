@@ -45,6 +45,8 @@ public:
     bool Cropping = false;
     bool Perspective = true;
     bool Jitter = false;
+    bool ViewOcclusion = false; // ConeAngle 0: V from the eye pass's own opacity
+    bool EmptySpaceSkipping = true;
     int Bricks = 1; // > 1: the volume is a grid of this many brick textures
 
     std::string Defines() const;
@@ -63,6 +65,9 @@ public:
 
   /// The composite program, bound.
   vtkOpenGLQuadHelper* BindCompositeProgram(vtkOpenGLRenderWindow* context);
+
+  /// The saturation test program (vtkDOSaturationFS.glsl), bound.
+  vtkOpenGLQuadHelper* BindSaturationProgram(vtkOpenGLRenderWindow* context);
 
   /// Number of pass-program variants built so far.
   int GetNumberOfVariants() const { return static_cast<int>(this->Passes.size()); }
@@ -85,6 +90,7 @@ private:
 
   std::map<std::string, std::unique_ptr<vtkOpenGLQuadHelper>> Passes;
   std::unique_ptr<vtkOpenGLQuadHelper> Composite;
+  std::unique_ptr<vtkOpenGLQuadHelper> Saturation;
 };
 
 #endif

@@ -88,7 +88,8 @@ bool vtkDOSliceGeometry::Update(vtkImageData* image, vtkMatrix4x4* volumeMatrix,
   }
 
   // Depth range and screen footprint of the box.
-  // Where slices must reach: the volume box, cut down to the content box.
+  // Where slices must reach: the volume box, cut down to the content box, to
+  // the bounds of the visible cropping regions and by the clipping planes.
   Vec3 reachMin = this->BoxMin;
   Vec3 reachMax = this->BoxMax;
   if (contentBox)
@@ -97,11 +98,43 @@ bool vtkDOSliceGeometry::Update(vtkImageData* image, vtkMatrix4x4* volumeMatrix,
     {
       reachMin[a] = std::max(reachMin[a], contentBox[a]);
       reachMax[a] = std::min(reachMax[a], contentBox[a + 3]);
-      if (reachMin[a] > reachMax[a])
+    }
+  }
+  if (this->Cropping)
+  {
+    const std::array<double, 6> crop = this->CroppingPlanesToTexture(this->CroppingPlanes.data());
+    Vec3 regionMin(std::numeric_limits<double>::max());
+    Vec3 regionMax(-std::numeric_limits<double>::max());
+    for (int r = 0; r < 27; ++r)
+    {
+      if (!((this->CroppingFlags >> r) & 1))
       {
-        return false;
+        continue;
+      }
+      for (int a = 0, band = r; a < 3; ++a, band /= 3)
+      {
+        const double c0 = std::min(crop[2 * a], crop[2 * a + 1]);
+        const double c1 = std::max(crop[2 * a], crop[2 * a + 1]);
+        const int b = band % 3;
+        regionMin[a] = std::min(regionMin[a], b == 0 ? this->BoxMin[a] : (b == 1 ? c0 : c1));
+        regionMax[a] = std::max(regionMax[a], b == 0 ? c0 : (b == 1 ? c1 : this->BoxMax[a]));
       }
     }
+    reachMin = glm::max(reachMin, regionMin);
+    reachMax = glm::min(reachMax, regionMax);
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    if (reachMin[a] > reachMax[a])
+    {
+      return false;
+    }
+  }
+  const std::vector<Vec3> corners = this->CutCorners(reachMin, reachMax);
+  this->ClippingPlanes = nullptr;
+  if (corners.empty())
+  {
+    return false;
   }
 
   double clipping[2];
@@ -111,11 +144,9 @@ bool vtkDOSliceGeometry::Update(vtkImageData* image, vtkMatrix4x4* volumeMatrix,
   double px[2] = { dMin, -dMin };
   double py[2] = { dMin, -dMin };
   bool crossesNear = false;
-  for (int c = 0; c < 8; ++c)
+  for (const Vec3& c : corners)
   {
-    const glm::dvec4 corner((c & 1) ? reachMax.x : reachMin.x, (c & 2) ? reachMax.y : reachMin.y,
-      (c & 4) ? reachMax.z : reachMin.z, 1.0);
-    const glm::dvec4 eye = textureToEye * corner;
+    const glm::dvec4 eye = textureToEye * glm::dvec4(c, 1.0);
     const double d = -eye.z;
     dMin = std::min(dMin, d);
     dMax = std::max(dMax, d);
@@ -170,6 +201,76 @@ bool vtkDOSliceGeometry::Update(vtkImageData* image, vtkMatrix4x4* volumeMatrix,
   this->SliceSpacing = spacing;
   this->FirstDepth = start;
   return true;
+}
+
+void vtkDOSliceGeometry::SetCuts(
+  vtkPlaneCollection* clippingPlanes, const double* croppingPlanes, int croppingFlags)
+{
+  this->ClippingPlanes = clippingPlanes;
+  this->Cropping = croppingPlanes != nullptr;
+  if (croppingPlanes)
+  {
+    std::copy(croppingPlanes, croppingPlanes + 6, this->CroppingPlanes.begin());
+  }
+  this->CroppingFlags = croppingFlags;
+}
+
+std::vector<vtkDOSliceGeometry::Vec3> vtkDOSliceGeometry::CutCorners(
+  const Vec3& lo, const Vec3& hi) const
+{
+  std::vector<Vec3> corners;
+  const std::vector<Vec4> cuts = this->PlanesToTexture(this->ClippingPlanes);
+  if (cuts.empty())
+  {
+    for (int c = 0; c < 8; ++c)
+    {
+      corners.emplace_back((c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z);
+    }
+    return corners;
+  }
+  // The cut box is convex: its corners are the points where three of its
+  // planes meet and that every plane keeps.
+  std::vector<Vec4> planes = cuts;
+  for (int a = 0; a < 3; ++a)
+  {
+    Vec4 p(0.0);
+    p[a] = 1.0;
+    p.w = -lo[a];
+    planes.push_back(p);
+    p[a] = -1.0;
+    p.w = hi[a];
+    planes.push_back(p);
+  }
+  const double tolerance = 1e-9 * (1.0 + glm::length(hi - lo));
+  const size_t n = planes.size();
+  for (size_t i = 0; i < n; ++i)
+  {
+    for (size_t j = i + 1; j < n; ++j)
+    {
+      for (size_t k = j + 1; k < n; ++k)
+      {
+        const glm::dmat3 m =
+          glm::transpose(glm::dmat3(Vec3(planes[i]), Vec3(planes[j]), Vec3(planes[k])));
+        const double det = glm::determinant(m);
+        if (std::abs(det) < 1e-12)
+        {
+          continue;
+        }
+        const Vec3 x = glm::inverse(m) * Vec3(-planes[i].w, -planes[j].w, -planes[k].w);
+        bool kept = true;
+        for (const Vec4& p : planes)
+        {
+          const double scale = glm::length(Vec3(p));
+          kept = kept && glm::dot(Vec3(p), x) + p.w >= -tolerance * scale;
+        }
+        if (kept)
+        {
+          corners.push_back(x);
+        }
+      }
+    }
+  }
+  return corners;
 }
 
 vtkDOSliceGeometry::Vec3 vtkDOSliceGeometry::EyePointAt(double ndcX, double ndcY, double d) const

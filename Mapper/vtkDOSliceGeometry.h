@@ -62,6 +62,15 @@ public:
     int rectAlignment = 1, const double* contentBox = nullptr);
 
   /**
+   * What else cuts the slices down at the next Update (tight slicing): the
+   * clipping planes (world space, nullptr for none) and the cropping regions
+   * (planes in data coordinates and VTK's 27-region flags; planes nullptr for
+   * no cropping). The slices' depth range and the screen rectangle then cover
+   * only the volume box cut by the planes and the visible regions' bounds.
+   */
+  void SetCuts(vtkPlaneCollection* clippingPlanes, const double* croppingPlanes, int croppingFlags);
+
+  /**
    * Pixel rectangle (x, y, width, height) covered by the slices, in viewport
    * pixels; its left and bottom edges are multiples of the rectAlignment given
    * to Update, so a coarser buffer of that factor lines up with it.
@@ -131,6 +140,14 @@ private:
   void operator=(const vtkDOSliceGeometry&) = delete;
 
   Vec3 EyePointAt(double ndcX, double ndcY, double depth) const;
+  // Corners of the box [lo, hi] (texture space) cut by the clipping planes;
+  // empty when nothing is left.
+  std::vector<Vec3> CutCorners(const Vec3& lo, const Vec3& hi) const;
+
+  vtkPlaneCollection* ClippingPlanes = nullptr; // for the next Update only
+  std::array<double, 6> CroppingPlanes{};
+  int CroppingFlags = 0;
+  bool Cropping = false;
 
   glm::dmat4 EyeToTexture{ 1.0 };
   glm::dmat4 WorldToTexture{ 1.0 };

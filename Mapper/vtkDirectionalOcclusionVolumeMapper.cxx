@@ -124,14 +124,14 @@ bool vtkDirectionalOcclusionVolumeMapper::UpdateResources(vtkOpenGLRenderWindow*
     (!this->UsesPrefilteredExtinction() ||
       this->Extinction->Update(
         context, scalars, dims, scalarsTime, opacity, tableRange, tablesTime)) &&
-    this->Buffers->Allocate(context, size[0], size[1], this->DirectionalOcclusion, occlusionFactor,
+    this->Buffers->Allocate(context, size[0], size[1], this->RunsOcclusionPasses(), occlusionFactor,
       this->StackDepth(size, occlusionFactor), std::max(1, this->LineDirections() / 4),
       this->LineDirections() > 0 ? 4 : 1);
 }
 
 bool vtkDirectionalOcclusionVolumeMapper::UsesPrefilteredExtinction()
 {
-  if (!this->DirectionalOcclusion || this->OcclusionImageSampleDistance < 2 ||
+  if (!this->RunsOcclusionPasses() || this->OcclusionImageSampleDistance < 2 ||
     this->Tables->GetUsesGradientOpacity())
   {
     return false;
@@ -152,6 +152,11 @@ bool vtkDirectionalOcclusionVolumeMapper::UsesPrefilteredExtinction()
     bytes *= blocks;
   }
   return bytes <= this->BrickMemoryLimit * 1024.0 * 1024.0;
+}
+
+int vtkDirectionalOcclusionVolumeMapper::GetNumberOfBlocks()
+{
+  return this->EmptySpace->GetNumberOfBlocks();
 }
 
 int vtkDirectionalOcclusionVolumeMapper::GetNumberOfBricks()
@@ -242,9 +247,20 @@ double vtkDirectionalOcclusionVolumeMapper::ComputeSampleDistance(
   return smallest > 0.0 && smallest < VTK_DOUBLE_MAX ? smallest : 1.0;
 }
 
+bool vtkDirectionalOcclusionVolumeMapper::RunsOcclusionPasses() const
+{
+  // ConeAngle 0 is the transmittance toward the viewer along the pixel's own
+  // ray, which the eye pass already has: no occlusion passes.
+  return this->DirectionalOcclusion && this->ConeAngle > 0.0;
+}
+
 void vtkDirectionalOcclusionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
   this->LastNumberOfSlices = 0;
+  this->LastNumberOfPixelSlices = 0.0;
+  this->LastNumberOfEyePasses = 0;
+  this->LastNumberOfOcclusionPasses = 0;
+  this->LastNumberOfSkippedSlices = 0;
   vtkOpenGLRenderWindow* context = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   if (!context)
   {
@@ -279,7 +295,7 @@ void vtkDirectionalOcclusionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vo
   this->LastSampleDistance = sampleDistance;
 
   vtkNew<vtkDOSliceGeometry> geometry;
-  const int occlusionFactor = this->DirectionalOcclusion ? this->OcclusionImageSampleDistance : 1;
+  const int occlusionFactor = this->RunsOcclusionPasses() ? this->OcclusionImageSampleDistance : 1;
   if (!this->UpdateResources(context, input, scalars, property, size, occlusionFactor))
   {
     return;
@@ -287,10 +303,16 @@ void vtkDirectionalOcclusionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vo
 
   double contentBox[6];
   const bool hasContent = this->EmptySpace->GetOccupiedBox(contentBox);
+  if (this->TightSlicing)
+  {
+    geometry->SetCuts(this->ClippingPlanes, this->Cropping ? this->CroppingRegionPlanes : nullptr,
+      this->CroppingRegionFlags);
+  }
   const bool visible = hasContent &&
     geometry->Update(input, vol->GetMatrix(), ren->GetActiveCamera(), ren->GetTiledAspectRatio(),
       size, sampleDistance, this->MaximumNumberOfSlices, occlusionFactor,
-      hasContent ? contentBox : nullptr);
+      this->EmptySpaceSkipping ? contentBox : nullptr);
+  this->LastNumberOfEmptyBlocks = this->EmptySpace->GetNumberOfEmptyBlocks();
   if (visible && geometry->GetSliceSpacing() > sampleDistance * 1.000001 && !this->WarnedSliceLimit)
   {
     vtkWarningMacro("MaximumNumberOfSlices (" << this->MaximumNumberOfSlices
@@ -429,7 +451,7 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
   vtkOpenGLRenderWindow* context = this->Context;
   vtkOpenGLState* state = context->GetState();
   vtkVolumeProperty* property = vol->GetProperty();
-  const bool occlusion = this->DirectionalOcclusion;
+  const bool occlusion = this->RunsOcclusionPasses();
 
   const std::vector<glm::dvec4> planes = geometry->PlanesToTexture(this->ClippingPlanes);
   if (planes.size() > static_cast<size_t>(MaximumNumberOfClippingPlanes))
@@ -462,6 +484,8 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
   features.Perspective = !geometry->GetParallelProjection();
   features.Jitter = this->UseJittering;
   features.Bricks = this->VolumeTexture->GetNumberOfBricks();
+  features.ViewOcclusion = this->DirectionalOcclusion && !occlusion;
+  features.EmptySpaceSkipping = this->EmptySpaceSkipping;
 
   vtkOpenGLQuadHelper* occlusionQuad =
     occlusion ? this->Programs->BindOcclusionProgram(context, features) : nullptr;
@@ -530,7 +554,9 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
     static_cast<float>(dc.z), static_cast<float>(dc.w) };
   eyeProgram->SetUniform4f("depthCoefficients", depthCoefficients);
   SetMat3(eyeProgram, "eyeToTexture", geometry->GetEyeToTextureLinear());
-  eyeProgram->SetUniformf("terminationOpacity", 0.998f);
+  const float termination =
+    this->EarlyRayTermination ? static_cast<float>(TerminationOpacity) : 2.0f;
+  eyeProgram->SetUniformf("terminationOpacity", termination);
   if (occlusion)
   {
     eyeProgram->SetUniformi("visibilityStack", buffers->GetStackTexture()->GetTextureUnit());
@@ -657,6 +683,7 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
           program->SetUniform2f("kernelScale", kernelScale);
         }
         occlusionQuad->Render();
+        ++this->LastNumberOfOcclusionPasses;
         occlusionRead = write;
       }
     }
@@ -671,8 +698,16 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
     eyeProgram->SetUniformi("previousEye", buffers->GetEyeTexture(eyeRead)->GetTextureUnit());
     eyeQuad->Render();
     eyeRead = write;
+    ++this->LastNumberOfEyePasses;
+    this->LastNumberOfPixelSlices += double(rect[2]) * rect[3] * count;
+    this->LastNumberOfSlices = first + count;
+    if (this->EarlyRayTermination && first + count < slices &&
+      this->CountOpenPixels(eyeRead, rect) == 0)
+    {
+      this->LastNumberOfSkippedSlices = slices - (first + count);
+      break; // every ray has stopped
+    }
   }
-  this->LastNumberOfSlices = slices;
 
   for (vtkTextureObject* t : textures)
   {
@@ -732,6 +767,37 @@ void vtkDirectionalOcclusionVolumeMapper::SetLightingUniforms(
   program->SetUniform3fv("lightColor", vtkDOShaderPrograms::MaximumNumberOfLights, colors);
 }
 
+unsigned int vtkDirectionalOcclusionVolumeMapper::CountOpenPixels(
+  int target, const std::array<int, 4>& rect)
+{
+  vtkOpenGLQuadHelper* quad = this->Programs->BindSaturationProgram(this->Context);
+  if (!quad)
+  {
+    return 1; // cannot tell: go on
+  }
+  vtkOpenGLState* state = this->Context->GetState();
+  // The sweep keeps both eye buffers active.
+  quad->Program->SetUniformi("eyeBuffer", this->Buffers->GetEyeTexture(target)->GetTextureUnit());
+  quad->Program->SetUniformf("terminationOpacity", static_cast<float>(TerminationOpacity));
+  const float rectangle[4] = { float(rect[0]), float(rect[1]), float(rect[2]), float(rect[3]) };
+  quad->Program->SetUniform4f("rectangle", rectangle);
+  // Drawn into the other eye buffer with colour writes off: nothing changes.
+  this->Buffers->BindEyeTarget(1 - target);
+  vtkOpenGLState::ScopedglColorMask colorMask(state);
+  state->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  state->vtkglViewport(rect[0], rect[1], rect[2], rect[3]);
+  if (!this->SaturationQuery)
+  {
+    glGenQueries(1, &this->SaturationQuery);
+  }
+  glBeginQuery(GL_SAMPLES_PASSED, this->SaturationQuery);
+  quad->Render();
+  glEndQuery(GL_SAMPLES_PASSED);
+  GLuint open = 1;
+  glGetQueryObjectuiv(this->SaturationQuery, GL_QUERY_RESULT, &open);
+  return open;
+}
+
 void vtkDirectionalOcclusionVolumeMapper::ReadFloatImage(int target)
 {
   const int width = this->Buffers->GetWidth();
@@ -788,6 +854,15 @@ void vtkDirectionalOcclusionVolumeMapper::ReleaseGraphicsResources(vtkWindow* wi
   this->Extinction->ReleaseGraphicsResources(window);
   this->Buffers->ReleaseGraphicsResources(window);
   this->Programs->ReleaseGraphicsResources(window);
+  if (this->SaturationQuery)
+  {
+    if (auto* context = vtkOpenGLRenderWindow::SafeDownCast(window))
+    {
+      context->MakeCurrent();
+      glDeleteQueries(1, &this->SaturationQuery);
+    }
+    this->SaturationQuery = 0;
+  }
   this->Context = nullptr;
 }
 
@@ -806,6 +881,14 @@ void vtkDirectionalOcclusionVolumeMapper::PrintSelf(ostream& os, vtkIndent inden
   os << indent << "DirectionalOcclusion: " << this->DirectionalOcclusion << "\n";
   os << indent << "UseJittering: " << this->UseJittering << "\n";
   os << indent << "BrickMemoryLimit: " << this->BrickMemoryLimit << " MiB\n";
+  os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
+  os << indent << "TightSlicing: " << this->TightSlicing << "\n";
+  os << indent << "EarlyRayTermination: " << this->EarlyRayTermination << "\n";
+  os << indent << "LastNumberOfEyePasses: " << this->LastNumberOfEyePasses << "\n";
+  os << indent << "LastNumberOfOcclusionPasses: " << this->LastNumberOfOcclusionPasses << "\n";
+  os << indent << "LastNumberOfPixelSlices: " << this->LastNumberOfPixelSlices << "\n";
+  os << indent << "LastNumberOfSkippedSlices: " << this->LastNumberOfSkippedSlices << "\n";
+  os << indent << "LastNumberOfEmptyBlocks: " << this->LastNumberOfEmptyBlocks << "\n";
   os << indent << "CaptureFloatImage: " << this->CaptureFloatImage << "\n";
   os << indent << "LastNumberOfSlices: " << this->LastNumberOfSlices << "\n";
   os << indent << "LastSampleDistance: " << this->LastSampleDistance << "\n";

@@ -27,6 +27,7 @@
 #include "vtkWeakPointer.h"                 // for vtkWeakPointer
 
 #include "vtkVolumeMapper.h"
+#include <array>  // for std::array
 #include <vector> // for std::vector
 
 
@@ -236,6 +237,49 @@ public:
   /// Number of bricks of the volume texture (0 before the first upload).
   int GetNumberOfBricks();
 
+  ///@{
+  /**
+   * What a frame skips; each is on by default and can be turned off to
+   * measure what it saves (Benchmarks/dovr-skip-bench).
+   * - EmptySpaceSkipping: rays jump over 8^3-voxel blocks that the opacity
+   *   makes fully transparent, and slices cover only the blocks' bounding
+   *   box.
+   * - TightSlicing: the slices' depth range and screen rectangle are cut to
+   *   the volume box after clipping planes and cropping.
+   * - EarlyRayTermination: a ray stops once its opacity reaches 0.998
+   *   (TerminationOpacity), and the sweep stops when every ray of the screen
+   *   rectangle has (an occlusion query after each group of slices).
+   */
+  vtkSetMacro(EmptySpaceSkipping, bool);
+  vtkGetMacro(EmptySpaceSkipping, bool);
+  vtkBooleanMacro(EmptySpaceSkipping, bool);
+  vtkSetMacro(TightSlicing, bool);
+  vtkGetMacro(TightSlicing, bool);
+  vtkBooleanMacro(TightSlicing, bool);
+  vtkSetMacro(EarlyRayTermination, bool);
+  vtkGetMacro(EarlyRayTermination, bool);
+  vtkBooleanMacro(EarlyRayTermination, bool);
+  ///@}
+
+  /// Opacity at which a ray stops when EarlyRayTermination is on.
+  static constexpr double TerminationOpacity = 0.998;
+
+  ///@{
+  /**
+   * Counters of the last render, for tests and benchmarks: eye and occlusion
+   * passes drawn, pixel-slices the eye passes covered (screen rectangle area
+   * times slices, summed over passes), slices skipped because every ray had
+   * stopped, and the empty-space grid's fully transparent blocks (of
+   * GetNumberOfBlocks()).
+   */
+  vtkGetMacro(LastNumberOfEyePasses, int);
+  vtkGetMacro(LastNumberOfOcclusionPasses, int);
+  vtkGetMacro(LastNumberOfPixelSlices, double);
+  vtkGetMacro(LastNumberOfSkippedSlices, int);
+  vtkGetMacro(LastNumberOfEmptyBlocks, int);
+  int GetNumberOfBlocks();
+  ///@}
+
   /// Most clipping planes one render takes.
   static constexpr int MaximumNumberOfClippingPlanes = 16;
 
@@ -258,9 +302,17 @@ protected:
   bool CaptureFloatImage = false;
   bool UseJittering = true;
   int BrickMemoryLimit = 512;
+  bool EmptySpaceSkipping = true;
+  bool TightSlicing = true;
+  bool EarlyRayTermination = true;
 
   int LastNumberOfSlices = 0;
   double LastSampleDistance = 0.0;
+  int LastNumberOfEyePasses = 0;
+  int LastNumberOfOcclusionPasses = 0;
+  double LastNumberOfPixelSlices = 0.0;
+  int LastNumberOfSkippedSlices = 0;
+  int LastNumberOfEmptyBlocks = 0;
 
 private:
   vtkDirectionalOcclusionVolumeMapper(const vtkDirectionalOcclusionVolumeMapper&) = delete;
@@ -269,6 +321,11 @@ private:
   bool ValidateInput(vtkImageData* input, vtkVolume* vol);
   double ComputeSampleDistance(vtkImageData* input, vtkVolume* vol) const;
   bool UsesPrefilteredExtinction();
+  // Whether occlusion passes run: occlusion on and a cone wider than 0.
+  bool RunsOcclusionPasses() const;
+  // Pixels of the screen rectangle whose opacity is still below the
+  // termination threshold in eye buffer `target` (an occlusion query).
+  unsigned int CountOpenPixels(int target, const std::array<int, 4>& rect);
   bool UpdateResources(vtkOpenGLRenderWindow* context, vtkImageData* input, vtkDataArray* scalars,
     vtkVolumeProperty* property, const int size[2], int occlusionFactor);
   int StackDepth(const int size[2], int factor) const;
@@ -294,6 +351,7 @@ private:
   vtkNew<vtkDOExtinctionVolume> Extinction;
   vtkWeakPointer<vtkOpenGLRenderWindow> Context;
   vtkNew<vtkImageData> FloatImage;
+  unsigned int SaturationQuery = 0;
   bool WarnedSliceLimit = false;
   bool WarnedDepthCopy = false;
 };

@@ -1,7 +1,7 @@
 // Shared by the occlusion and eye passes: the volume, its transfer functions,
 // the empty-space grid, what hides part of it (box, clipping planes, cropping),
 // and the opacity of one slab. Options arrive as #defines: DOVR_GRADIENT, DOVR_GRADIENT_OPACITY,
-// DOVR_CLIP_PLANES, DOVR_CROPPING, DOVR_PERSPECTIVE, DOVR_BRICKS.
+// DOVR_CLIP_PLANES, DOVR_CROPPING, DOVR_PERSPECTIVE, DOVR_BRICKS, DOVR_EMPTY_SPACE_SKIPPING.
 // Scalars are stored normalised to [0, 1] over their finite range.
 
 uniform sampler3D volumeTexture; // the volume, or its first brick
@@ -31,7 +31,11 @@ uniform vec3 inverseBlocks;         // block coordinate -> occupancy texture coo
 
 bool isOccupied(vec3 p)
 {
+#ifdef DOVR_EMPTY_SPACE_SKIPPING
   return texture(occupancyTexture, p * blockScale * inverseBlocks).r > 0.0;
+#else
+  return true;
+#endif
 }
 
 // Steps of `texStep` after which the ray leaves the block holding p (>= 0).

@@ -173,6 +173,9 @@ void main()
       color *= texture(visibilityStack,
         vec3(gl_FragCoord.xy * stackScale, (float(j) + 0.5 + offset) / stackDepth)).r;
 #endif
+#ifdef DOVR_VIEW_OCCLUSION
+      color *= 1.0 - eye.a; // ConeAngle 0: V is the transmittance toward the eye
+#endif
       eye += (1.0 - eye.a) * vec4(color * alpha, alpha);
       if (eye.a >= terminationOpacity)
       {

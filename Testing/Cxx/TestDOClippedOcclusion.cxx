@@ -19,9 +19,12 @@ std::vector<float> Render(vtkImageData* image, bool clip, bool crop)
   camera->SetPosition(0, 0, 5);
   camera->SetViewUp(0, 1, 0);
   scene.Renderer->ResetCamera();
-  vtkNew<vtkPlane> plane; // keeps z < 0.1: the backdrop, not the plate
+  // Both cuts remove the plate but leave material at the plate's depth
+  // elsewhere, so the slices still reach it and only the passes' own clipping
+  // and cropping tests keep it out of the occlusion.
+  vtkNew<vtkPlane> plane; // keeps z <= 0.1 - y / 2: the plate (|y| < 0.2, z > 0.26) goes
   plane->SetOrigin(0, 0, 0.1);
-  plane->SetNormal(0, 0, -1);
+  plane->SetNormal(0, -0.5, -1);
   if (clip)
   {
     scene.Mapper->AddClippingPlane(plane);
@@ -29,8 +32,9 @@ std::vector<float> Render(vtkImageData* image, bool clip, bool crop)
   if (crop)
   {
     scene.Mapper->CroppingOn();
-    scene.Mapper->SetCroppingRegionPlanes(-0.5, 0.5, -0.5, 0.5, -0.5, 0.1);
-    scene.Mapper->SetCroppingRegionFlagsToSubVolume();
+    // Every region but the middle one, which holds the plate.
+    scene.Mapper->SetCroppingRegionPlanes(-0.25, 0.25, -0.25, 0.25, 0.2, 0.4);
+    scene.Mapper->SetCroppingRegionFlags(0x7ffffff & ~(1 << 13));
   }
   return scene.RenderFloat();
 }
@@ -49,7 +53,8 @@ double LargestDifference(const std::vector<float>& a, const std::vector<float>& 
 int TestDOClippedOcclusion(int, char*[])
 {
   // Without the plate, a trace that occludes nothing but keeps the occupied
-  // box, hence the slices, the same.
+  // box the same; each cut volume is compared with the same cut without the
+  // plate, so the slices (which tight slicing fits to the cut) match too.
   auto withPlate = dovrTest::MakePlateAndBackdrop(48, 0.2, 1.0f);
   auto withoutPlate = dovrTest::MakePlateAndBackdrop(48, 0.2, 1e-6f);
   const std::vector<float> reference = Render(withoutPlate, false, false);
@@ -57,8 +62,8 @@ int TestDOClippedOcclusion(int, char*[])
   const std::vector<float> clipped = Render(withPlate, true, false);
   const std::vector<float> cropped = Render(withPlate, false, true);
   const double plateEffect = LargestDifference(shadowed, reference);
-  const double clipError = LargestDifference(clipped, reference);
-  const double cropError = LargestDifference(cropped, reference);
+  const double clipError = LargestDifference(clipped, Render(withoutPlate, true, false));
+  const double cropError = LargestDifference(cropped, Render(withoutPlate, false, true));
   std::cout << "plate present: " << plateEffect << "; clipped away: " << clipError
             << "; cropped away: " << cropError << "\n";
   if (plateEffect < 0.1)

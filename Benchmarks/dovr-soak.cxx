@@ -87,7 +87,7 @@ limits, 2 on a bad command line.
   --frames N         frames to render, warm-up included (default 3000)
   --seed S           RNG seed (default 1)
   --size N           edge of the synthetic ball volume, N^3 float (default 64)
-  --warmup N         frames before the reference sample (default 128, at least 64)
+  --warmup N         frames before the reference sample (default 256, at least 64)
   --every N          frames between samples (default 100)
   --csv FILE         write the samples as CSV
   --names N          probe OpenGL names 1..N at least, more when the driver's
@@ -110,7 +110,7 @@ struct Options
   int Frames = 3000;
   std::uint32_t Seed = 1;
   int Size = 64;
-  int Warmup = 128;
+  int Warmup = 256;
   int Every = 100;
   std::string Csv;
   int Names = 4096;
@@ -514,7 +514,7 @@ private:
   void Mutate(int frame);
   void ApplyTransferFunctions();
   void MutateTransferFunctions();
-  void SetClipPlaneCount(int count);
+  void SetClipPlaneCount(int count, bool throughCentre = false);
   void MutateClipPlanes();
   void NewInput(int forcedType = -1);
   void ModifyInput();
@@ -718,7 +718,7 @@ void Soak::MutateTransferFunctions()
   this->ApplyTransferFunctions();
 }
 
-void Soak::SetClipPlaneCount(int count)
+void Soak::SetClipPlaneCount(int count, bool throughCentre)
 {
   double bounds[6];
   this->Volume->GetBounds(bounds);
@@ -735,7 +735,8 @@ void Soak::SetClipPlaneCount(int count)
     for (int a = 0; a < 3; ++a)
     {
       const double centre = 0.5 * (bounds[2 * a] + bounds[2 * a + 1]);
-      origin[a] = centre + this->Rng.Uniform(-0.3, 0.3) * (bounds[2 * a + 1] - bounds[2 * a]);
+      const double shift = throughCentre ? 0.0 : this->Rng.Uniform(-0.3, 0.3);
+      origin[a] = centre + shift * (bounds[2 * a + 1] - bounds[2 * a]);
     }
     plane->SetNormal(normal);
     plane->SetOrigin(origin);
@@ -991,7 +992,11 @@ void Soak::Mutate(int frame)
     // (occlusion, Shade, gradient opacity, projection, planes) and, with the
     // mode tied to Shade (which the occlusion pass ignores), the occlusion
     // pass's (mode, gradient opacity, projection, planes).
-    const int bits = frame % 64;
+    // Bit 6: ConeAngle 0 (no occlusion passes, the eye pass's own V). The
+    // warm-up's planes pass through the centre, so something is always left
+    // to draw (tight slicing draws nothing, and compiles nothing, otherwise).
+    const int bits = frame % 128;
+    this->Mapper->SetConeAngle((bits & 64) ? 0.0 : 30.0);
     this->SetOcclusion((bits & 1) != 0);
     this->SetShade((bits & 2) != 0);
     this->SetOcclusionMode((bits & 2) ? vtkDirectionalOcclusionVolumeMapper::STRAIGHT_LINES
@@ -1001,10 +1006,11 @@ void Soak::Mutate(int frame)
     const int planes = (bits >> 4) & 3;
     if (planes != static_cast<int>(this->Planes.size()))
     {
-      this->SetClipPlaneCount(planes);
+      this->SetClipPlaneCount(0);
+      this->SetClipPlaneCount(planes, true);
       this->Note() << "clip: " << planes << " planes";
     }
-    this->Sphere->SetVisibility((frame / 64) % 2 == 1);
+    this->Sphere->SetVisibility((frame / 128) % 2 == 1);
     // Every scalar type, with both interpolations: the driver's texture and
     // sampler variants (llvmpipe compiles them on first use).
     this->Property->SetInterpolationType(
@@ -1061,7 +1067,7 @@ void Soak::Mutate(int frame)
   }
   if (r.Chance(0.1))
   {
-    this->Mapper->SetConeAngle(r.Uniform(0.0, 80.0));
+    this->Mapper->SetConeAngle(r.Chance(0.1) ? 0.0 : r.Uniform(0.0, 89.0));
     this->Note() << "cone angle " << this->Mapper->GetConeAngle();
   }
   if (r.Chance(0.05))

@@ -15,8 +15,7 @@ set(dovr_shaders
   vtkDOCommon
   vtkDOOcclusionFS
   vtkDOEyeFS
-  vtkDOCompositeFS
-  vtkDOSaturationFS)
+  vtkDOCompositeFS)
 set(shader_sources)
 set(shader_headers)
 foreach (shader IN LISTS dovr_shaders)

@@ -10,7 +10,6 @@
 #include "vtkDOCompositeFS.h"
 #include "vtkDOEyeFS.h"
 #include "vtkDOOcclusionFS.h"
-#include "vtkDOSaturationFS.h"
 #include "vtkDOSliceVS.h"
 
 #include <cstdint>
@@ -78,6 +77,10 @@ std::string vtkDOShaderPrograms::SliceFeatures::Defines() const
   {
     d << "#define DOVR_EMPTY_SPACE_SKIPPING\n";
   }
+  if (this->OpenRayTest)
+  {
+    d << "#define DOVR_OPEN_RAY_TEST\n";
+  }
   if (this->Bricks > 1)
   {
     d << "#define DOVR_BRICKS " << this->Bricks << "\n";
@@ -136,11 +139,6 @@ vtkOpenGLQuadHelper* vtkDOShaderPrograms::BindCompositeProgram(vtkOpenGLRenderWi
   return this->Bind(context, this->Composite, nullptr, vtkDOCompositeFS);
 }
 
-vtkOpenGLQuadHelper* vtkDOShaderPrograms::BindSaturationProgram(vtkOpenGLRenderWindow* context)
-{
-  return this->Bind(context, this->Saturation, nullptr, vtkDOSaturationFS);
-}
-
 void vtkDOShaderPrograms::ReleaseGraphicsResources(vtkWindow* window)
 {
   for (auto& variant : this->Passes)
@@ -156,11 +154,6 @@ void vtkDOShaderPrograms::ReleaseGraphicsResources(vtkWindow* window)
     this->Composite->ReleaseGraphicsResources(window);
   }
   this->Composite.reset();
-  if (this->Saturation)
-  {
-    this->Saturation->ReleaseGraphicsResources(window);
-  }
-  this->Saturation.reset();
 }
 
 void vtkDOShaderPrograms::PrintSelf(ostream& os, vtkIndent indent)

@@ -47,7 +47,8 @@ public:
     bool Jitter = false;
     bool ViewOcclusion = false; // ConeAngle 0: V from the eye pass's own opacity
     bool EmptySpaceSkipping = true;
-    int Bricks = 1; // > 1: the volume is a grid of this many brick textures
+    bool OpenRayTest = false; // the eye pass as the "is any ray still open" query
+    int Bricks = 1;           // > 1: the volume is a grid of this many brick textures
 
     std::string Defines() const;
   };
@@ -65,9 +66,6 @@ public:
 
   /// The composite program, bound.
   vtkOpenGLQuadHelper* BindCompositeProgram(vtkOpenGLRenderWindow* context);
-
-  /// The saturation test program (vtkDOSaturationFS.glsl), bound.
-  vtkOpenGLQuadHelper* BindSaturationProgram(vtkOpenGLRenderWindow* context);
 
   /// Number of pass-program variants built so far.
   int GetNumberOfVariants() const { return static_cast<int>(this->Passes.size()); }
@@ -90,7 +88,6 @@ private:
 
   std::map<std::string, std::unique_ptr<vtkOpenGLQuadHelper>> Passes;
   std::unique_ptr<vtkOpenGLQuadHelper> Composite;
-  std::unique_ptr<vtkOpenGLQuadHelper> Saturation;
 };
 
 #endif

@@ -545,18 +545,23 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
   const int occlusionHeight = buffers->GetOcclusionHeight();
   const double theta = vtkMath::RadiansFromDegrees(this->ConeAngle);
 
-  // Eye-pass uniforms constant over the frame.
-  vtkShaderProgram* eyeProgram = eyeQuad->Program;
-  this->SetCommonUniforms(eyeProgram, geometry, clipPlanes, gradient);
-  eyeProgram->SetUniformi("sceneDepth", buffers->GetDepthTexture()->GetTextureUnit());
-  const glm::dvec4& dc = geometry->GetDepthCoefficients();
-  const float depthCoefficients[4] = { static_cast<float>(dc.x), static_cast<float>(dc.y),
-    static_cast<float>(dc.z), static_cast<float>(dc.w) };
-  eyeProgram->SetUniform4f("depthCoefficients", depthCoefficients);
-  SetMat3(eyeProgram, "eyeToTexture", geometry->GetEyeToTextureLinear());
+  // Eye-pass uniforms constant over the frame (also those of its open-ray
+  // test variant, which ends the sweep once no ray is left open).
   const float termination =
     this->EarlyRayTermination ? static_cast<float>(TerminationOpacity) : 2.0f;
-  eyeProgram->SetUniformf("terminationOpacity", termination);
+  auto setEyeFrameUniforms = [&](vtkShaderProgram* program, bool withGradient)
+  {
+    this->SetCommonUniforms(program, geometry, clipPlanes, withGradient);
+    program->SetUniformi("sceneDepth", buffers->GetDepthTexture()->GetTextureUnit());
+    const glm::dvec4& dc = geometry->GetDepthCoefficients();
+    const float depthCoefficients[4] = { static_cast<float>(dc.x), static_cast<float>(dc.y),
+      static_cast<float>(dc.z), static_cast<float>(dc.w) };
+    program->SetUniform4f("depthCoefficients", depthCoefficients);
+    SetMat3(program, "eyeToTexture", geometry->GetEyeToTextureLinear());
+    program->SetUniformf("terminationOpacity", termination);
+  };
+  vtkShaderProgram* eyeProgram = eyeQuad->Program;
+  setEyeFrameUniforms(eyeProgram, gradient);
   if (occlusion)
   {
     eyeProgram->SetUniformi("visibilityStack", buffers->GetStackTexture()->GetTextureUnit());
@@ -627,6 +632,45 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
 
   const int slices = geometry->GetNumberOfSlices();
   const int group = occlusion ? buffers->GetStackDepth() : slices;
+
+  vtkOpenGLQuadHelper* testQuad = nullptr;
+  if (this->EarlyRayTermination && slices > group)
+  {
+    vtkDOShaderPrograms::SliceFeatures test = features;
+    test.Occlusion = test.Shade = test.GradientOpacity = test.ViewOcclusion = false;
+    test.OpenRayTest = true;
+    testQuad = this->Programs->BindEyeProgram(context, test);
+    if (testQuad)
+    {
+      setEyeFrameUniforms(testQuad->Program, false);
+    }
+  }
+  // Rays of the screen rectangle still open after eye buffer `target`, over
+  // the slices from `next` on (an occlusion query; the other eye buffer is
+  // bound with colour writes off, so nothing changes).
+  auto countOpenRays = [&](int next, int target) -> GLuint
+  {
+    vtkShaderProgram* program = testQuad->Program;
+    context->GetShaderCache()->ReadyShaderProgram(program);
+    setPatch(program, geometry->GetEyePatch(next), geometry->GetTexturePatch(next));
+    program->SetUniformf("firstSliceDepth", static_cast<float>(geometry->GetSliceDepth(next)));
+    program->SetUniformi("sliceCount", slices - next);
+    program->SetUniformi("previousEye", buffers->GetEyeTexture(target)->GetTextureUnit());
+    buffers->BindEyeTarget(1 - target);
+    vtkOpenGLState::ScopedglColorMask colorMask(state);
+    state->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    state->vtkglViewport(rect[0], rect[1], rect[2], rect[3]);
+    if (!this->SaturationQuery)
+    {
+      glGenQueries(1, &this->SaturationQuery);
+    }
+    glBeginQuery(GL_SAMPLES_PASSED, this->SaturationQuery);
+    testQuad->Render();
+    glEndQuery(GL_SAMPLES_PASSED);
+    GLuint open = 1;
+    glGetQueryObjectuiv(this->SaturationQuery, GL_QUERY_RESULT, &open);
+    return open;
+  };
   int occlusionRead = 0;
   int eyeRead = 0;
   for (int first = 0; first < slices; first += group)
@@ -701,8 +745,7 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
     ++this->LastNumberOfEyePasses;
     this->LastNumberOfPixelSlices += double(rect[2]) * rect[3] * count;
     this->LastNumberOfSlices = first + count;
-    if (this->EarlyRayTermination && first + count < slices &&
-      this->CountOpenPixels(eyeRead, rect) == 0)
+    if (testQuad && first + count < slices && countOpenRays(first + count, eyeRead) == 0)
     {
       this->LastNumberOfSkippedSlices = slices - (first + count);
       break; // every ray has stopped
@@ -765,37 +808,6 @@ void vtkDirectionalOcclusionVolumeMapper::SetLightingUniforms(
   program->SetUniformi("numberOfLights", count);
   program->SetUniform3fv("lightDirection", vtkDOShaderPrograms::MaximumNumberOfLights, directions);
   program->SetUniform3fv("lightColor", vtkDOShaderPrograms::MaximumNumberOfLights, colors);
-}
-
-unsigned int vtkDirectionalOcclusionVolumeMapper::CountOpenPixels(
-  int target, const std::array<int, 4>& rect)
-{
-  vtkOpenGLQuadHelper* quad = this->Programs->BindSaturationProgram(this->Context);
-  if (!quad)
-  {
-    return 1; // cannot tell: go on
-  }
-  vtkOpenGLState* state = this->Context->GetState();
-  // The sweep keeps both eye buffers active.
-  quad->Program->SetUniformi("eyeBuffer", this->Buffers->GetEyeTexture(target)->GetTextureUnit());
-  quad->Program->SetUniformf("terminationOpacity", static_cast<float>(TerminationOpacity));
-  const float rectangle[4] = { float(rect[0]), float(rect[1]), float(rect[2]), float(rect[3]) };
-  quad->Program->SetUniform4f("rectangle", rectangle);
-  // Drawn into the other eye buffer with colour writes off: nothing changes.
-  this->Buffers->BindEyeTarget(1 - target);
-  vtkOpenGLState::ScopedglColorMask colorMask(state);
-  state->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-  state->vtkglViewport(rect[0], rect[1], rect[2], rect[3]);
-  if (!this->SaturationQuery)
-  {
-    glGenQueries(1, &this->SaturationQuery);
-  }
-  glBeginQuery(GL_SAMPLES_PASSED, this->SaturationQuery);
-  quad->Render();
-  glEndQuery(GL_SAMPLES_PASSED);
-  GLuint open = 1;
-  glGetQueryObjectuiv(this->SaturationQuery, GL_QUERY_RESULT, &open);
-  return open;
 }
 
 void vtkDirectionalOcclusionVolumeMapper::ReadFloatImage(int target)

@@ -247,8 +247,10 @@ public:
    * - TightSlicing: the slices' depth range and screen rectangle are cut to
    *   the volume box after clipping planes and cropping.
    * - EarlyRayTermination: a ray stops once its opacity reaches 0.998
-   *   (TerminationOpacity), and the sweep stops when every ray of the screen
-   *   rectangle has (an occlusion query after each group of slices).
+   *   (TerminationOpacity), and the sweep stops when no ray of the screen
+   *   rectangle is left open: each is either that opaque or meets no
+   *   occupied block in the slices still to come (an occlusion query after
+   *   each group of slices).
    */
   vtkSetMacro(EmptySpaceSkipping, bool);
   vtkGetMacro(EmptySpaceSkipping, bool);
@@ -323,9 +325,6 @@ private:
   bool UsesPrefilteredExtinction();
   // Whether occlusion passes run: occlusion on and a cone wider than 0.
   bool RunsOcclusionPasses() const;
-  // Pixels of the screen rectangle whose opacity is still below the
-  // termination threshold in eye buffer `target` (an occlusion query).
-  unsigned int CountOpenPixels(int target, const std::array<int, 4>& rect);
   bool UpdateResources(vtkOpenGLRenderWindow* context, vtkImageData* input, vtkDataArray* scalars,
     vtkVolumeProperty* property, const int size[2], int occlusionFactor);
   int StackDepth(const int size[2], int factor) const;

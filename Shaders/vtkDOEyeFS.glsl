@@ -90,8 +90,12 @@ void main()
   vec4 eye = texelFetch(previousEye, pixel, 0);
   if (eye.a >= terminationOpacity)
   {
+#ifdef DOVR_OPEN_RAY_TEST
+    discard;
+#else
     gl_FragData[0] = eye;
     return;
+#endif
   }
 
 #ifdef DOVR_PERSPECTIVE
@@ -140,6 +144,26 @@ void main()
 
   int first = max(0, int(floor(lo - offset + 0.5)));
   int last = min(sliceCount - 1, int(ceil(hi - offset - 0.5)));
+#ifdef DOVR_OPEN_RAY_TEST
+  // Drawn in an occlusion query over the slices still to come: a fragment
+  // passes only if its ray is below the termination opacity and still meets
+  // an occupied block inside the bounds. None passing ends the sweep.
+  for (int j = first; j <= last; ++j)
+  {
+    vec3 p = texturePosition + (float(j) + offset) * texStep;
+    if (!isOccupied(p))
+    {
+      j += stepsInBlock(p, texStep);
+      continue;
+    }
+    if (insideCropping(p))
+    {
+      gl_FragData[0] = vec4(0.0);
+      return;
+    }
+  }
+  discard;
+#endif
   for (int j = first; j <= last; ++j)
   {
     float t0 = max(lo, float(j) + offset - 0.5);

@@ -33,7 +33,8 @@ vtk_add_test_cxx(dovrCxxTests tests
   TestDOBricks.cxx
   TestDOStressSlices.cxx
   TestDOStressScenes.cxx
-  TestDOInvariants.cxx)
+  TestDOInvariants.cxx
+  TestDOSkipping.cxx)
 
 vtk_test_cxx_executable(dovrCxxTests tests
   RENDERING_FACTORY

@@ -1,0 +1,164 @@
+// What a frame skips, asserted through the mapper's counters, and that
+// skipping does not change the picture:
+// - a fully transparent transfer function draws no slices (every block empty);
+// - empty-space skipping finds empty blocks and leaves the picture alone;
+// - a clipping plane removing half the volume about halves the pixel-slices
+//   (tight slicing), and does not with TightSlicing off;
+// - an opaque volume stops early: slices are skipped once every ray has
+//   reached the termination opacity, and the picture changes by less than
+//   what was left (1 - 0.998);
+// - ConeAngle 0 and DirectionalOcclusion off run no occlusion passes.
+#include "dovrTestScene.h"
+
+#include "vtkPlane.h"
+
+namespace
+{
+int failures = 0;
+
+void Check(const char* what, bool ok, const std::string& detail)
+{
+  std::cout << (ok ? "ok    " : "FAILED") << " " << what << ": " << detail << "\n";
+  if (!ok)
+  {
+    std::cerr << "ERROR: " << what << ": " << detail << "\n";
+    ++failures;
+  }
+}
+}
+
+int TestDOSkipping(int, char*[])
+{
+  auto ball = dovrTest::MakeBall(48);
+  dovrTest::Scene scene(ball, 64, 64);
+  dovrTest::ApplyWhite(scene.Property, 1.0, 0.3);
+  scene.Mapper->UseJitteringOff();
+  scene.FrontView(1.0);
+  vtkDirectionalOcclusionVolumeMapper* m = scene.Mapper;
+
+  // Transparent everywhere.
+  {
+    vtkNew<vtkPiecewiseFunction> none;
+    none->AddPoint(0.0, 0.0);
+    none->AddPoint(1.0, 0.0);
+    vtkSmartPointer<vtkPiecewiseFunction> kept = scene.Property->GetScalarOpacity();
+    scene.Property->SetScalarOpacity(none);
+    scene.Window->Render();
+    Check("transparent transfer function",
+      m->GetLastNumberOfSlices() == 0 &&
+        m->GetLastNumberOfEmptyBlocks() == m->GetNumberOfBlocks() && m->GetNumberOfBlocks() > 0,
+      std::to_string(m->GetLastNumberOfSlices()) + " slices, " +
+        std::to_string(m->GetLastNumberOfEmptyBlocks()) + " of " +
+        std::to_string(m->GetNumberOfBlocks()) + " blocks empty");
+    scene.Property->SetScalarOpacity(kept);
+  }
+
+  // Empty-space skipping: a ball in one octant. Same picture with and
+  // without; empty blocks found, slices and rectangle cut to the octant.
+  {
+    auto octant = dovrTest::MakeBall(48);
+    float* v = static_cast<float*>(octant->GetScalarPointer());
+    for (int k = 0; k < 48; ++k)
+    {
+      for (int j = 0; j < 48; ++j)
+      {
+        for (int i = 0; i < 48; ++i)
+        {
+          if (i < 28 || j < 28 || k < 28)
+          {
+            v[(k * 48 + j) * 48 + i] = 0.0f;
+          }
+        }
+      }
+    }
+    octant->Modified();
+    m->SetInputData(octant);
+    const std::vector<float> skipping = scene.RenderFloat();
+    const double skippedPixelSlices = m->GetLastNumberOfPixelSlices();
+    const int emptyBlocks = m->GetLastNumberOfEmptyBlocks();
+    m->EmptySpaceSkippingOff();
+    const std::vector<float> full = scene.RenderFloat();
+    const double fullPixelSlices = m->GetLastNumberOfPixelSlices();
+    m->EmptySpaceSkippingOn();
+    m->SetInputData(ball);
+    const double difference = dovrTest::MaxDifference(skipping, full);
+    Check("empty-space skipping",
+      emptyBlocks > 0 && difference < 1e-5 && skippedPixelSlices < 0.5 * fullPixelSlices,
+      std::to_string(emptyBlocks) + " of " + std::to_string(m->GetNumberOfBlocks()) +
+        " blocks empty; pixel-slices " + std::to_string(skippedPixelSlices) + " against " +
+        std::to_string(fullPixelSlices) + " without; largest difference " +
+        std::to_string(difference));
+  }
+
+  // A clipping plane through the middle, facing the camera: the back half of
+  // the slices and, seen from the front, the same rectangle.
+  {
+    scene.Window->Render();
+    const double whole = m->GetLastNumberOfPixelSlices();
+    vtkNew<vtkPlane> plane;
+    plane->SetOrigin(0.0, 0.0, 0.0);
+    plane->SetNormal(0.0, 1.0, 0.0); // keeps the half toward the camera (+y)
+    m->AddClippingPlane(plane);
+    const std::vector<float> tight = scene.RenderFloat();
+    const double halved = m->GetLastNumberOfPixelSlices();
+    m->TightSlicingOff();
+    const std::vector<float> loose = scene.RenderFloat();
+    const double unchanged = m->GetLastNumberOfPixelSlices();
+    m->TightSlicingOn();
+    m->RemoveAllClippingPlanes();
+    const double ratio = halved / whole;
+    const double difference = dovrTest::MaxDifference(tight, loose);
+    Check("clipping plane removing half",
+      ratio > 0.35 && ratio < 0.65 && unchanged >= 0.95 * whole && difference < 2e-2,
+      "pixel-slices x" + std::to_string(ratio) + " (TightSlicing off: x" +
+        std::to_string(unchanged / whole) + "), tight against loose picture " +
+        std::to_string(difference));
+  }
+
+  // An opaque block seen face on fills its screen rectangle: every ray stops
+  // within a few slices. Groups of 16 slices, so the sweep can stop early.
+  {
+    auto block = dovrTest::MakeBall(16);
+    float* v = static_cast<float*>(block->GetScalarPointer());
+    std::fill(v, v + 16 * 16 * 16, 1.0f);
+    block->Modified();
+    dovrTest::Scene opaque(block, 48, 48);
+    dovrTest::ApplyWhite(opaque.Property, 1.0, 0.9);
+    opaque.Mapper->UseJitteringOff();
+    opaque.Mapper->SetSlicesPerPass(16);
+    opaque.Mapper->SetSampleDistance(1.0 / 60);
+    vtkCamera* camera = opaque.Renderer->GetActiveCamera();
+    camera->ParallelProjectionOn();
+    camera->SetPosition(0.0, 0.0, 5.0);
+    camera->SetFocalPoint(0.0, 0.0, 0.0);
+    camera->SetViewUp(0.0, 1.0, 0.0);
+    opaque.Renderer->ResetCamera();
+    const std::vector<float> stopped = opaque.RenderFloat();
+    const int skipped = opaque.Mapper->GetLastNumberOfSkippedSlices();
+    const int drawn = opaque.Mapper->GetLastNumberOfSlices();
+    opaque.Mapper->EarlyRayTerminationOff();
+    const std::vector<float> all = opaque.RenderFloat();
+    const int allSlices = opaque.Mapper->GetLastNumberOfSlices();
+    const double difference = dovrTest::MaxDifference(stopped, all);
+    Check("opaque volume terminates early",
+      skipped > 0 && drawn + skipped == allSlices && difference < 2.1e-3,
+      std::to_string(drawn) + " slices drawn, " + std::to_string(skipped) + " skipped of " +
+        std::to_string(allSlices) + "; largest difference " + std::to_string(difference));
+  }
+
+  // Occlusion passes only where a cone needs them.
+  scene.Window->Render();
+  const int wide = m->GetLastNumberOfOcclusionPasses();
+  m->SetConeAngle(0.0);
+  scene.Window->Render();
+  const int cone0 = m->GetLastNumberOfOcclusionPasses();
+  m->SetConeAngle(30.0);
+  m->DirectionalOcclusionOff();
+  scene.Window->Render();
+  const int off = m->GetLastNumberOfOcclusionPasses();
+  m->DirectionalOcclusionOn();
+  Check("occlusion passes", wide > 0 && cone0 == 0 && off == 0,
+    std::to_string(wide) + " at 30 degrees, " + std::to_string(cone0) + " at 0, " +
+      std::to_string(off) + " with occlusion off");
+  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}

@@ -46,3 +46,17 @@ target_link_libraries(dovr-large-bench
     VTK::glew)
 target_compile_options(dovr-large-bench PRIVATE ${DOVR_WARNING_FLAGS})
 vtk_module_autoinit(TARGETS dovr-large-bench MODULES VTK::RenderingOpenGL2)
+
+# What each kind of skipping saves, and that it leaves the picture alone. A
+# program, not a test: run it with scripts/bench-skip.sh.
+add_executable(dovr-skip-bench dovr-skip-bench.cxx)
+target_link_libraries(dovr-skip-bench
+  PRIVATE
+    DOVR::DirectionalOcclusion
+    dovrAccuracy
+    dovrExampleSupport
+    VTK::RenderingOpenGL2
+    VTK::opengl
+    VTK::glew)
+target_compile_options(dovr-skip-bench PRIVATE ${DOVR_WARNING_FLAGS})
+vtk_module_autoinit(TARGETS dovr-skip-bench MODULES VTK::RenderingOpenGL2 VTK::IOImage)

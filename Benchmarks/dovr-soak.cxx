@@ -995,8 +995,11 @@ void Soak::Mutate(int frame)
     // Bit 6: ConeAngle 0 (no occlusion passes, the eye pass's own V). The
     // warm-up's planes pass through the centre, so something is always left
     // to draw (tight slicing draws nothing, and compiles nothing, otherwise).
+    // Groups of 16 slices: frames of several groups also build the eye pass's
+    // open-ray test variant (the whole-sweep early stop).
     const int bits = frame % 128;
     this->Mapper->SetConeAngle((bits & 64) ? 0.0 : 30.0);
+    this->Mapper->SetSlicesPerPass(16);
     this->SetOcclusion((bits & 1) != 0);
     this->SetShade((bits & 2) != 0);
     this->SetOcclusionMode((bits & 2) ? vtkDirectionalOcclusionVolumeMapper::STRAIGHT_LINES
@@ -1022,6 +1025,11 @@ void Soak::Mutate(int frame)
   }
   else
   {
+    if (frame == this->Opts.Warmup || r.Chance(0.02))
+    {
+      this->Mapper->SetSlicesPerPass(frame == this->Opts.Warmup ? 128 : r.Int(8, 256));
+      this->Note() << "slices per pass " << this->Mapper->GetSlicesPerPass();
+    }
     if (r.Chance(0.03))
     {
       this->SetShade(this->Property->GetShade() == 0);

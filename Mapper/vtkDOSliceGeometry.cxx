@@ -38,7 +38,7 @@ glm::dvec4 TransformPlane(const glm::dvec4& plane, const glm::dmat4& inverseOfM)
 
 bool vtkDOSliceGeometry::Update(vtkImageData* image, vtkMatrix4x4* volumeMatrix, vtkCamera* camera,
   double aspect, const int viewportSize[2], double sampleDistance, int maximumNumberOfSlices,
-  int rectAlignment, const double* contentBox)
+  int rectAlignment, const double* contentBox, int sliceAlignment)
 {
   this->NumberOfSlices = 0;
   this->ViewportSize = { viewportSize[0], viewportSize[1] };
@@ -189,17 +189,27 @@ bool vtkDOSliceGeometry::Update(vtkImageData* image, vtkMatrix4x4* volumeMatrix,
   }
   this->ScreenRect = { rect[0], rect[1], rect[2], rect[3] };
 
+  // Slab edges sit at whole multiples of the spacing from the eye, so what
+  // cuts the range (empty space, clipping, cropping, the near plane) drops
+  // slabs without moving the others: skipping leaves the picture alone.
   const double span = end - start;
   double spacing = sampleDistance;
-  double count = std::ceil(span / spacing);
+  if (std::ceil(span / spacing) + 1 > maximumNumberOfSlices)
+  {
+    spacing = span / std::max(1, maximumNumberOfSlices - 1);
+  }
+  const double step = spacing * std::max(1, sliceAlignment);
+  double firstEdge = std::floor(start / step) * step;
+  double count = std::ceil((end - firstEdge) / spacing);
   if (count > maximumNumberOfSlices)
   {
-    count = maximumNumberOfSlices;
-    spacing = span / count;
+    firstEdge = start;
+    count = std::ceil(span / spacing);
   }
   this->NumberOfSlices = std::max(1, static_cast<int>(count));
   this->SliceSpacing = spacing;
-  this->FirstDepth = start;
+  this->FirstDepth = firstEdge;
+  this->NearDepth = clipping[0];
   return true;
 }
 

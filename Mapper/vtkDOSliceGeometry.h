@@ -54,12 +54,14 @@ public:
    * `aspect` is the renderer's tiled aspect ratio and `viewportSize` its size in
    * pixels. `contentBox` (texture coordinates, min xyz then max xyz), when
    * given, is where anything visible lies: slices and the screen rectangle then
-   * cover only its part of the volume box. Returns false when nothing of the
-   * volume is in view.
+   * cover only its part of the volume box. The first slab starts at a whole
+   * multiple of `sliceAlignment` slab widths from the eye, so slices grouped
+   * that many at a time (occlusion updates) group alike however the range is
+   * cut. Returns false when nothing of the volume is in view.
    */
   bool Update(vtkImageData* image, vtkMatrix4x4* volumeMatrix, vtkCamera* camera, double aspect,
     const int viewportSize[2], double sampleDistance, int maximumNumberOfSlices,
-    int rectAlignment = 1, const double* contentBox = nullptr);
+    int rectAlignment = 1, const double* contentBox = nullptr, int sliceAlignment = 1);
 
   /**
    * What else cuts the slices down at the next Update (tight slicing): the
@@ -76,6 +78,9 @@ public:
    * to Update, so a coarser buffer of that factor lines up with it.
    */
   const std::array<int, 4>& GetScreenRect() const { return this->ScreenRect; }
+
+  /// The camera's near plane, as an eye depth; slabs start in front of it.
+  double GetNearDepth() const { return this->NearDepth; }
 
   /// Number of slices and the distance between two of them (eye depth).
   int GetNumberOfSlices() const { return this->NumberOfSlices; }
@@ -161,6 +166,7 @@ private:
   Vec3 BoxMax{};
   Vec4 DepthCoefficients{};
   double FirstDepth = 0.0;
+  double NearDepth = 0.0;
   double SliceSpacing = 1.0;
   int NumberOfSlices = 0;
   bool Parallel = false;

@@ -311,7 +311,8 @@ void vtkDirectionalOcclusionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vo
   const bool visible = hasContent &&
     geometry->Update(input, vol->GetMatrix(), ren->GetActiveCamera(), ren->GetTiledAspectRatio(),
       size, sampleDistance, this->MaximumNumberOfSlices, occlusionFactor,
-      this->EmptySpaceSkipping ? contentBox : nullptr);
+      this->EmptySpaceSkipping ? contentBox : nullptr,
+      this->RunsOcclusionPasses() ? this->OcclusionStride() : 1);
   this->LastNumberOfEmptyBlocks = this->EmptySpace->GetNumberOfEmptyBlocks();
   if (visible && geometry->GetSliceSpacing() > sampleDistance * 1.000001 && !this->WarnedSliceLimit)
   {
@@ -559,6 +560,7 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
     program->SetUniform4f("depthCoefficients", depthCoefficients);
     SetMat3(program, "eyeToTexture", geometry->GetEyeToTextureLinear());
     program->SetUniformf("terminationOpacity", termination);
+    program->SetUniformf("nearDepth", static_cast<float>(geometry->GetNearDepth()));
   };
   vtkShaderProgram* eyeProgram = eyeQuad->Program;
   setEyeFrameUniforms(eyeProgram, gradient);
@@ -611,10 +613,18 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
       this->Extinction->GetTextureScale(scale3);
       program->SetUniform3f("extinctionTextureScale", scale3);
     }
-    const int x0 = std::max(0, rect[0] / f - 1);
-    const int y0 = std::max(0, rect[1] / f - 1);
-    const int x1 = std::min(occlusionWidth, (rect[0] + rect[2] + f - 1) / f + 1);
-    const int y1 = std::min(occlusionHeight, (rect[1] + rect[3] + f - 1) / f + 1);
+    // Occlusion spreads sideways beyond the volume's footprint: a cone line
+    // that crossed the volume can lie outside it further down, where a later
+    // sample inside reads it. Over the slices' depth span it moves at most
+    // tan(ConeAngle) times that span, measured here at the nearest slice.
+    const double span = geometry->GetNumberOfSlices() * geometry->GetSliceSpacing();
+    const double reach = std::tan(theta) * span *
+      geometry->PixelsPerWorldUnit(std::max(geometry->GetSliceDepth(0), 1e-12)) / f;
+    const int margin = 1 + static_cast<int>(std::ceil(std::min(reach, 1e6)));
+    const int x0 = std::max(0, rect[0] / f - margin);
+    const int y0 = std::max(0, rect[1] / f - margin);
+    const int x1 = std::min(occlusionWidth, (rect[0] + rect[2] + f - 1) / f + margin);
+    const int y1 = std::min(occlusionHeight, (rect[1] + rect[3] + f - 1) / f + margin);
     coarse = { x0, y0, x1 - x0, y1 - y0 };
     coarsePixels = { double(x0 * f), double(y0 * f), double(x1 * f), double(y1 * f) };
   }

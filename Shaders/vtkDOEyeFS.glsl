@@ -22,6 +22,7 @@ uniform sampler2D sceneDepth;
 uniform vec4 depthCoefficients; // projection P22, P23, P32, P33
 uniform mat3 eyeToTexture;      // linear part
 uniform float firstSliceDepth;  // eye distance of the group's first slice
+uniform float nearDepth;        // eye distance of the camera's near plane
 uniform int sliceCount;         // slices in this group
 uniform float terminationOpacity;
 
@@ -141,6 +142,7 @@ void main()
     (zNdc * depthCoefficients.z - depthCoefficients.x);
   // The depth is that of the slab's centre ray through the pixel.
   hi = min(hi, (sceneDistance - firstSliceDepth) / sliceSpacing);
+  lo = max(lo, (nearDepth - firstSliceDepth) / sliceSpacing);
 
   int first = max(0, int(floor(lo - offset + 0.5)));
   int last = min(sliceCount - 1, int(ceil(hi - offset - 0.5)));

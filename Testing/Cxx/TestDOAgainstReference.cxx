@@ -55,7 +55,8 @@ int TestDOAgainstReference(int, char*[])
   scene.Mapper->DirectionalOcclusionOff();
   const double off[2] = { rmse(h, plain), rmse(h / 2, plain) };
   std::cout << "occlusion off vs reference: RMSE " << off[0] << " at h, " << off[1] << " at h/2\n";
-  if (!(off[1] < 0.01) || !(off[1] < 0.8 * off[0]))
+  // Converging as slices halve, unless already at float precision.
+  if (!(off[1] < 0.01) || !(off[1] < 0.8 * off[0] || off[0] < 1e-4))
   {
     return dovrTest::Fail("plain compositing does not match the reference integral");
   }

@@ -31,6 +31,7 @@
 #include "vtk_glew.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <vector>
 
@@ -256,6 +257,18 @@ bool vtkDirectionalOcclusionVolumeMapper::RunsOcclusionPasses() const
 
 void vtkDirectionalOcclusionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
+  // How long this render takes, for the next one's level of detail.
+  struct Stopwatch
+  {
+    double& Seconds;
+    std::chrono::steady_clock::time_point Start = std::chrono::steady_clock::now();
+    ~Stopwatch()
+    {
+      this->Seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - this->Start).count();
+    }
+  } stopwatch{ this->LastRenderSeconds };
+
   this->LastNumberOfSlices = 0;
   this->LastNumberOfPixelSlices = 0.0;
   this->LastNumberOfEyePasses = 0;
@@ -290,8 +303,22 @@ void vtkDirectionalOcclusionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vo
 
   int size[2], origin[2];
   ren->GetTiledSizeAndOrigin(size, size + 1, origin, origin + 1);
-  const double sampleDistance =
-    this->SampleDistance > 0.0 ? this->SampleDistance : this->ComputeSampleDistance(input, vol);
+  // Level of detail: spread the slices while the window wants interactive
+  // rates and the last frame was slower than its share of the time.
+  const double allocated = vol->GetAllocatedRenderTime();
+  double lod = 1.0;
+  if (this->AutoAdjustSampleDistances && allocated > 0.0 && allocated < 1.0)
+  {
+    lod = this->LastLODFactor;
+    if (this->LastRenderSeconds > 0.0)
+    {
+      lod *= std::sqrt(this->LastRenderSeconds / allocated);
+    }
+    lod = std::min(this->MaximumLODFactor, std::max(1.0, lod));
+  }
+  this->LastLODFactor = lod;
+  const double sampleDistance = lod *
+    (this->SampleDistance > 0.0 ? this->SampleDistance : this->ComputeSampleDistance(input, vol));
   this->LastSampleDistance = sampleDistance;
 
   vtkNew<vtkDOSliceGeometry> geometry;
@@ -474,7 +501,10 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
 
   vtkDOShaderPrograms::SliceFeatures features;
   features.Occlusion = occlusion;
-  features.KernelTaps = this->KernelSamples;
+  // Interactive level of detail: half the disk's taps.
+  const int taps =
+    this->LastLODFactor > 1.0 ? std::max(4, this->KernelSamples / 2) : this->KernelSamples;
+  features.KernelTaps = std::min(taps, this->KernelSamples);
   features.LineDirections = this->LineDirections();
   features.OcclusionStride = this->OcclusionStride();
   features.PrefilteredExtinction = this->UsesPrefilteredExtinction();
@@ -600,8 +630,8 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
     }
     else
     {
-      this->Kernel->SetNumberOfTaps(this->KernelSamples);
-      program->SetUniform2fv("kernelTaps", this->KernelSamples, this->Kernel->GetTaps().data());
+      this->Kernel->SetNumberOfTaps(features.KernelTaps);
+      program->SetUniform2fv("kernelTaps", features.KernelTaps, this->Kernel->GetTaps().data());
       program->SetUniformf(
         "occlusionPathScale", static_cast<float>(vtkDOConeKernel::MeanSecant(theta)));
     }
@@ -906,6 +936,9 @@ void vtkDirectionalOcclusionVolumeMapper::PrintSelf(ostream& os, vtkIndent inden
   os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
   os << indent << "TightSlicing: " << this->TightSlicing << "\n";
   os << indent << "EarlyRayTermination: " << this->EarlyRayTermination << "\n";
+  os << indent << "AutoAdjustSampleDistances: " << this->AutoAdjustSampleDistances << "\n";
+  os << indent << "MaximumLODFactor: " << this->MaximumLODFactor << "\n";
+  os << indent << "LastLODFactor: " << this->LastLODFactor << "\n";
   os << indent << "LastNumberOfEyePasses: " << this->LastNumberOfEyePasses << "\n";
   os << indent << "LastNumberOfOcclusionPasses: " << this->LastNumberOfOcclusionPasses << "\n";
   os << indent << "LastNumberOfPixelSlices: " << this->LastNumberOfPixelSlices << "\n";

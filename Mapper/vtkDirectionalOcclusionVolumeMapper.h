@@ -263,6 +263,33 @@ public:
   vtkBooleanMacro(EarlyRayTermination, bool);
   ///@}
 
+  ///@{
+  /**
+   * Interactive level of detail, as VTK's AutoAdjustSampleDistances: while
+   * the render window asks for interactive frame rates (the volume's
+   * allocated render time, from vtkRenderWindow::DesiredUpdateRate, is under
+   * one second) and the last frame took longer than allocated, slices are
+   * spread up to MaximumLODFactor times further apart and the disk blur or
+   * straight lines use half their taps; at rest (VTK's still update rate)
+   * every frame is at full quality. On by default.
+   */
+  vtkSetMacro(AutoAdjustSampleDistances, bool);
+  vtkGetMacro(AutoAdjustSampleDistances, bool);
+  vtkBooleanMacro(AutoAdjustSampleDistances, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Most the slices spread under interactive level of detail. Range [1, 8];
+   * default 4.
+   */
+  vtkSetClampMacro(MaximumLODFactor, double, 1.0, 8.0);
+  vtkGetMacro(MaximumLODFactor, double);
+  ///@}
+
+  /// Spread of the slices the last render used (1: full quality).
+  vtkGetMacro(LastLODFactor, double);
+
   /// Opacity at which a ray stops when EarlyRayTermination is on.
   static constexpr double TerminationOpacity = 0.998;
 
@@ -307,6 +334,10 @@ protected:
   bool EmptySpaceSkipping = true;
   bool TightSlicing = true;
   bool EarlyRayTermination = true;
+  bool AutoAdjustSampleDistances = true;
+  double MaximumLODFactor = 4.0;
+  double LastLODFactor = 1.0;
+  double LastRenderSeconds = 0.0;
 
   int LastNumberOfSlices = 0;
   double LastSampleDistance = 0.0;

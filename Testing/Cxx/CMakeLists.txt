@@ -34,7 +34,8 @@ vtk_add_test_cxx(dovrCxxTests tests
   TestDOStressSlices.cxx
   TestDOStressScenes.cxx
   TestDOInvariants.cxx
-  TestDOSkipping.cxx)
+  TestDOSkipping.cxx
+  TestDOLevelOfDetail.cxx)
 
 vtk_test_cxx_executable(dovrCxxTests tests
   RENDERING_FACTORY

@@ -1000,6 +1000,9 @@ void Soak::Mutate(int frame)
     const int bits = frame % 128;
     this->Mapper->SetConeAngle((bits & 64) ? 0.0 : 30.0);
     this->Mapper->SetSlicesPerPass(16);
+    // The second half asks for 10000 frames per second: the interactive
+    // level of detail (spread slices, half the disk's taps) in every variant.
+    this->Window->SetDesiredUpdateRate((frame / 128) % 2 ? 10000.0 : 0.0001);
     this->SetOcclusion((bits & 1) != 0);
     this->SetShade((bits & 2) != 0);
     this->SetOcclusionMode((bits & 2) ? vtkDirectionalOcclusionVolumeMapper::STRAIGHT_LINES
@@ -1025,6 +1028,12 @@ void Soak::Mutate(int frame)
   }
   else
   {
+    if (frame == this->Opts.Warmup || r.Chance(0.03))
+    {
+      static const double rates[3] = { 0.0001, 15.0, 10000.0 };
+      this->Window->SetDesiredUpdateRate(frame == this->Opts.Warmup ? 0.0001 : rates[r.Int(0, 2)]);
+      this->Note() << "desired update rate " << this->Window->GetDesiredUpdateRate();
+    }
     if (frame == this->Opts.Warmup || r.Chance(0.02))
     {
       this->Mapper->SetSlicesPerPass(frame == this->Opts.Warmup ? 128 : r.Int(8, 256));

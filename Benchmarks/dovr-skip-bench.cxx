@@ -5,7 +5,8 @@
 // EarlyRayTermination off in turn, and with all three off; each row gets the
 // median ms/frame of --frames frames (glFinish after each), the pixel-slices
 // counter, and the RMSE and largest difference of its linear float image
-// against the all-off image (skipping must not change the picture).
+// against the all-off image (skipping must not change the picture). The
+// configurations alternate over --rounds rounds.
 #include "dovrImageMetrics.h"
 #include "dovrInput.h"
 #include "dovrPresets.h"
@@ -51,8 +52,9 @@ struct Config
 
 int Usage(const char* program)
 {
-  std::cerr << "Usage: " << program << " [--size N] [--frames N] [--data DIR]\n"
-            << "  defaults: --size 512 --frames 10 --data $DOVR_DATA_DIR or ~/.cache/dovr\n";
+  std::cerr << "Usage: " << program << " [--size N] [--frames N] [--rounds N] [--data DIR]\n"
+            << "  defaults: --size 512 --frames 5 --rounds 3 --data $DOVR_DATA_DIR or "
+               "~/.cache/dovr\n";
   return 2;
 }
 }
@@ -60,7 +62,8 @@ int Usage(const char* program)
 int main(int argc, char* argv[])
 {
   int size = 512;
-  int frames = 10;
+  int frames = 5;
+  int rounds = 3;
   std::string data;
   if (const char* dir = std::getenv("DOVR_DATA_DIR"))
   {
@@ -73,14 +76,14 @@ int main(int argc, char* argv[])
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
-    if ((arg == "--size" || arg == "--frames") && i + 1 < argc)
+    if ((arg == "--size" || arg == "--frames" || arg == "--rounds") && i + 1 < argc)
     {
       const int v = std::atoi(argv[++i]);
       if (v < 1 || v > 8192)
       {
         return Usage(argv[0]);
       }
-      (arg == "--size" ? size : frames) = v;
+      (arg == "--size" ? size : (arg == "--frames" ? frames : rounds)) = v;
     }
     else if (arg == "--data" && i + 1 < argc)
     {
@@ -175,35 +178,42 @@ int main(int argc, char* argv[])
       plane->SetNormal(-1.0, 0.0, 0.0);
       mapper->AddClippingPlane(plane);
     }
-    // The reference first: everything off.
-    std::vector<dovr::ImageRGBA> images;
-    std::vector<double> times;
-    std::vector<double> pixelSlices;
-    std::vector<int> slices, skipped;
-    for (int c = 4; c >= 0; --c)
+    // Rounds of all five configurations in turn, so that drift in the
+    // machine's speed falls on all alike; each time is the median over all
+    // frames of all rounds.
+    std::vector<std::vector<double>> t(5);
+    std::vector<dovr::ImageRGBA> images(5);
+    std::vector<double> times(5), pixelSlices(5);
+    std::vector<int> slices(5), skipped(5);
+    for (int round = 0; round < rounds; ++round)
     {
-      const Config& config = configs[c];
-      mapper->SetEmptySpaceSkipping(config.EmptySpace);
-      mapper->SetTightSlicing(config.Tight);
-      mapper->SetEarlyRayTermination(config.Termination);
-      window->Render(); // warm: programs, uploads
-      glFinish();
-      std::vector<double> t;
-      for (int f = 0; f < frames; ++f)
+      for (int c = 4; c >= 0; --c)
       {
-        const auto start = std::chrono::steady_clock::now();
-        window->Render();
+        const Config& config = configs[c];
+        mapper->SetEmptySpaceSkipping(config.EmptySpace);
+        mapper->SetTightSlicing(config.Tight);
+        mapper->SetEarlyRayTermination(config.Termination);
+        window->Render(); // warm: programs, uploads
         glFinish();
-        t.push_back(
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-            .count());
+        for (int f = 0; f < frames; ++f)
+        {
+          const auto start = std::chrono::steady_clock::now();
+          window->Render();
+          glFinish();
+          t[c].push_back(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+              .count());
+        }
+        pixelSlices[c] = mapper->GetLastNumberOfPixelSlices();
+        slices[c] = mapper->GetLastNumberOfSlices();
+        skipped[c] = mapper->GetLastNumberOfSkippedSlices();
+        images[c] = dovr::FromVTK(mapper->GetFloatImage());
       }
-      std::sort(t.begin(), t.end());
-      times.insert(times.begin(), t[t.size() / 2]);
-      pixelSlices.insert(pixelSlices.begin(), mapper->GetLastNumberOfPixelSlices());
-      slices.insert(slices.begin(), mapper->GetLastNumberOfSlices());
-      skipped.insert(skipped.begin(), mapper->GetLastNumberOfSkippedSlices());
-      images.insert(images.begin(), dovr::FromVTK(mapper->GetFloatImage()));
+    }
+    for (int c = 0; c < 5; ++c)
+    {
+      std::sort(t[c].begin(), t[c].end());
+      times[c] = t[c][t[c].size() / 2];
     }
     for (int c = 0; c < 5; ++c)
     {

@@ -516,7 +516,9 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
   features.Jitter = this->UseJittering;
   features.Bricks = this->VolumeTexture->GetNumberOfBricks();
   features.ViewOcclusion = this->DirectionalOcclusion && !occlusion;
-  features.EmptySpaceSkipping = this->EmptySpaceSkipping;
+  // With (nearly) no empty block, the per-sample block test only costs.
+  features.EmptySpaceSkipping = this->EmptySpaceSkipping &&
+    this->EmptySpace->GetNumberOfEmptyBlocks() > 0.05 * this->EmptySpace->GetNumberOfBlocks();
 
   vtkOpenGLQuadHelper* occlusionQuad =
     occlusion ? this->Programs->BindOcclusionProgram(context, features) : nullptr;

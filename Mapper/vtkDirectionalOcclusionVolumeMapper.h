@@ -242,8 +242,8 @@ public:
    * What a frame skips; each is on by default and can be turned off to
    * measure what it saves (Benchmarks/dovr-skip-bench).
    * - EmptySpaceSkipping: rays jump over 8^3-voxel blocks that the opacity
-   *   makes fully transparent, and slices cover only the blocks' bounding
-   *   box.
+   *   makes fully transparent (when at least 5% of the blocks are), and
+   *   slices cover only the blocks' bounding box.
    * - TightSlicing: the slices' depth range and screen rectangle are cut to
    *   the volume box after clipping planes and cropping.
    * - EarlyRayTermination: a ray stops once its opacity reaches 0.998

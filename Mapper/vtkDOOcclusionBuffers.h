@@ -7,8 +7,8 @@
  * - Occlusion state (the viewport divided by the occlusion sample distance),
  *   two sets for ping-pong: what occludes the view toward the viewer, carried
  *   from slice to slice, one R32F target of occlusion 1 - V for the disk blur,
- *   or K/4 RGBA32F targets holding one optical depth per cone direction for
- *   the straight lines. Both start at 0 and grow by sums, which keep their
+ *   or K/4 RGBA32F targets holding one occlusion 1 - T per cone direction
+ *   for the straight lines. Both start at 0 and grow by sums, which keep their
  *   float precision over thousands of faint slices.
  * - The visibility stack (R32F 3D texture, one layer per slice of the current
  *   group of slices): each occlusion pass also stores the blurred visibility of

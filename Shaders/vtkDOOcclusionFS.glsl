@@ -15,12 +15,14 @@
 // O' = O + (1 - O) alpha, and the mean of O is 1 - the mean of V.
 //
 // Straight lines (DOVR_STRAIGHT_LINES, DOVR_LINE_DIRECTIONS = K directions of
-// equal solid angle in the cone): one optical depth tau_k per direction, read
-// where direction k's straight line from this pixel crossed the previous
-// update (an offset per direction), grown by each slab times that direction's
-// secant; V_m = mean_k exp(-tau_k). Sums of optical depth keep their precision
-// where products of transmittances near 1 would not. The tau_k go four to an
-// RGBA target.
+// equal solid angle in the cone): one occlusion O_k = 1 - T_k per direction,
+// read where direction k's straight line from this pixel crossed the previous
+// update (an offset per direction), grown by each slab's opacity along that
+// direction's secant, O' = O + (1 - O) alpha_k; V_m = 1 - mean_k O_k. Like the
+// disk's, it keeps its precision over faint slices, and its bilinear reads
+// are those of T (interpolating optical depth instead would darken sharp
+// occluder edges: exp of a mean is below the mean of exp). The O_k go four to
+// an RGBA target.
 //
 // Outputs: the state targets first (1 for the disk, K/4 for the lines), then
 // one stack layer per slice of the update, where the eye pass reads V_m.
@@ -118,13 +120,13 @@ void main()
     float sum = 0.0;
     for (int k = 0; k < DOVR_LINE_DIRECTIONS; ++k)
     {
-      sum += exp(-t[k]);
+      sum += t[k];
     }
-    outputs[DOVR_STATE_TARGETS + m] = vec4(sum / float(DOVR_LINE_DIRECTIONS));
+    outputs[DOVR_STATE_TARGETS + m] = vec4(1.0 - sum / float(DOVR_LINE_DIRECTIONS));
     float x = slabDepth(texturePosition + float(m) * texStep, m) * rayLength;
     for (int k = 0; k < DOVR_LINE_DIRECTIONS; ++k)
     {
-      t[k] += x * lineSecants[k];
+      t[k] += (1.0 - t[k]) * oneMinusExp(x * lineSecants[k]);
     }
   }
   for (int i = 0; i < DOVR_STATE_TARGETS; ++i)

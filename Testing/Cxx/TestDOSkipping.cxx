@@ -18,12 +18,7 @@ int failures = 0;
 
 void Check(const char* what, bool ok, const std::string& detail)
 {
-  std::cout << (ok ? "ok    " : "FAILED") << " " << what << ": " << detail << "\n";
-  if (!ok)
-  {
-    std::cerr << "ERROR: " << what << ": " << detail << "\n";
-    ++failures;
-  }
+  dovrTest::Check(failures, what, ok, detail);
 }
 }
 

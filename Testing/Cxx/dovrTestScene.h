@@ -259,6 +259,18 @@ inline double MaxDifference(const std::vector<float>& a, const std::vector<float
   return worst;
 }
 
+/// Prints one line "ok" or "FAILED" with `what` and `detail`; a failure also
+/// goes to stderr as "ERROR: ..." (ctest's fail pattern) and counts in `failures`.
+inline void Check(int& failures, const char* what, bool ok, const std::string& detail)
+{
+  std::cout << (ok ? "ok    " : "FAILED") << " " << what << ": " << detail << "\n";
+  if (!ok)
+  {
+    std::cerr << "ERROR: " << what << ": " << detail << "\n";
+    ++failures;
+  }
+}
+
 /// Prints "ERROR: message" (which ctest's fail regex catches) and returns 1.
 inline int Fail(const std::string& message)
 {

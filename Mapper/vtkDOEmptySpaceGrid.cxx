@@ -123,6 +123,7 @@ bool vtkDOEmptySpaceGrid::Update(vtkOpenGLRenderWindow* context, vtkDataArray* s
     return static_cast<int>(std::min<double>(n - 1, std::max<double>(0.0, e)));
   };
   this->Occupied.resize(this->BlockMin.size());
+  this->EmptyBlocks = 0;
   int* ob = this->OccupiedBlocks;
   ob[0] = ob[2] = ob[4] = std::numeric_limits<int>::max();
   ob[1] = ob[3] = ob[5] = -1;
@@ -137,6 +138,7 @@ bool vtkDOEmptySpaceGrid::Update(vtkOpenGLRenderWindow* context, vtkDataArray* s
         const int lo = entry(this->BlockMin[b], false);
         const int hi = entry(this->BlockMax[b], true);
         this->Occupied[b] = nextVisible[lo] <= hi ? 255 : 0;
+        this->EmptyBlocks += this->Occupied[b] ? 0 : 1;
         if (this->Occupied[b])
         {
           const int cell[3] = { bi, bj, bk };
@@ -185,11 +187,6 @@ bool vtkDOEmptySpaceGrid::GetOccupiedBox(double box[6]) const
     box[a + 3] = std::min(1.0, ((this->OccupiedBlocks[2 * a + 1] + 1.0) * BlockSize + 1.0) / n);
   }
   return true;
-}
-
-int vtkDOEmptySpaceGrid::GetNumberOfEmptyBlocks() const
-{
-  return static_cast<int>(std::count(this->Occupied.begin(), this->Occupied.end(), 0));
 }
 
 double vtkDOEmptySpaceGrid::GetOccupiedFraction() const

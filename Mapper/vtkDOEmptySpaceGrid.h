@@ -64,7 +64,7 @@ public:
 
   /// Number of blocks, and of those that are fully transparent.
   int GetNumberOfBlocks() const { return static_cast<int>(this->Occupied.size()); }
-  int GetNumberOfEmptyBlocks() const;
+  int GetNumberOfEmptyBlocks() const { return this->EmptyBlocks; }
 
   void ReleaseGraphicsResources(vtkWindow* window);
 
@@ -81,6 +81,7 @@ private:
   std::vector<float> BlockMax;
   std::vector<unsigned char> Occupied;
   int OccupiedBlocks[6] = { 0, -1, 0, -1, 0, -1 }; // first and last block per axis
+  int EmptyBlocks = 0; // counted when the occupancy is rebuilt, not per frame
   int Dimensions[3] = { 0, 0, 0 };
   int Blocks[3] = { 0, 0, 0 };
   vtkMTimeType RangesTime = 0;

@@ -13,6 +13,7 @@ set(private_classes
 set(dovr_shaders
   vtkDOSliceVS
   vtkDOCommon
+  vtkDOVolume
   vtkDOOcclusionFS
   vtkDOEyeFS
   vtkDOCompositeFS)
@@ -29,7 +30,7 @@ foreach (shader IN LISTS dovr_shaders)
 endforeach ()
 
 vtk_module_add_module(DOVR::DirectionalOcclusion
-  CLASSES          vtkDirectionalOcclusionVolumeMapper
+  CLASSES          vtkDirectionalOcclusionVolumeMapper vtkDirectionalOcclusionMultiVolume
   PRIVATE_CLASSES  ${private_classes}
   SOURCES          ${shader_sources} vtkDOTextures.cxx
   PRIVATE_HEADERS  ${shader_headers} vtkDOTextures.h vtkDOScalarNormalization.h)

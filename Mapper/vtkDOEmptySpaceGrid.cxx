@@ -23,8 +23,8 @@ namespace
 // interpolation inside the block can reach), NaN voxels left out. Blocks
 // with nothing but NaN keep an empty range (min > max).
 template<typename T>
-void BlockRanges(const T* values, const int dims[3], const int blocks[3],
-  const vtkDOScalarNormalization& normalize, float* blockMin, float* blockMax)
+void BlockRanges(const T* values, int components, int component, const int dims[3],
+  const int blocks[3], const vtkDOScalarNormalization& normalize, float* blockMin, float* blockMax)
 {
   const int size = vtkDOEmptySpaceGrid::BlockSize;
   vtkSMPTools::For(0, blocks[2],
@@ -45,10 +45,11 @@ void BlockRanges(const T* values, const int dims[3], const int blocks[3],
             {
               for (int j = j0; j <= j1; ++j)
               {
-                const T* row = values + (static_cast<size_t>(k) * dims[1] + j) * dims[0];
+                const T* row = values +
+                  (static_cast<size_t>(k) * dims[1] + j) * dims[0] * components + component;
                 for (int i = i0; i <= i1; ++i)
                 {
-                  const T v = row[i];
+                  const T v = row[static_cast<size_t>(i) * components];
                   if (!(v == v))
                   {
                     continue; // NaN: empty space for the shaders
@@ -74,12 +75,14 @@ void BlockRanges(const T* values, const int dims[3], const int blocks[3],
 }
 
 bool vtkDOEmptySpaceGrid::Update(vtkOpenGLRenderWindow* context, vtkDataArray* scalars,
-  const int dims[3], vtkMTimeType scalarsTime, const std::vector<float>& opacity,
-  const double tableRange[2], vtkMTimeType opacityTime)
+  const int dims[3], vtkMTimeType scalarsTime, const std::vector<std::array<double, 2>>& ranges,
+  const std::vector<vtkDOTransferFunctionTables::OpacityChannel>& channels,
+  vtkMTimeType opacityTime)
 {
-  const vtkDOScalarNormalization normalize(tableRange);
+  const int components = static_cast<int>(ranges.size());
   const bool newRanges = scalarsTime != this->RangesTime || dims[0] != this->Dimensions[0] ||
-    dims[1] != this->Dimensions[1] || dims[2] != this->Dimensions[2] || this->BlockMin.empty();
+    dims[1] != this->Dimensions[1] || dims[2] != this->Dimensions[2] ||
+    static_cast<int>(this->BlockMin.size()) != components;
   if (newRanges)
   {
     std::copy(dims, dims + 3, this->Dimensions);
@@ -88,16 +91,22 @@ bool vtkDOEmptySpaceGrid::Update(vtkOpenGLRenderWindow* context, vtkDataArray* s
       this->Blocks[a] = (dims[a] + BlockSize - 1) / BlockSize;
     }
     const size_t count = static_cast<size_t>(this->Blocks[0]) * this->Blocks[1] * this->Blocks[2];
-    this->BlockMin.assign(count, std::numeric_limits<float>::max());
-    this->BlockMax.assign(count, std::numeric_limits<float>::lowest());
+    this->BlockMin.assign(components, std::vector<float>(count, std::numeric_limits<float>::max()));
+    this->BlockMax.assign(
+      components, std::vector<float>(count, std::numeric_limits<float>::lowest()));
     void* data = scalars->GetVoidPointer(0);
-    switch (scalars->GetDataType())
+    for (int c = 0; c < components; ++c)
     {
-      vtkTemplateMacro(BlockRanges(static_cast<const VTK_TT*>(data), dims, this->Blocks, normalize,
-        this->BlockMin.data(), this->BlockMax.data()));
-      default:
-        vtkErrorMacro("Unsupported scalar type " << scalars->GetDataTypeAsString() << ".");
-        return false;
+      const vtkDOScalarNormalization normalize(ranges[c].data());
+      switch (scalars->GetDataType())
+      {
+        vtkTemplateMacro(
+          BlockRanges(static_cast<const VTK_TT*>(data), scalars->GetNumberOfComponents(), c, dims,
+            this->Blocks, normalize, this->BlockMin[c].data(), this->BlockMax[c].data()));
+        default:
+          vtkErrorMacro("Unsupported scalar type " << scalars->GetDataTypeAsString() << ".");
+          return false;
+      }
     }
     this->RangesTime = scalarsTime;
   }
@@ -109,20 +118,28 @@ bool vtkDOEmptySpaceGrid::Update(vtkOpenGLRenderWindow* context, vtkDataArray* s
     return true;
   }
 
-  // nextVisible[i]: the first table entry at or after i with non-zero opacity.
-  const int n = static_cast<int>(opacity.size());
-  std::vector<int> nextVisible(n + 1, n);
-  for (int i = n - 1; i >= 0; --i)
+  // Per channel, nextVisible[i]: the first entry at or after i with non-zero
+  // opacity.
+  std::vector<std::vector<int>> nextVisible;
+  for (const auto& channel : channels)
   {
-    nextVisible[i] = opacity[i] > 0.0f ? i : nextVisible[i + 1];
+    const std::vector<float>& opacity = channel.Values;
+    const int n = static_cast<int>(opacity.size());
+    std::vector<int> next(n + 1, n);
+    for (int i = n - 1; i >= 0; --i)
+    {
+      next[i] = opacity[i] > 0.0f ? i : next[i + 1];
+    }
+    nextVisible.push_back(std::move(next));
   }
-  auto entry = [&](double s, bool roundUp)
+  auto entry = [](double s, int n, bool roundUp)
   {
     const double x = s * (n - 1);
     const double e = roundUp ? std::ceil(x) : std::floor(x);
     return static_cast<int>(std::min<double>(n - 1, std::max<double>(0.0, e)));
   };
-  this->Occupied.resize(this->BlockMin.size());
+  const size_t count = static_cast<size_t>(this->Blocks[0]) * this->Blocks[1] * this->Blocks[2];
+  this->Occupied.resize(count);
   this->EmptyBlocks = 0;
   int* ob = this->OccupiedBlocks;
   ob[0] = ob[2] = ob[4] = std::numeric_limits<int>::max();
@@ -135,9 +152,16 @@ bool vtkDOEmptySpaceGrid::Update(vtkOpenGLRenderWindow* context, vtkDataArray* s
       for (int bi = 0; bi < this->Blocks[0]; ++bi, ++b)
       {
         // Linear interpolation between entries: widen to the enclosing entries.
-        const int lo = entry(this->BlockMin[b], false);
-        const int hi = entry(this->BlockMax[b], true);
-        this->Occupied[b] = nextVisible[lo] <= hi ? 255 : 0;
+        bool visible = false;
+        for (size_t k = 0; k < channels.size() && !visible; ++k)
+        {
+          const int c = channels[k].Component;
+          const int n = static_cast<int>(channels[k].Values.size());
+          const int lo = entry(this->BlockMin[c][b], n, false);
+          const int hi = entry(this->BlockMax[c][b], n, true);
+          visible = nextVisible[k][lo] <= hi;
+        }
+        this->Occupied[b] = visible ? 255 : 0;
         this->EmptyBlocks += this->Occupied[b] ? 0 : 1;
         if (this->Occupied[b])
         {

@@ -3,21 +3,26 @@
  * @brief Which blocks of the volume can be seen at all under the current
  * scalar opacity, as a small 3D texture the passes test before sampling.
  *
- * The volume is cut into blocks of BlockSize^3 voxels. The scalar range of
- * each block (one voxel wider on every side, for trilinear interpolation) is
- * computed when the scalars change; whether any scalar in that range has
- * non-zero opacity is re-evaluated when the opacity table changes, through a
- * "next non-zero entry" array, so each block costs O(1). Gradient opacity only
- * lowers opacity, so ignoring it keeps the test conservative.
+ * The volume is cut into blocks of BlockSize^3 voxels. The range of each
+ * component over each block (one voxel wider on every side, for trilinear
+ * interpolation) is computed when the scalars change; whether any value in
+ * those ranges has non-zero opacity in some opacity channel (one per
+ * independent component, else the opacity component's) is re-evaluated when
+ * the opacity tables change, through "next non-zero entry" arrays, so each
+ * block costs O(1). Gradient opacity only lowers opacity, and a 2D transfer
+ * function's channel holds the largest opacity over all gradients, so the
+ * test stays conservative.
  */
 
 #ifndef vtkDOEmptySpaceGrid_h
 #define vtkDOEmptySpaceGrid_h
 
 #include "dovrDirectionalOcclusionModule.h" // for export macro
+#include "vtkDOTransferFunctionTables.h"    // for OpacityChannel
 #include "vtkNew.h"                         // for vtkNew
 #include "vtkObject.h"
 
+#include <array>  // for std::array
 #include <vector> // for std::vector
 
 class vtkDataArray;
@@ -36,12 +41,14 @@ public:
   static constexpr int BlockSize = 8;
 
   /**
-   * Recompute the block ranges if `scalars` changed since `scalarsTime`, and
-   * the occupancy if the ranges or `opacity` (TableSize entries over
-   * `tableRange`) changed since `opacityTime`.
+   * Recompute the block ranges if `scalars` changed since `scalarsTime`
+   * (`ranges`: each component's, which the channels' entries span), and the
+   * occupancy if the ranges or the opacity `channels` changed since
+   * `opacityTime`.
    */
   bool Update(vtkOpenGLRenderWindow* context, vtkDataArray* scalars, const int dims[3],
-    vtkMTimeType scalarsTime, const std::vector<float>& opacity, const double tableRange[2],
+    vtkMTimeType scalarsTime, const std::vector<std::array<double, 2>>& ranges,
+    const std::vector<vtkDOTransferFunctionTables::OpacityChannel>& channels,
     vtkMTimeType opacityTime);
 
   vtkTextureObject* GetTexture() { return this->Texture; }
@@ -77,8 +84,8 @@ private:
   void operator=(const vtkDOEmptySpaceGrid&) = delete;
 
   vtkNew<vtkTextureObject> Texture;
-  std::vector<float> BlockMin;
-  std::vector<float> BlockMax;
+  std::vector<std::vector<float>> BlockMin; // per component, per block
+  std::vector<std::vector<float>> BlockMax;
   std::vector<unsigned char> Occupied;
   int OccupiedBlocks[6] = { 0, -1, 0, -1, 0, -1 }; // first and last block per axis
   int EmptyBlocks = 0; // counted when the occupancy is rebuilt, not per frame

@@ -11,7 +11,9 @@
 #include "vtkDOEyeFS.h"
 #include "vtkDOOcclusionFS.h"
 #include "vtkDOSliceVS.h"
+#include "vtkDOVolume.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <sstream>
 
@@ -45,11 +47,30 @@ std::string vtkDOShaderPrograms::SliceFeatures::Defines() const
   {
     d << "#define DOVR_SHADE\n#define DOVR_MAX_LIGHTS " << MaximumNumberOfLights << "\n";
   }
-  if (this->GradientOpacity)
+  const int volumes = static_cast<int>(this->Volumes.size());
+  d << "#define DOVR_VOLUMES " << volumes << "\n";
+  if (volumes > 1)
   {
-    d << "#define DOVR_GRADIENT_OPACITY\n";
+    d << "#define DOVR_MULTI\n";
   }
-  if (this->Shade || this->GradientOpacity)
+  for (int v = 0; v < volumes; ++v)
+  {
+    const VolumeFeatures& f = this->Volumes[v];
+    d << "#define DOVR_COMPONENTS_" << v << " " << f.Components << "\n";
+    if (f.Independent && f.Components > 1)
+    {
+      d << "#define DOVR_INDEPENDENT_" << v << "\n";
+    }
+    if (f.GradientOpacity)
+    {
+      d << "#define DOVR_GRADIENT_OPACITY_" << v << "\n";
+    }
+    if (f.TransferFunction2D)
+    {
+      d << "#define DOVR_TF2D_" << v << "\n";
+    }
+  }
+  if (this->Shade || this->ClassifiesByGradient())
   {
     d << "#define DOVR_GRADIENT\n";
   }
@@ -88,6 +109,12 @@ std::string vtkDOShaderPrograms::SliceFeatures::Defines() const
   return d.str();
 }
 
+bool vtkDOShaderPrograms::SliceFeatures::ClassifiesByGradient() const
+{
+  return std::any_of(this->Volumes.begin(), this->Volumes.end(),
+    [](const VolumeFeatures& f) { return f.GradientOpacity || f.TransferFunction2D; });
+}
+
 vtkOpenGLQuadHelper* vtkDOShaderPrograms::Bind(vtkOpenGLRenderWindow* context,
   std::unique_ptr<vtkOpenGLQuadHelper>& helper, const char* vs, const std::string& fs)
 {
@@ -105,11 +132,19 @@ vtkOpenGLQuadHelper* vtkDOShaderPrograms::Bind(vtkOpenGLRenderWindow* context,
 }
 
 vtkOpenGLQuadHelper* vtkDOShaderPrograms::BindPass(
-  vtkOpenGLRenderWindow* context, const char* source, const std::string& defines)
+  vtkOpenGLRenderWindow* context, const char* source, const std::string& defines, int volumes)
 {
   std::string fs = source;
   vtkShaderProgram::Substitute(fs, "//DOVR::Defines", defines);
   vtkShaderProgram::Substitute(fs, "//DOVR::Common", vtkDOCommon);
+  std::string instances;
+  for (int v = 0; v < volumes; ++v)
+  {
+    std::string volume = vtkDOVolume;
+    vtkShaderProgram::Substitute(volume, "@V@", std::to_string(v));
+    instances += volume;
+  }
+  vtkShaderProgram::Substitute(fs, "//DOVR::Volumes", instances);
   // The source pointer tells the two passes apart in the variant key.
   const std::string key = std::to_string(reinterpret_cast<std::uintptr_t>(source)) + defines;
   return this->Bind(context, this->Passes[key], vtkDOSliceVS, fs);
@@ -121,7 +156,7 @@ vtkOpenGLQuadHelper* vtkDOShaderPrograms::BindOcclusionProgram(
   SliceFeatures f = features;
   f.Shade = false;
   f.Jitter = false;
-  return this->BindPass(context, vtkDOOcclusionFS, f.Defines());
+  return this->BindPass(context, vtkDOOcclusionFS, f.Defines(), static_cast<int>(f.Volumes.size()));
 }
 
 vtkOpenGLQuadHelper* vtkDOShaderPrograms::BindEyeProgram(
@@ -131,7 +166,7 @@ vtkOpenGLQuadHelper* vtkDOShaderPrograms::BindEyeProgram(
   f.KernelTaps = 0;
   f.LineDirections = 0;
   f.PrefilteredExtinction = false;
-  return this->BindPass(context, vtkDOEyeFS, f.Defines());
+  return this->BindPass(context, vtkDOEyeFS, f.Defines(), static_cast<int>(f.Volumes.size()));
 }
 
 vtkOpenGLQuadHelper* vtkDOShaderPrograms::BindCompositeProgram(vtkOpenGLRenderWindow* context)

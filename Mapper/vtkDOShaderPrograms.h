@@ -4,8 +4,9 @@
  * variant per feature set, and the final composite.
  *
  * The pass shaders (Shaders/vtkDOOcclusionFS.glsl, vtkDOEyeFS.glsl, both
- * including vtkDOCommon.glsl) are specialised with #defines, so a frame without
- * shading, clipping or occlusion runs none of that code. Variants are kept until
+ * including vtkDOCommon.glsl, which holds vtkDOVolume.glsl once per volume)
+ * are specialised with #defines, so a frame without shading, clipping or
+ * occlusion runs none of that code. Variants are kept until
  * ReleaseGraphicsResources; the render window's shader cache owns the compiled
  * programs.
  */
@@ -19,6 +20,7 @@
 #include <map>    // for std::map
 #include <memory> // for std::unique_ptr
 #include <string> // for std::string
+#include <vector> // for std::vector
 
 class vtkOpenGLQuadHelper;
 class vtkOpenGLRenderWindow;
@@ -31,16 +33,28 @@ public:
   vtkTypeMacro(vtkDOShaderPrograms, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// How one volume of the sweep is classified (vtkDOVolume.glsl).
+  struct VolumeFeatures
+  {
+    int Components = 1;       // 1 to 4
+    bool Independent = false; // components classified apart
+    bool GradientOpacity = false;
+    bool TransferFunction2D = false;
+  };
+
+  /// Most volumes one sweep samples together.
+  static constexpr int MaximumNumberOfVolumes = 4;
+
   /// What one pass program must do.
   struct SliceFeatures
   {
+    std::vector<VolumeFeatures> Volumes = std::vector<VolumeFeatures>(1);
     bool Occlusion = true;
     int KernelTaps = 8;
     int OcclusionStride = 1;
     int LineDirections = 0; // > 0: straight-line occlusion with this many directions
     bool PrefilteredExtinction = false;
     bool Shade = false;
-    bool GradientOpacity = false;
     int ClipPlanes = 0;
     bool Cropping = false;
     bool Perspective = true;
@@ -51,6 +65,8 @@ public:
     int Bricks = 1;           // > 1: the volume is a grid of this many brick textures
 
     std::string Defines() const;
+    // Whether some volume needs gradients for its classification.
+    bool ClassifiesByGradient() const;
   };
 
   /// Most lights the shading loop takes from the renderer.
@@ -84,7 +100,7 @@ private:
     const char* vs, const std::string& fs);
 
   vtkOpenGLQuadHelper* BindPass(
-    vtkOpenGLRenderWindow* context, const char* source, const std::string& defines);
+    vtkOpenGLRenderWindow* context, const char* source, const std::string& defines, int volumes);
 
   std::map<std::string, std::unique_ptr<vtkOpenGLQuadHelper>> Passes;
   std::unique_ptr<vtkOpenGLQuadHelper> Composite;

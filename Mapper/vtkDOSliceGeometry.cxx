@@ -36,6 +36,26 @@ glm::dvec4 TransformPlane(const glm::dvec4& plane, const glm::dmat4& inverseOfM)
 }
 }
 
+glm::dmat4 vtkDOSliceGeometry::TextureToWorld(vtkImageData* image, vtkMatrix4x4* volumeMatrix)
+{
+  int extent[6];
+  image->GetExtent(extent);
+  glm::dmat4 textureToIndex(1.0);
+  for (int a = 0; a < 3; ++a)
+  {
+    textureToIndex[a][a] = extent[2 * a + 1] - extent[2 * a] + 1;
+    textureToIndex[3][a] = -0.5 + extent[2 * a];
+  }
+  return (volumeMatrix ? ToGlm(volumeMatrix) : glm::dmat4(1.0)) *
+    ToGlm(image->GetIndexToPhysicalMatrix()) * textureToIndex;
+}
+
+void vtkDOSliceGeometry::SetFrameBox(const double box[6])
+{
+  std::copy(box, box + 6, this->FrameBox.begin());
+  this->UseFrameBox = true;
+}
+
 bool vtkDOSliceGeometry::Update(vtkImageData* image, vtkMatrix4x4* volumeMatrix, vtkCamera* camera,
   double aspect, const int viewportSize[2], double sampleDistance, int maximumNumberOfSlices,
   int rectAlignment, const double* contentBox, int sliceAlignment)
@@ -53,15 +73,8 @@ bool vtkDOSliceGeometry::Update(vtkImageData* image, vtkMatrix4x4* volumeMatrix,
     extent[1] - extent[0] + 1, extent[3] - extent[2] + 1, extent[5] - extent[4] + 1);
 
   // texture -> index (voxel centres at (i + 1/2) / n) -> physical -> world -> eye
-  glm::dmat4 textureToIndex(1.0);
-  for (int a = 0; a < 3; ++a)
-  {
-    textureToIndex[a][a] = dims[a];
-    textureToIndex[3][a] = -0.5 + extent[2 * a];
-  }
-  const glm::dmat4 textureToPhysical = ToGlm(image->GetIndexToPhysicalMatrix()) * textureToIndex;
-  const glm::dmat4 textureToWorld =
-    (volumeMatrix ? ToGlm(volumeMatrix) : glm::dmat4(1.0)) * textureToPhysical;
+  const glm::dmat4 textureToPhysical = TextureToWorld(image, nullptr);
+  const glm::dmat4 textureToWorld = TextureToWorld(image, volumeMatrix);
   const glm::dmat4 worldToEye = ToGlm(camera->GetModelViewTransformMatrix());
   const glm::dmat4 textureToEye = worldToEye * textureToWorld;
   this->PhysicalToTexture = glm::inverse(textureToPhysical);
@@ -83,9 +96,10 @@ bool vtkDOSliceGeometry::Update(vtkImageData* image, vtkMatrix4x4* volumeMatrix,
 
   for (int a = 0; a < 3; ++a)
   {
-    this->BoxMin[a] = 0.5 / dims[a];
-    this->BoxMax[a] = 1.0 - 0.5 / dims[a];
+    this->BoxMin[a] = this->UseFrameBox ? this->FrameBox[a] : 0.5 / dims[a];
+    this->BoxMax[a] = this->UseFrameBox ? this->FrameBox[a + 3] : 1.0 - 0.5 / dims[a];
   }
+  this->UseFrameBox = false;
 
   // Depth range and screen footprint of the box.
   // Where slices must reach: the volume box, cut down to the content box, to

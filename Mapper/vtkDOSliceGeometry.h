@@ -73,6 +73,19 @@ public:
   void SetCuts(vtkPlaneCollection* clippingPlanes, const double* croppingPlanes, int croppingFlags);
 
   /**
+   * The box the slices must cover at the next Update, in the image's texture
+   * coordinates (min x, y, z, max x, y, z), instead of its own voxel box:
+   * for several volumes sampled together, the box around all of them.
+   */
+  void SetFrameBox(const double box[6]);
+
+  /**
+   * Texture coordinates of `image` (voxel i of n at (i + 1/2) / n) to world
+   * coordinates, through `volumeMatrix` (nullptr: physical coordinates).
+   */
+  static glm::dmat4 TextureToWorld(vtkImageData* image, vtkMatrix4x4* volumeMatrix);
+
+  /**
    * Pixel rectangle (x, y, width, height) covered by the slices, in viewport
    * pixels; its left and bottom edges are multiples of the rectAlignment given
    * to Update, so a coarser buffer of that factor lines up with it.
@@ -118,7 +131,7 @@ public:
   /// Maps a gradient in index units to world units (scalar per world unit).
   const glm::dmat3& GetIndexGradientToWorld() const { return this->GradientToWorld; }
 
-  /// Texture coordinates of voxel 0 and voxel n-1: the volume box.
+  /// Texture coordinates of voxel 0 and voxel n-1: the volume box (or the frame box).
   const Vec3& GetTextureBoxMin() const { return this->BoxMin; }
   const Vec3& GetTextureBoxMax() const { return this->BoxMax; }
 
@@ -153,6 +166,8 @@ private:
   std::array<double, 6> CroppingPlanes{};
   int CroppingFlags = 0;
   bool Cropping = false;
+  std::array<double, 6> FrameBox{};
+  bool UseFrameBox = false;
 
   glm::dmat4 EyeToTexture{ 1.0 };
   glm::dmat4 WorldToTexture{ 1.0 };

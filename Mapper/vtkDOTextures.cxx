@@ -36,12 +36,12 @@ bool Create3D(vtkTextureObject* texture, vtkOpenGLRenderWindow* context, const i
   return true;
 }
 
-bool CreateTable(
-  vtkTextureObject* texture, vtkOpenGLRenderWindow* context, int width, int components, float* data)
+bool CreateTable(vtkTextureObject* texture, vtkOpenGLRenderWindow* context, int width,
+  int components, float* data, int rows)
 {
   texture->ReleaseGraphicsResources(context);
   SetSampling(texture, context, true);
-  if (!texture->Create2DFromRaw(width, 1, components, VTK_FLOAT, data))
+  if (!texture->Create2DFromRaw(width, rows, components, VTK_FLOAT, data))
   {
     return false;
   }

@@ -22,9 +22,9 @@ void SendParameters(vtkTextureObject* texture);
 bool Create3D(vtkTextureObject* texture, vtkOpenGLRenderWindow* context, const int dims[3],
   int components, int vtkType, void* data, bool linear);
 
-/// Replace the texture by a width x 1 float table of `components` channels.
+/// Replace the texture by a width x rows float table of `components` channels.
 bool CreateTable(vtkTextureObject* texture, vtkOpenGLRenderWindow* context, int width,
-  int components, float* data);
+  int components, float* data, int rows = 1);
 
 /// Allocate an empty float 2D texture (a render target).
 bool Allocate2D(vtkTextureObject* texture, vtkOpenGLRenderWindow* context, int width, int height,

@@ -2,11 +2,15 @@
 
 #include "vtkDOScalarNormalization.h"
 #include "vtkDOTextures.h"
+#include "vtkDOVolumeTexture.h"
 
 #include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
 #include "vtkTextureObject.h"
 #include "vtkVolumeProperty.h"
 
@@ -28,119 +32,260 @@ void TextureMapping(const double range[2], double unit, int size, float& scale, 
   scale = static_cast<float>(s * unit);
   shift = static_cast<float>(0.5 / size - range[0] * s);
 }
+
+// Entry i of n holds the function at the scalar that normalises to
+// i / (n - 1) over `range`. VTK's GetTable steps by (x1 - x0) / (n - 1),
+// which overflows over the whole double range; then each entry is
+// evaluated on its own.
+class TableSampler
+{
+public:
+  TableSampler(const double range[2], int n)
+    : Normalize(range)
+    , N(n)
+  {
+    this->X0 = range[0];
+    this->X1 = range[1] > range[0] ? range[1] : range[0] + 1.0;
+  }
+
+  void Opacity(vtkPiecewiseFunction* f, double* out) const
+  {
+    if (this->Normalize.HasFiniteWidth())
+    {
+      f->GetTable(this->X0, this->X1, this->N, out);
+      return;
+    }
+    for (int i = 0; i < this->N; ++i)
+    {
+      out[i] = f->GetValue(this->Normalize.Value(i / (this->N - 1.0)));
+    }
+  }
+
+  // RGB of channel c of the property (gray or colour function).
+  void Color(vtkVolumeProperty* property, int c, double* rgb) const
+  {
+    if (property->GetColorChannels(c) == 1)
+    {
+      std::vector<double> gray(this->N);
+      this->Opacity(property->GetGrayTransferFunction(c), gray.data());
+      for (int i = 0; i < this->N; ++i)
+      {
+        rgb[3 * i] = rgb[3 * i + 1] = rgb[3 * i + 2] = gray[i];
+      }
+      return;
+    }
+    vtkColorTransferFunction* f = property->GetRGBTransferFunction(c);
+    if (this->Normalize.HasFiniteWidth())
+    {
+      f->GetTable(this->X0, this->X1, this->N, rgb);
+      return;
+    }
+    for (int i = 0; i < this->N; ++i)
+    {
+      f->GetColor(this->Normalize.Value(i / (this->N - 1.0)), &rgb[3 * i]);
+    }
+  }
+
+private:
+  vtkDOScalarNormalization Normalize;
+  int N;
+  double X0;
+  double X1;
+};
+
+float Clamp01(double v)
+{
+  return static_cast<float>(std::min(1.0, std::max(0.0, v)));
+}
 }
 
 bool vtkDOTransferFunctionTables::Update(
-  vtkOpenGLRenderWindow* context, vtkVolumeProperty* property, const double scalarRange[2])
+  vtkOpenGLRenderWindow* context, vtkVolumeProperty* property, const vtkDOVolumeTexture* volume)
 {
+  const int components = volume->GetNumberOfComponents();
+  std::array<double, 8> ranges{};
+  for (int c = 0; c < components; ++c)
+  {
+    ranges[2 * c] = volume->GetScalarRange(c)[0];
+    ranges[2 * c + 1] = volume->GetScalarRange(c)[1];
+  }
+  const bool independent = components > 1 && property->GetIndependentComponents() != 0;
   const bool current = this->ColorOpacity->GetHandle() && this->GradientOpacity->GetHandle() &&
     property == this->BuiltFor && property->GetMTime() <= this->BuildTime &&
-    scalarRange[0] == this->Range[0] && scalarRange[1] == this->Range[1] &&
-    this->BuiltTableSize == this->TableSize;
+    ranges == this->BuiltRanges && components == this->BuiltComponents &&
+    independent == this->BuiltIndependent && this->BuiltTableSize == this->TableSize;
   if (current)
   {
     return true;
   }
 
+  if (!independent && components != 1 && components != 2 && components != 4)
+  {
+    vtkErrorMacro("With IndependentComponents off the input needs 1, 2 (colour, opacity) or 4 "
+                  "(RGB, opacity) components; it has "
+      << components << ".");
+    return false;
+  }
+  this->UsesTransferFunction2D = property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D;
+  if (this->UsesTransferFunction2D && components != 1)
+  {
+    vtkErrorMacro("2D transfer functions are supported for single-component input only; it has "
+      << components << " components.");
+    return false;
+  }
+  this->NumberOfClasses = independent ? components : 1;
+  if (!this->BuildColorOpacity(context, property, volume, independent, components) ||
+    !this->BuildGradientOpacity(context, property) ||
+    (this->UsesTransferFunction2D && !this->BuildTransfer2D(context, property)))
+  {
+    return false;
+  }
+  for (int c = 0; c < 4; ++c)
+  {
+    const int k = c < this->NumberOfClasses ? c : 0;
+    const double weight = independent ? property->GetComponentWeight(k) : 1.0;
+    const double unit = std::max(property->GetScalarOpacityUnitDistance(k), 1e-12);
+    this->ExtinctionScales[c] = static_cast<float>(weight / unit);
+  }
+  this->BuiltRanges = ranges;
+  this->BuiltComponents = components;
+  this->BuiltIndependent = independent;
+  this->BuiltFor = property;
+  this->BuiltTableSize = this->TableSize;
+  this->BuildTime.Modified();
+  ++this->BuildCount;
+  return true;
+}
+
+bool vtkDOTransferFunctionTables::BuildColorOpacity(vtkOpenGLRenderWindow* context,
+  vtkVolumeProperty* property, const vtkDOVolumeTexture* volume, bool independent, int components)
+{
   const int n = this->TableSize;
-  this->Range[0] = scalarRange[0];
-  this->Range[1] = scalarRange[1];
-  // A constant volume still needs a table that spans something.
-  const double x1 = this->Range[1] > this->Range[0] ? this->Range[1] : this->Range[0] + 1.0;
-  // Entry i holds the functions at the scalar that normalises to i / (n - 1).
-  // VTK's GetTable steps by (x1 - x0) / (n - 1), which overflows over the
-  // whole double range; then each entry is evaluated on its own.
-  const vtkDOScalarNormalization normalize(this->Range);
-  const bool stepped = normalize.HasFiniteWidth();
-  auto sample = [&](vtkPiecewiseFunction* f, double* out)
-  {
-    if (stepped)
-    {
-      f->GetTable(this->Range[0], x1, n, out);
-      return;
-    }
-    for (int i = 0; i < n; ++i)
-    {
-      out[i] = f->GetValue(normalize.Value(i / (n - 1.0)));
-    }
-  };
-
+  const int rows = this->NumberOfClasses;
+  std::vector<float> table(4 * static_cast<size_t>(n) * rows, 0.0f);
   std::vector<double> rgb(3 * static_cast<size_t>(n));
-  if (property->GetColorChannels(0) == 1)
-  {
-    std::vector<double> gray(n);
-    sample(property->GetGrayTransferFunction(0), gray.data());
-    for (int i = 0; i < n; ++i)
-    {
-      rgb[3 * i] = rgb[3 * i + 1] = rgb[3 * i + 2] = gray[i];
-    }
-  }
-  else if (stepped)
-  {
-    property->GetRGBTransferFunction(0)->GetTable(this->Range[0], x1, n, rgb.data());
-  }
-  else
-  {
-    for (int i = 0; i < n; ++i)
-    {
-      property->GetRGBTransferFunction(0)->GetColor(normalize.Value(i / (n - 1.0)), &rgb[3 * i]);
-    }
-  }
   std::vector<double> opacity(n);
-  sample(property->GetScalarOpacity(0), opacity.data());
-
-  std::vector<float> table(4 * static_cast<size_t>(n));
-  for (int i = 0; i < n; ++i)
+  this->Channels.assign(rows, OpacityChannel());
+  for (int row = 0; row < rows; ++row)
   {
-    for (int c = 0; c < 3; ++c)
+    // Which component the colour and the opacity of this row read.
+    const int colorComponent = independent ? row : 0;
+    const int opacityComponent = independent ? row : components - 1;
+    const double* colorRange = volume->GetScalarRange(colorComponent);
+    const double* opacityRange = volume->GetScalarRange(opacityComponent);
+    this->Ranges[row] = { opacityRange[0], opacityRange[1] };
+    std::fill(rgb.begin(), rgb.end(), 0.0);
+    if (independent || components < 4)
     {
-      table[4 * i + c] = static_cast<float>(rgb[3 * i + c]);
+      TableSampler(colorRange, n).Color(property, row, rgb.data());
     }
-    table[4 * i + 3] = static_cast<float>(std::min(1.0, std::max(0.0, opacity[i])));
+    TableSampler(opacityRange, n).Opacity(property->GetScalarOpacity(row), opacity.data());
+    OpacityChannel& channel = this->Channels[row];
+    channel.Component = opacityComponent;
+    channel.Values.resize(n);
+    float* out = table.data() + 4 * static_cast<size_t>(n) * row;
+    for (int i = 0; i < n; ++i)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        out[4 * i + c] = static_cast<float>(rgb[3 * i + c]);
+      }
+      out[4 * i + 3] = channel.Values[i] = Clamp01(opacity[i]);
+    }
   }
-  this->OpacityValues.resize(n);
-  for (int i = 0; i < n; ++i)
-  {
-    this->OpacityValues[i] = table[4 * i + 3];
-  }
-  if (!vtkDOTextures::CreateTable(this->ColorOpacity, context, n, 4, table.data()))
+  if (!vtkDOTextures::CreateTable(this->ColorOpacity, context, n, 4, table.data(), rows))
   {
     vtkErrorMacro("Could not create the colour/opacity table texture.");
     return false;
   }
+  return true;
+}
 
-  this->UsesGradientOpacity = property->GetTransferFunctionMode() == vtkVolumeProperty::TF_1D &&
-    property->HasGradientOpacity(0) && !property->GetDisableGradientOpacity(0);
-  std::vector<float> gradient(GradientTableSize, 1.0f);
-  this->GradientRange[0] = 0.0;
-  this->GradientRange[1] = 1.0;
-  if (this->UsesGradientOpacity)
+bool vtkDOTransferFunctionTables::BuildGradientOpacity(
+  vtkOpenGLRenderWindow* context, vtkVolumeProperty* property)
+{
+  const int rows = this->NumberOfClasses;
+  this->UsesGradientOpacity = false;
+  std::vector<float> gradient(static_cast<size_t>(GradientTableSize) * rows, 1.0f);
+  for (int row = 0; row < rows; ++row)
   {
-    vtkPiecewiseFunction* gtf = property->GetGradientOpacity(0);
-    gtf->GetRange(this->GradientRange);
-    if (!(this->GradientRange[1] > this->GradientRange[0]))
+    this->GradientRanges[row] = { 0.0, 1.0 };
+    if (this->UsesTransferFunction2D || !property->HasGradientOpacity(row) ||
+      property->GetDisableGradientOpacity(row))
     {
-      this->GradientRange[1] = this->GradientRange[0] + 1.0;
+      continue;
+    }
+    this->UsesGradientOpacity = true;
+    vtkPiecewiseFunction* gtf = property->GetGradientOpacity(row);
+    double* range = this->GradientRanges[row].data();
+    gtf->GetRange(range);
+    if (!(range[1] > range[0]))
+    {
+      range[1] = range[0] + 1.0;
     }
     std::vector<double> g(GradientTableSize);
-    gtf->GetTable(this->GradientRange[0], this->GradientRange[1], GradientTableSize, g.data());
+    gtf->GetTable(range[0], range[1], GradientTableSize, g.data());
     for (int i = 0; i < GradientTableSize; ++i)
     {
-      gradient[i] = static_cast<float>(std::min(1.0, std::max(0.0, g[i])));
+      gradient[static_cast<size_t>(GradientTableSize) * row + i] = Clamp01(g[i]);
     }
   }
   if (!vtkDOTextures::CreateTable(
-        this->GradientOpacity, context, GradientTableSize, 1, gradient.data()))
+        this->GradientOpacity, context, GradientTableSize, 1, gradient.data(), rows))
   {
     vtkErrorMacro("Could not create the gradient opacity table texture.");
     return false;
   }
+  return true;
+}
 
-  this->UnitDistance = property->GetScalarOpacityUnitDistance(0);
-  this->BuiltFor = property;
-  this->BuiltTableSize = n;
-  this->BuildTime.Modified();
-  ++this->BuildCount;
+bool vtkDOTransferFunctionTables::BuildTransfer2D(
+  vtkOpenGLRenderWindow* context, vtkVolumeProperty* property)
+{
+  vtkImageData* image = property->GetTransferFunction2D(0);
+  vtkDataArray* values = image ? image->GetPointData()->GetScalars() : nullptr;
+  int dims[3] = { 0, 0, 0 };
+  if (image)
+  {
+    image->GetDimensions(dims);
+  }
+  if (!values || values->GetNumberOfComponents() != 4 || dims[0] < 1 || dims[1] < 1 || dims[2] != 1)
+  {
+    vtkErrorMacro("The 2D transfer function must be a 2D vtkImageData with 4-component (RGBA) "
+                  "point scalars.");
+    return false;
+  }
+  const int nx = dims[0], ny = dims[1];
+  std::vector<float> rgba(4 * static_cast<size_t>(nx) * ny);
+  OpacityChannel channel;
+  channel.Values.assign(nx, 0.0f);
+  for (int y = 0; y < ny; ++y)
+  {
+    for (int x = 0; x < nx; ++x)
+    {
+      const vtkIdType id = static_cast<vtkIdType>(y) * nx + x;
+      for (int c = 0; c < 4; ++c)
+      {
+        const double v = values->GetComponent(id, c);
+        rgba[4 * id + c] = c == 3 ? Clamp01(v) : static_cast<float>(v);
+      }
+      channel.Values[x] = std::max(channel.Values[x], rgba[4 * id + 3]);
+    }
+  }
+  if (nx == 1)
+  {
+    channel.Values.push_back(channel.Values[0]); // a table needs two entries
+  }
+  this->Channels.assign(1, channel);
+  this->Transfer2DSize = { nx, ny };
+  this->Transfer2D->ReleaseGraphicsResources(context);
+  vtkDOTextures::SetSampling(this->Transfer2D, context, true);
+  if (!this->Transfer2D->Create2DFromRaw(nx, ny, 4, VTK_FLOAT, rgba.data()))
+  {
+    vtkErrorMacro("Could not create the 2D transfer function texture.");
+    return false;
+  }
+  vtkDOTextures::SendParameters(this->Transfer2D);
   return true;
 }
 
@@ -150,26 +295,28 @@ void vtkDOTransferFunctionTables::GetNormalizedScalarToTexture(float& scale, flo
   TextureMapping(unitRange, 1.0, this->TableSize, scale, shift);
 }
 
-void vtkDOTransferFunctionTables::GetTableRange(double range[2]) const
+void vtkDOTransferFunctionTables::GetGradientToTexture(int c, float& scale, float& shift) const
 {
-  range[0] = this->Range[0];
-  range[1] = this->Range[1] > this->Range[0] ? this->Range[1] : this->Range[0] + 1.0;
+  const std::array<double, 2>& r = this->Ranges[c];
+  // Halves, so that the span of the whole double range stays finite.
+  const double halfSpan = r[1] > r[0] ? 0.5 * r[1] - 0.5 * r[0] : 0.5;
+  const double halfGradient[2] = { 0.5 * this->GradientRanges[c][0],
+    0.5 * this->GradientRanges[c][1] };
+  TextureMapping(halfGradient, halfSpan, GradientTableSize, scale, shift);
 }
 
-void vtkDOTransferFunctionTables::GetGradientToTexture(float& scale, float& shift) const
+void vtkDOTransferFunctionTables::GetTransfer2DMapping(float m[4]) const
 {
-  double range[2];
-  this->GetTableRange(range);
-  // Halves, so that the span of the whole double range stays finite.
-  const double halfSpan = 0.5 * range[1] - 0.5 * range[0];
-  const double halfGradient[2] = { 0.5 * this->GradientRange[0], 0.5 * this->GradientRange[1] };
-  TextureMapping(halfGradient, halfSpan, GradientTableSize, scale, shift);
+  const double unitRange[2] = { 0.0, 1.0 };
+  TextureMapping(unitRange, 1.0, this->Transfer2DSize[0], m[0], m[1]);
+  TextureMapping(unitRange, 1.0, this->Transfer2DSize[1], m[2], m[3]);
 }
 
 void vtkDOTransferFunctionTables::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->ColorOpacity->ReleaseGraphicsResources(window);
   this->GradientOpacity->ReleaseGraphicsResources(window);
+  this->Transfer2D->ReleaseGraphicsResources(window);
   this->BuiltFor = nullptr;
 }
 
@@ -177,10 +324,14 @@ void vtkDOTransferFunctionTables::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "TableSize: " << this->TableSize << "\n";
-  os << indent << "Range: " << this->Range[0] << " " << this->Range[1] << "\n";
-  os << indent << "GradientRange: " << this->GradientRange[0] << " " << this->GradientRange[1]
-     << "\n";
-  os << indent << "UnitDistance: " << this->UnitDistance << "\n";
+  os << indent << "NumberOfClasses: " << this->NumberOfClasses << "\n";
+  for (int c = 0; c < this->NumberOfClasses; ++c)
+  {
+    os << indent << "Class " << c << ": range " << this->Ranges[c][0] << " " << this->Ranges[c][1]
+       << ", gradient range " << this->GradientRanges[c][0] << " " << this->GradientRanges[c][1]
+       << ", extinction scale " << this->ExtinctionScales[c] << "\n";
+  }
   os << indent << "UsesGradientOpacity: " << this->UsesGradientOpacity << "\n";
+  os << indent << "UsesTransferFunction2D: " << this->UsesTransferFunction2D << "\n";
   os << indent << "BuildCount: " << this->BuildCount << "\n";
 }

@@ -1,13 +1,18 @@
 /**
  * @class vtkDOTransferFunctionTables
- * @brief Float lookup tables of a vtkVolumeProperty's transfer functions.
+ * @brief Float lookup tables of one volume's vtkVolumeProperty transfer
+ * functions.
  *
- * Two textures: colour and scalar opacity (RGBA, opacity per
- * ScalarOpacityUnitDistance as the user set it, no sample-distance
- * correction: the shader corrects per sample in optical depth) over the data's
- * scalar range, and the gradient opacity over the gradient TF's own range. They
- * are rebuilt only when the property (its transfer functions included) or the
- * scalar range changed.
+ * Colour and scalar opacity (RGBA, opacity per ScalarOpacityUnitDistance as
+ * the user set it, no sample-distance correction: the shader corrects per
+ * sample in optical depth), one row per class: per component when
+ * IndependentComponents is on, else one row (2 components: colour over the
+ * first component's range, opacity over the second's; 4 components: opacity
+ * over the fourth's, the colour given directly). The gradient opacity table
+ * has the same rows, each over its function's own range; a 2D transfer
+ * function (TF_2D) becomes its own RGBA texture. They are rebuilt only when
+ * the property (its transfer functions included) or the volume's scalar
+ * ranges changed.
  */
 
 #ifndef vtkDOTransferFunctionTables_h
@@ -17,8 +22,10 @@
 #include "vtkNew.h"                         // for vtkNew
 #include "vtkObject.h"
 
+#include <array>  // for std::array
 #include <vector> // for std::vector
 
+class vtkDOVolumeTexture;
 class vtkOpenGLRenderWindow;
 class vtkTextureObject;
 class vtkVolumeProperty;
@@ -31,45 +38,73 @@ public:
   vtkTypeMacro(vtkDOTransferFunctionTables, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// Entries of the colour/opacity table. Range [2, 65536]; default 4096.
+  /// Entries of each colour/opacity row. Range [2, 65536]; default 4096.
   vtkSetClampMacro(TableSize, int, 2, 65536);
   vtkGetMacro(TableSize, int);
 
   /**
-   * Rebuild the tables if `property` or `scalarRange` changed since the last
-   * build. Returns false if a texture could not be created.
+   * Rebuild the tables if `property`, or the components and ranges of the
+   * uploaded `volume`, changed since the last build. Returns false, with an
+   * error, if the property does not fit the volume or a texture could not be
+   * created.
    */
   bool Update(
-    vtkOpenGLRenderWindow* context, vtkVolumeProperty* property, const double scalarRange[2]);
+    vtkOpenGLRenderWindow* context, vtkVolumeProperty* property, const vtkDOVolumeTexture* volume);
 
   vtkTextureObject* GetColorOpacityTexture() { return this->ColorOpacity; }
   vtkTextureObject* GetGradientOpacityTexture() { return this->GradientOpacity; }
+  vtkTextureObject* GetTransfer2DTexture() { return this->Transfer2D; }
 
   /**
-   * Texture coordinate in the colour/opacity table of a scalar normalised
-   * over GetTableRange() (0 at its start, 1 at its end, as vtkDOVolumeTexture
-   * stores them) is s * scale + shift, centred on the table's texels.
+   * Texture coordinate in a colour/opacity row of a scalar normalised over
+   * its component's range (0 at its start, 1 at its end, as
+   * vtkDOVolumeTexture stores them) is s * scale + shift, centred on the
+   * table's texels.
    */
   void GetNormalizedScalarToTexture(float& scale, float& shift) const;
 
   /**
-   * The same for a gradient magnitude in normalised scalar units in the
-   * gradient opacity table (whose range is in data units).
+   * The same for a gradient magnitude of class c, in normalised scalar units
+   * per world unit, in its gradient opacity row (whose range is in data units).
    */
-  void GetGradientToTexture(float& scale, float& shift) const;
+  void GetGradientToTexture(int c, float& scale, float& shift) const;
 
-  /// Scalar opacity entries of the last build, over GetTableRange().
-  const std::vector<float>& GetOpacityValues() const { return this->OpacityValues; }
-  void GetTableRange(double range[2]) const;
+  /**
+   * 2D transfer function: x = s * m[0] + m[1] for a normalised scalar s, and
+   * y = g * m[2] + m[3] for a gradient magnitude g in normalised scalar units
+   * per voxel. The function's image spans the scalar range along x and
+   * gradient magnitudes 0 to 1 (the whole range over one voxel) along y.
+   */
+  void GetTransfer2DMapping(float m[4]) const;
+
+  /// One class's scalar opacity over [0, 1] of component `Component`'s range.
+  struct OpacityChannel
+  {
+    int Component = 0;
+    std::vector<float> Values;
+  };
+
+  /**
+   * What decides where the volume can be seen (for empty-space skipping and
+   * the extinction volume): per class, the largest opacity at each scalar
+   * (over all gradient magnitudes for a 2D function).
+   */
+  const std::vector<OpacityChannel>& GetOpacityChannels() const { return this->Channels; }
 
   /// Time of the last rebuild.
   vtkMTimeType GetBuildTime() const { return this->BuildTime.GetMTime(); }
 
+  /// Rows of the tables: components classified apart, or 1.
+  vtkGetMacro(NumberOfClasses, int);
+
   /// Whether the property asks for gradient opacity (1D mode, not disabled).
   vtkGetMacro(UsesGradientOpacity, bool);
 
-  /// ScalarOpacityUnitDistance of the property at the last build.
-  vtkGetMacro(UnitDistance, double);
+  /// Whether the property's transfer function is 2D (TF_2D).
+  vtkGetMacro(UsesTransferFunction2D, bool);
+
+  /// Per class, ComponentWeight / ScalarOpacityUnitDistance at the last build.
+  const std::array<float, 4>& GetExtinctionScales() const { return this->ExtinctionScales; }
 
   /// Number of rebuilds so far (for tests of the caching).
   vtkGetMacro(BuildCount, int);
@@ -84,19 +119,31 @@ private:
   vtkDOTransferFunctionTables(const vtkDOTransferFunctionTables&) = delete;
   void operator=(const vtkDOTransferFunctionTables&) = delete;
 
+  bool BuildColorOpacity(vtkOpenGLRenderWindow* context, vtkVolumeProperty* property,
+    const vtkDOVolumeTexture* volume, bool independent, int components);
+  bool BuildGradientOpacity(vtkOpenGLRenderWindow* context, vtkVolumeProperty* property);
+  bool BuildTransfer2D(vtkOpenGLRenderWindow* context, vtkVolumeProperty* property);
+
   static constexpr int GradientTableSize = 1024;
 
   vtkNew<vtkTextureObject> ColorOpacity;
   vtkNew<vtkTextureObject> GradientOpacity;
+  vtkNew<vtkTextureObject> Transfer2D;
   vtkTimeStamp BuildTime;
-  std::vector<float> OpacityValues;
+  std::vector<OpacityChannel> Channels;
   vtkVolumeProperty* BuiltFor = nullptr; // identity only, never dereferenced
   int TableSize = 4096;
   int BuiltTableSize = 0;
-  double Range[2] = { 0.0, 1.0 };
-  double GradientRange[2] = { 0.0, 1.0 };
-  double UnitDistance = 1.0;
+  std::array<std::array<double, 2>, 4> Ranges{};         // range of each class's opacity component
+  std::array<std::array<double, 2>, 4> GradientRanges{}; // gradient TF range of each class
+  std::array<double, 8> BuiltRanges{};
+  int BuiltComponents = 0;
+  bool BuiltIndependent = false;
+  std::array<float, 4> ExtinctionScales = { { 1.0f, 1.0f, 1.0f, 1.0f } };
+  std::array<int, 2> Transfer2DSize = { { 1, 1 } };
+  int NumberOfClasses = 1;
   bool UsesGradientOpacity = false;
+  bool UsesTransferFunction2D = false;
   int BuildCount = 0;
 };
 

@@ -18,27 +18,45 @@ vtkStandardNewMacro(vtkDOVolumeTexture);
 
 namespace
 {
-// Copies one brick of a single-component volume into floats normalised to
-// the range. Infinities clamp to 0 and 1, NaN stays NaN (empty space in the
-// shaders).
+// Copies one brick of a volume of `components` interleaved components into
+// floats, each normalised to its own range. Infinities clamp to 0 and 1, NaN
+// stays NaN (empty space in the shaders).
 template<typename T>
-void CopyBrick(const T* source, const int dims[3], const std::array<int, 3>& offset,
-  const std::array<int, 3>& size, const vtkDOScalarNormalization& normalize, float* out)
+void CopyBrick(const T* source, const int dims[3], int components, const std::array<int, 3>& offset,
+  const std::array<int, 3>& size, const std::vector<vtkDOScalarNormalization>& normalize,
+  float* out)
 {
   for (int k = 0; k < size[2]; ++k)
   {
     for (int j = 0; j < size[1]; ++j)
     {
       const T* row = source +
-        ((static_cast<size_t>(offset[2] + k) * dims[1] + offset[1] + j) * dims[0] + offset[0]);
-      for (int i = 0; i < size[0]; ++i)
+        ((static_cast<size_t>(offset[2] + k) * dims[1] + offset[1] + j) * dims[0] + offset[0]) *
+          components;
+      for (int i = 0; i < size[0] * components; ++i)
       {
         const double v = static_cast<double>(row[i]);
-        *out++ = std::isnan(v) ? std::numeric_limits<float>::quiet_NaN()
-                               : static_cast<float>(std::min(1.0, std::max(0.0, normalize(v))));
+        *out++ = std::isnan(v)
+          ? std::numeric_limits<float>::quiet_NaN()
+          : static_cast<float>(std::min(1.0, std::max(0.0, normalize[i % components](v))));
       }
     }
   }
+}
+
+// Range that direct colour components are normalised over: the type's for
+// integers (0..255 for unsigned char), [0, 1] for floating point.
+void DirectColorRange(vtkDataArray* scalars, double range[2])
+{
+  const int type = scalars->GetDataType();
+  if (type == VTK_FLOAT || type == VTK_DOUBLE)
+  {
+    range[0] = 0.0;
+    range[1] = 1.0;
+    return;
+  }
+  range[0] = std::max(0.0, scalars->GetDataTypeMin());
+  range[1] = scalars->GetDataTypeMax();
 }
 }
 
@@ -91,16 +109,18 @@ bool vtkDOVolumeTexture::ComputeBrickGrid(
 }
 
 bool vtkDOVolumeTexture::Update(vtkOpenGLRenderWindow* context, vtkImageData* image,
-  vtkDataArray* scalars, bool linearInterpolation, double brickMemoryLimitBytes, std::string& error)
+  vtkDataArray* scalars, bool linearInterpolation, double brickMemoryLimitBytes, bool directColor,
+  std::string& error)
 {
   int dims[3];
   image->GetDimensions(dims);
   const bool changed = this->Bricks.empty() || !this->Bricks[0].Texture->GetHandle() ||
     scalars != this->UploadedArray || scalars->GetMTime() > this->UploadTime ||
     image->GetMTime() > this->UploadTime || !std::equal(dims, dims + 3, this->UploadedDimensions) ||
-    brickMemoryLimitBytes != this->BrickMemoryLimit;
+    brickMemoryLimitBytes != this->BrickMemoryLimit || directColor != this->DirectColor;
   if (changed &&
-    !this->Upload(context, scalars, dims, linearInterpolation, brickMemoryLimitBytes, error))
+    !this->Upload(
+      context, scalars, dims, linearInterpolation, brickMemoryLimitBytes, directColor, error))
   {
     return false;
   }
@@ -116,12 +136,21 @@ bool vtkDOVolumeTexture::Update(vtkOpenGLRenderWindow* context, vtkImageData* im
 }
 
 bool vtkDOVolumeTexture::Upload(vtkOpenGLRenderWindow* context, vtkDataArray* scalars,
-  const int dims[3], bool linear, double brickMemoryLimitBytes, std::string& error)
+  const int dims[3], bool linear, double brickMemoryLimitBytes, bool directColor,
+  std::string& error)
 {
   this->ReleaseGraphicsResources(context);
+  const int components = std::min(4, std::max(1, scalars->GetNumberOfComponents()));
+  if (scalars->GetNumberOfComponents() > 4)
+  {
+    error = "The scalars have " + std::to_string(scalars->GetNumberOfComponents()) +
+      " components; at most 4 are supported.";
+    return false;
+  }
   const int maxSide = vtkTextureObject::GetMaximumTextureSize3D(context);
   BrickGrid grid;
-  if (!ComputeBrickGrid(dims, maxSide > 0 ? maxSide : 2048, brickMemoryLimitBytes, grid))
+  if (!ComputeBrickGrid(
+        dims, maxSide > 0 ? maxSide : 2048, brickMemoryLimitBytes / components, grid))
   {
     std::ostringstream message;
     message << "Volume of " << dims[0] << "x" << dims[1] << "x" << dims[2]
@@ -134,13 +163,25 @@ bool vtkDOVolumeTexture::Upload(vtkOpenGLRenderWindow* context, vtkDataArray* sc
 
   // The transfer functions span the finite values; infinities are clamped
   // to them and NaN stays NaN, which the shaders treat as empty space.
-  scalars->GetFiniteRange(this->ScalarRange, 0);
-  if (!(this->ScalarRange[0] <= this->ScalarRange[1]))
+  std::vector<vtkDOScalarNormalization> normalisation;
+  for (int c = 0; c < components; ++c)
   {
-    this->ScalarRange[0] = 0.0;
-    this->ScalarRange[1] = 1.0;
+    double* range = this->ScalarRanges[c].data();
+    if (directColor && c < 3)
+    {
+      DirectColorRange(scalars, range);
+    }
+    else
+    {
+      scalars->GetFiniteRange(range, c);
+    }
+    if (!(range[0] <= range[1]))
+    {
+      range[0] = 0.0;
+      range[1] = 1.0;
+    }
+    normalisation.emplace_back(range);
   }
-  const vtkDOScalarNormalization normalisation(this->ScalarRange);
 
   std::vector<float> values;
   for (int bz = 0; bz < grid.Counts[2]; ++bz)
@@ -159,20 +200,20 @@ bool vtkDOVolumeTexture::Upload(vtkOpenGLRenderWindow* context, vtkDataArray* sc
           brick.Size[a] = std::min(brick.Size[a], dims[a]);
           count *= static_cast<size_t>(brick.Size[a]);
         }
-        values.resize(count);
+        values.resize(count * components);
         void* source = scalars->GetVoidPointer(0);
         switch (scalars->GetDataType())
         {
-          vtkTemplateMacro(CopyBrick(static_cast<const VTK_TT*>(source), dims, brick.Offset,
-            brick.Size, normalisation, values.data()));
+          vtkTemplateMacro(CopyBrick(static_cast<const VTK_TT*>(source), dims, components,
+            brick.Offset, brick.Size, normalisation, values.data()));
           default:
             error = std::string("Unsupported scalar type ") + scalars->GetDataTypeAsString() + ".";
             this->ReleaseGraphicsResources(context);
             return false;
         }
         brick.Texture = vtkSmartPointer<vtkTextureObject>::New();
-        if (!vtkDOTextures::Create3D(
-              brick.Texture, context, brick.Size.data(), 1, VTK_FLOAT, values.data(), linear))
+        if (!vtkDOTextures::Create3D(brick.Texture, context, brick.Size.data(), components,
+              VTK_FLOAT, values.data(), linear))
         {
           error = "Could not create the 3D texture of the volume (brick of " +
             std::to_string(brick.Size[0]) + "x" + std::to_string(brick.Size[1]) + "x" +
@@ -187,6 +228,8 @@ bool vtkDOVolumeTexture::Upload(vtkOpenGLRenderWindow* context, vtkDataArray* sc
   this->Grid = grid;
   this->BrickMemoryLimit = brickMemoryLimitBytes;
   this->UploadedArray = scalars;
+  this->NumberOfComponents = components;
+  this->DirectColor = directColor;
   std::copy(dims, dims + 3, this->UploadedDimensions);
   this->UploadTime.Modified();
   ++this->UploadCount;
@@ -223,7 +266,13 @@ void vtkDOVolumeTexture::ReleaseGraphicsResources(vtkWindow* window)
 void vtkDOVolumeTexture::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "ScalarRange: " << this->ScalarRange[0] << " " << this->ScalarRange[1] << "\n";
+  for (int c = 0; c < this->NumberOfComponents; ++c)
+  {
+    os << indent << "ScalarRange " << c << ": " << this->ScalarRanges[c][0] << " "
+       << this->ScalarRanges[c][1] << "\n";
+  }
+  os << indent << "NumberOfComponents: " << this->NumberOfComponents << "\n";
+  os << indent << "DirectColor: " << this->DirectColor << "\n";
   os << indent << "UploadCount: " << this->UploadCount << "\n";
   os << indent << "UploadedDimensions: " << this->UploadedDimensions[0] << " "
      << this->UploadedDimensions[1] << " " << this->UploadedDimensions[2] << "\n";

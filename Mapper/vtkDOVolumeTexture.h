@@ -1,10 +1,12 @@
 /**
  * @class vtkDOVolumeTexture
- * @brief The input scalars as single-channel 32-bit float 3D textures: one,
- * or a grid of bricks when the volume is too large for one.
+ * @brief The input scalars as 32-bit float 3D textures of 1 to 4 channels:
+ * one, or a grid of bricks when the volume is too large for one.
  *
- * Every VTK scalar type is converted on upload to float normalised over the
- * finite scalar range, (v - min) / (max - min), computed in double: float
+ * Every VTK scalar type is converted on upload to float, each component
+ * normalised over its own finite range, (v - min) / (max - min), computed in
+ * double (direct colour components, of dependent 4-component input, over their
+ * type's range instead: 0..255 for unsigned char, [0, 1] for floats): float
  * keeps its full precision over any range (a 1e9 offset, the whole range of
  * double or long long) and the transfer-function tables, built over the same
  * range, are indexed by the normalised value directly. A volume longer than the context's GL_MAX_3D_TEXTURE_SIZE along an
@@ -59,13 +61,14 @@ public:
   static bool ComputeBrickGrid(const int dims[3], int maxSide, double maxBytes, BrickGrid& grid);
 
   /**
-   * Uploads `scalars` (component 0) of `image` if they changed or the brick
-   * limit did, and sets the filtering (linear or nearest). Returns false, with
-   * the reason in `error` (for the mapper to report), when the volume cannot be
-   * held in this context's textures.
+   * Uploads `scalars` (all components, at most 4) of `image` if they changed
+   * or the brick limit did, and sets the filtering (linear or nearest).
+   * `directColor`: components 0 to 2 are RGB given directly. Returns false,
+   * with the reason in `error` (for the mapper to report), when the volume
+   * cannot be held in this context's textures.
    */
   bool Update(vtkOpenGLRenderWindow* context, vtkImageData* image, vtkDataArray* scalars,
-    bool linearInterpolation, double brickMemoryLimitBytes, std::string& error);
+    bool linearInterpolation, double brickMemoryLimitBytes, bool directColor, std::string& error);
 
   int GetNumberOfBricks() const { return static_cast<int>(this->Bricks.size()); }
   vtkTextureObject* GetTexture(int brick = 0);
@@ -80,9 +83,12 @@ public:
   /// Dimensions of the uploaded volume.
   const int* GetDimensions() const { return this->UploadedDimensions; }
 
-  /// Finite range of the uploaded scalars; normalised 0 and 1 map to it
-  /// (a constant volume normalises over [min, min + 1]).
-  const double* GetScalarRange() const { return this->ScalarRange; }
+  /// Range of component c of the uploaded scalars; normalised 0 and 1 map to
+  /// it (a constant component normalises over [min, min + 1]).
+  const double* GetScalarRange(int c = 0) const { return this->ScalarRanges[c].data(); }
+
+  /// Components of the uploaded scalars (channels of the textures).
+  int GetNumberOfComponents() const { return this->NumberOfComponents; }
 
   /// Number of uploads so far (for tests of the caching).
   vtkGetMacro(UploadCount, int);
@@ -104,7 +110,7 @@ private:
     std::array<int, 3> Size;
   };
   bool Upload(vtkOpenGLRenderWindow* context, vtkDataArray* scalars, const int dims[3], bool linear,
-    double brickMemoryLimitBytes, std::string& error);
+    double brickMemoryLimitBytes, bool directColor, std::string& error);
 
   std::vector<Brick> Bricks;
   BrickGrid Grid;
@@ -112,7 +118,10 @@ private:
   vtkTimeStamp UploadTime;
   vtkDataArray* UploadedArray = nullptr; // identity only, never dereferenced
   int UploadedDimensions[3] = { 0, 0, 0 };
-  double ScalarRange[2] = { 0.0, 1.0 };
+  std::array<std::array<double, 2>, 4> ScalarRanges = { { { 0.0, 1.0 }, { 0.0, 1.0 }, { 0.0, 1.0 },
+    { 0.0, 1.0 } } };
+  int NumberOfComponents = 1;
+  bool DirectColor = false;
   int UploadCount = 0;
 };
 

@@ -10,8 +10,10 @@
 #include "vtkDOTransferFunctionTables.h"
 #include "vtkDOVolumeTexture.h"
 #include "vtkDataArray.h"
+#include "vtkDirectionalOcclusionMultiVolume.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkMatrix4x4.h"
@@ -58,9 +60,21 @@ void SetMat3(vtkShaderProgram* program, const char* name, const glm::dmat3& m)
   }
   program->SetUniformMatrix3x3(name, f);
 }
+
+// Texture coordinates of image `from` (placed by `fromMatrix`) to those of `to`.
+glm::dmat4 TextureToTexture(
+  vtkImageData* from, vtkMatrix4x4* fromMatrix, vtkImageData* to, vtkMatrix4x4* toMatrix)
+{
+  return glm::inverse(vtkDOSliceGeometry::TextureToWorld(to, toMatrix)) *
+    vtkDOSliceGeometry::TextureToWorld(from, fromMatrix);
+}
 }
 
-vtkDirectionalOcclusionVolumeMapper::vtkDirectionalOcclusionVolumeMapper() = default;
+vtkDirectionalOcclusionVolumeMapper::vtkDirectionalOcclusionVolumeMapper()
+{
+  // Port 0 for a single volume; more for vtkDirectionalOcclusionMultiVolume.
+  this->SetNumberOfInputPorts(MaximumNumberOfVolumes);
+}
 
 vtkDirectionalOcclusionVolumeMapper::~vtkDirectionalOcclusionVolumeMapper() = default;
 
@@ -97,34 +111,63 @@ int vtkDirectionalOcclusionVolumeMapper::StackDepth(const int size[2], int facto
   return (layers + stride - 1) / stride * stride;
 }
 
-bool vtkDirectionalOcclusionVolumeMapper::UpdateResources(vtkOpenGLRenderWindow* context,
-  vtkImageData* input, vtkDataArray* scalars, vtkVolumeProperty* property, const int size[2],
-  int occlusionFactor)
+bool vtkDirectionalOcclusionVolumeMapper::UpdateResources(
+  vtkOpenGLRenderWindow* context, const int size[2], int occlusionFactor)
 {
   // Each piece re-does its work only when what it depends on changed.
-  std::string error;
-  if (!this->VolumeTexture->Update(context, input, scalars,
-        property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION,
-        this->BrickMemoryLimit * 1024.0 * 1024.0, error))
+  const int count = static_cast<int>(this->FrameVolumes.size());
+  for (int v = 0; v < count; ++v)
   {
-    vtkErrorMacro(<< error);
-    return false;
+    const FrameVolume& frame = this->FrameVolumes[v];
+    vtkVolumeProperty* property = frame.Volume->GetProperty();
+    const bool directColor =
+      !property->GetIndependentComponents() && frame.Scalars->GetNumberOfComponents() == 4;
+    std::string error;
+    if (!this->VolumeTextures[v]->Update(context, frame.Image, frame.Scalars,
+          property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION,
+          this->BrickMemoryLimit * 1024.0 * 1024.0, directColor, error))
+    {
+      vtkErrorMacro(<< (v > 0 ? "Volume on port " + std::to_string(v) + ": " : "") << error);
+      return false;
+    }
+    if (v > 0 && this->VolumeTextures[v]->GetNumberOfBricks() > 1)
+    {
+      vtkErrorMacro("The volume on port " << v << " needs "
+                                          << this->VolumeTextures[v]->GetNumberOfBricks()
+                                          << " bricks; only the first volume may be split: raise "
+                                             "BrickMemoryLimit or resample it.");
+      return false;
+    }
+    if (!this->TableSets[v]->Update(context, property, this->VolumeTextures[v]))
+    {
+      return false;
+    }
   }
-  if (!this->Tables->Update(context, property, this->VolumeTexture->GetScalarRange()))
+  for (int v = count; v < MaximumNumberOfVolumes; ++v)
   {
-    return false;
+    if (this->VolumeTextures[v]->GetNumberOfBricks() > 0)
+    {
+      this->VolumeTextures[v]->ReleaseGraphicsResources(context);
+      this->TableSets[v]->ReleaseGraphicsResources(context);
+    }
   }
-  double tableRange[2];
-  this->Tables->GetTableRange(tableRange);
-  const vtkMTimeType scalarsTime = std::max(scalars->GetMTime(), input->GetMTime());
-  const int* dims = this->VolumeTexture->GetDimensions();
-  const std::vector<float>& opacity = this->Tables->GetOpacityValues();
-  const vtkMTimeType tablesTime = this->Tables->GetBuildTime();
-  return this->EmptySpace->Update(
-           context, scalars, dims, scalarsTime, opacity, tableRange, tablesTime) &&
+
+  vtkDOVolumeTexture* volume = this->VolumeTextures[0];
+  vtkDOTransferFunctionTables* tables = this->TableSets[0];
+  const FrameVolume& first = this->FrameVolumes[0];
+  const vtkMTimeType scalarsTime = std::max(first.Scalars->GetMTime(), first.Image->GetMTime());
+  const int* dims = volume->GetDimensions();
+  std::vector<std::array<double, 2>> ranges;
+  for (int c = 0; c < volume->GetNumberOfComponents(); ++c)
+  {
+    ranges.push_back({ volume->GetScalarRange(c)[0], volume->GetScalarRange(c)[1] });
+  }
+  const vtkMTimeType tablesTime = tables->GetBuildTime();
+  return this->EmptySpace->Update(context, first.Scalars, dims, scalarsTime, ranges,
+           tables->GetOpacityChannels(), tablesTime) &&
     (!this->UsesPrefilteredExtinction() ||
-      this->Extinction->Update(
-        context, scalars, dims, scalarsTime, opacity, tableRange, tablesTime)) &&
+      this->Extinction->Update(context, first.Scalars, dims, scalarsTime,
+        tables->GetOpacityChannels()[0].Values, volume->GetScalarRange(0), tablesTime)) &&
     this->Buffers->Allocate(context, size[0], size[1], this->RunsOcclusionPasses(), occlusionFactor,
       this->StackDepth(size, occlusionFactor), std::max(1, this->LineDirections() / 4),
       this->LineDirections() > 0 ? 4 : 1);
@@ -132,14 +175,17 @@ bool vtkDirectionalOcclusionVolumeMapper::UpdateResources(vtkOpenGLRenderWindow*
 
 bool vtkDirectionalOcclusionVolumeMapper::UsesPrefilteredExtinction()
 {
+  // Only for one single-component volume with a 1D transfer function.
+  vtkDOTransferFunctionTables* tables = this->TableSets[0];
   if (!this->RunsOcclusionPasses() || this->OcclusionImageSampleDistance < 2 ||
-    this->Tables->GetUsesGradientOpacity())
+    tables->GetUsesGradientOpacity() || tables->GetUsesTransferFunction2D() ||
+    this->FrameVolumes.size() != 1 || this->VolumeTextures[0]->GetNumberOfComponents() != 1)
   {
     return false;
   }
   // The blocks' texture is one brick: too large, and the occlusion passes
   // point-sample the volume instead.
-  const int* dims = this->VolumeTexture->GetDimensions();
+  const int* dims = this->VolumeTextures[0]->GetDimensions();
   const int f = vtkDOExtinctionVolume::Factor;
   const int maxSide = this->Context ? vtkTextureObject::GetMaximumTextureSize3D(this->Context) : 0;
   double bytes = 4.0;
@@ -162,33 +208,111 @@ int vtkDirectionalOcclusionVolumeMapper::GetNumberOfBlocks()
 
 int vtkDirectionalOcclusionVolumeMapper::GetNumberOfBricks()
 {
-  return this->VolumeTexture->GetNumberOfBricks();
+  return this->VolumeTextures[0]->GetNumberOfBricks();
 }
 
 int vtkDirectionalOcclusionVolumeMapper::GetNumberOfVolumeUploads()
 {
-  return this->VolumeTexture->GetUploadCount();
+  int uploads = 0;
+  for (const auto& texture : this->VolumeTextures)
+  {
+    uploads += texture->GetUploadCount();
+  }
+  return uploads;
 }
 
 int vtkDirectionalOcclusionVolumeMapper::GetNumberOfTableBuilds()
 {
-  return this->Tables->GetBuildCount();
+  int builds = 0;
+  for (const auto& tables : this->TableSets)
+  {
+    builds += tables->GetBuildCount();
+  }
+  return builds;
 }
 
-bool vtkDirectionalOcclusionVolumeMapper::ValidateInput(vtkImageData* input, vtkVolume* vol)
+int vtkDirectionalOcclusionVolumeMapper::FillInputPortInformation(int port, vtkInformation* info)
 {
+  this->Superclass::FillInputPortInformation(port, info);
+  if (port > 0)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+bool vtkDirectionalOcclusionVolumeMapper::GetBoundsFromPort(int port, double bounds[6])
+{
+  if (port < 0 || port >= this->GetNumberOfInputPorts() ||
+    this->GetNumberOfInputConnections(port) == 0)
+  {
+    return false;
+  }
+  if (vtkAlgorithm* producer = this->GetInputAlgorithm(port, 0))
+  {
+    producer->UpdateInformation();
+    producer->Update();
+  }
+  vtkImageData* image = vtkImageData::SafeDownCast(this->GetInputDataObject(port, 0));
+  if (!image || image->GetNumberOfPoints() == 0)
+  {
+    return false;
+  }
+  image->GetBounds(bounds);
+  return true;
+}
+
+bool vtkDirectionalOcclusionVolumeMapper::CollectVolumes(vtkVolume* vol)
+{
+  this->FrameVolumes.clear();
+  auto* multi = vtkDirectionalOcclusionMultiVolume::SafeDownCast(vol);
+  const int count = multi ? multi->GetNumberOfVolumes() : 1;
+  if (count == 0)
+  {
+    vtkErrorMacro("The multi-volume has no volume on port 0 (SetVolume(volume, 0)).");
+    return false;
+  }
+  for (int port = 0; port < count; ++port)
+  {
+    const bool connected = this->GetNumberOfInputConnections(port) > 0;
+    if (connected)
+    {
+      if (vtkAlgorithm* producer = this->GetInputAlgorithm(port, 0))
+      {
+        producer->Update();
+      }
+    }
+    vtkImageData* input =
+      connected ? vtkImageData::SafeDownCast(this->GetInputDataObject(port, 0)) : nullptr;
+    vtkVolume* member = multi ? multi->GetVolume(port) : vol;
+    if (!this->ValidateInput(input, member, port))
+    {
+      return false;
+    }
+    int cellFlag = 0;
+    vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
+      input, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+    this->FrameVolumes.push_back({ input, scalars, member });
+  }
+  return true;
+}
+
+bool vtkDirectionalOcclusionVolumeMapper::ValidateInput(
+  vtkImageData* input, vtkVolume* vol, int port)
+{
+  const std::string on = port > 0 ? " on port " + std::to_string(port) : std::string();
   if (!input)
   {
     vtkDataObject* given =
-      this->GetNumberOfInputConnections(0) > 0 ? this->GetInputDataObject(0, 0) : nullptr;
+      this->GetNumberOfInputConnections(port) > 0 ? this->GetInputDataObject(port, 0) : nullptr;
     if (given)
     {
-      vtkErrorMacro(
-        "The input is a " << given->GetClassName() << "; this mapper renders vtkImageData only.");
+      vtkErrorMacro("The input" << on << " is a " << given->GetClassName()
+                                << "; this mapper renders vtkImageData only.");
     }
     else
     {
-      vtkErrorMacro("No input: connect a vtkImageData.");
+      vtkErrorMacro("No input" << on << ": connect a vtkImageData.");
     }
     return false;
   }
@@ -196,8 +320,8 @@ bool vtkDirectionalOcclusionVolumeMapper::ValidateInput(vtkImageData* input, vtk
   input->GetDimensions(dims);
   if (input->GetNumberOfPoints() == 0 || dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
   {
-    vtkErrorMacro("The input image is empty or flat ("
-      << dims[0] << "x" << dims[1] << "x" << dims[2] << "); at least 2 points per axis needed.");
+    vtkErrorMacro("The input image" << on << " is empty or flat (" << dims[0] << "x" << dims[1]
+                                    << "x" << dims[2] << "); at least 2 points per axis needed.");
     return false;
   }
   int cellFlag = 0;
@@ -205,14 +329,24 @@ bool vtkDirectionalOcclusionVolumeMapper::ValidateInput(vtkImageData* input, vtk
     input, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
   if (!scalars || cellFlag)
   {
-    vtkErrorMacro("The input has no point scalars to render"
-      << (cellFlag ? " (cell scalars are not supported)." : "."));
+    vtkErrorMacro("The input" << on << " has no point scalars to render"
+                              << (cellFlag ? " (cell scalars are not supported)." : "."));
     return false;
   }
-  if (scalars->GetNumberOfComponents() != 1)
+  const int components = scalars->GetNumberOfComponents();
+  vtkVolumeProperty* property = vol->GetProperty();
+  if (components > 4)
   {
-    vtkErrorMacro("The input scalars have " << scalars->GetNumberOfComponents()
-                                            << " components; this mapper renders one.");
+    vtkErrorMacro("The input scalars" << on << " have " << components
+                                      << " components; this mapper renders 1 to 4.");
+    return false;
+  }
+  if (components > 1 && !property->GetIndependentComponents() && components != 2 && components != 4)
+  {
+    vtkErrorMacro("The input scalars"
+      << on << " have " << components
+      << " components: with IndependentComponents off, 2 (colour, opacity) or 4 (RGB, opacity) "
+         "are needed.");
     return false;
   }
   if (this->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND)
@@ -220,30 +354,33 @@ bool vtkDirectionalOcclusionVolumeMapper::ValidateInput(vtkImageData* input, vtk
     vtkErrorMacro("Only the composite blend mode is supported.");
     return false;
   }
-  vtkVolumeProperty* property = vol->GetProperty();
-  if (property->GetTransferFunctionMode() != vtkVolumeProperty::TF_1D)
+  if (property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D && components != 1)
   {
-    vtkErrorMacro("Only 1D transfer functions are supported.");
+    vtkErrorMacro("2D transfer functions need single-component input; the input"
+      << on << " has " << components << " components.");
     return false;
   }
   return true;
 }
 
-double vtkDirectionalOcclusionVolumeMapper::ComputeSampleDistance(
-  vtkImageData* input, vtkVolume* vol) const
+double vtkDirectionalOcclusionVolumeMapper::ComputeSampleDistance() const
 {
-  // Smallest world length of one voxel step along any axis.
-  vtkNew<vtkMatrix4x4> indexToWorld;
-  vtkMatrix4x4::Multiply4x4(vol->GetMatrix(), input->GetIndexToPhysicalMatrix(), indexToWorld);
+  // Smallest world length of one voxel step along any axis of any volume.
   double smallest = VTK_DOUBLE_MAX;
-  for (int a = 0; a < 3; ++a)
+  for (const FrameVolume& frame : this->FrameVolumes)
   {
-    double length = 0.0;
-    for (int r = 0; r < 3; ++r)
+    vtkNew<vtkMatrix4x4> indexToWorld;
+    vtkMatrix4x4::Multiply4x4(
+      frame.Volume->GetMatrix(), frame.Image->GetIndexToPhysicalMatrix(), indexToWorld);
+    for (int a = 0; a < 3; ++a)
     {
-      length += indexToWorld->GetElement(r, a) * indexToWorld->GetElement(r, a);
+      double length = 0.0;
+      for (int r = 0; r < 3; ++r)
+      {
+        length += indexToWorld->GetElement(r, a) * indexToWorld->GetElement(r, a);
+      }
+      smallest = std::min(smallest, std::sqrt(length));
     }
-    smallest = std::min(smallest, std::sqrt(length));
   }
   return smallest > 0.0 && smallest < VTK_DOUBLE_MAX ? smallest : 1.0;
 }
@@ -280,12 +417,7 @@ void vtkDirectionalOcclusionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vo
     vtkErrorMacro("This mapper needs an OpenGL render window.");
     return;
   }
-  if (vtkAlgorithm* producer = this->GetInputAlgorithm())
-  {
-    producer->Update();
-  }
-  vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
-  if (!this->ValidateInput(input, vol))
+  if (!this->CollectVolumes(vol))
   {
     return;
   }
@@ -295,11 +427,6 @@ void vtkDirectionalOcclusionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vo
   }
   this->Context = context;
   context->MakeCurrent();
-
-  int cellFlag = 0;
-  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
-    input, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
-  vtkVolumeProperty* property = vol->GetProperty();
 
   int size[2], origin[2];
   ren->GetTiledSizeAndOrigin(size, size + 1, origin, origin + 1);
@@ -317,28 +444,36 @@ void vtkDirectionalOcclusionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vo
     lod = std::min(this->MaximumLODFactor, std::max(1.0, lod));
   }
   this->LastLODFactor = lod;
-  const double sampleDistance = lod *
-    (this->SampleDistance > 0.0 ? this->SampleDistance : this->ComputeSampleDistance(input, vol));
+  const double sampleDistance =
+    lod * (this->SampleDistance > 0.0 ? this->SampleDistance : this->ComputeSampleDistance());
   this->LastSampleDistance = sampleDistance;
 
   vtkNew<vtkDOSliceGeometry> geometry;
   const int occlusionFactor = this->RunsOcclusionPasses() ? this->OcclusionImageSampleDistance : 1;
-  if (!this->UpdateResources(context, input, scalars, property, size, occlusionFactor))
+  if (!this->UpdateResources(context, size, occlusionFactor))
   {
     return;
   }
 
+  // Several volumes: the slices cover the box around all of them, in the
+  // first one's texture coordinates, and only the first has a block grid.
+  const bool multiple = this->FrameVolumes.size() > 1;
   double contentBox[6];
-  const bool hasContent = this->EmptySpace->GetOccupiedBox(contentBox);
+  const bool hasContent = multiple || this->EmptySpace->GetOccupiedBox(contentBox);
+  if (multiple)
+  {
+    geometry->SetFrameBox(this->ComputeFrameBox().data());
+  }
   if (this->TightSlicing)
   {
     geometry->SetCuts(this->ClippingPlanes, this->Cropping ? this->CroppingRegionPlanes : nullptr,
       this->CroppingRegionFlags);
   }
   const bool visible = hasContent &&
-    geometry->Update(input, vol->GetMatrix(), ren->GetActiveCamera(), ren->GetTiledAspectRatio(),
-      size, sampleDistance, this->MaximumNumberOfSlices, occlusionFactor,
-      this->EmptySpaceSkipping ? contentBox : nullptr,
+    geometry->Update(this->FrameVolumes[0].Image, this->FrameVolumes[0].Volume->GetMatrix(),
+      ren->GetActiveCamera(), ren->GetTiledAspectRatio(), size, sampleDistance,
+      this->MaximumNumberOfSlices, occlusionFactor,
+      this->EmptySpaceSkipping && !multiple ? contentBox : nullptr,
       this->RunsOcclusionPasses() ? this->OcclusionStride() : 1);
   this->LastNumberOfEmptyBlocks = this->EmptySpace->GetNumberOfEmptyBlocks();
   if (visible && geometry->GetSliceSpacing() > sampleDistance * 1.000001 && !this->WarnedSliceLimit)
@@ -390,11 +525,120 @@ void vtkDirectionalOcclusionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vo
   }
 }
 
+std::array<double, 6> vtkDirectionalOcclusionVolumeMapper::ComputeFrameBox() const
+{
+  // Every volume's voxel box, mapped into the first volume's texture space.
+  std::array<double, 6> box = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
+    -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  for (size_t v = 0; v < this->FrameVolumes.size(); ++v)
+  {
+    const glm::dmat4 volumeToFrame = glm::inverse(
+      TextureToTexture(this->FrameVolumes[0].Image, this->FrameVolumes[0].Volume->GetMatrix(),
+        this->FrameVolumes[v].Image, this->FrameVolumes[v].Volume->GetMatrix()));
+    int dims[3];
+    this->FrameVolumes[v].Image->GetDimensions(dims);
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      glm::dvec4 p(1.0);
+      for (int a = 0; a < 3; ++a)
+      {
+        p[a] = ((corner >> a) & 1) ? 1.0 - 0.5 / dims[a] : 0.5 / dims[a];
+      }
+      const glm::dvec4 q = volumeToFrame * p;
+      for (int a = 0; a < 3; ++a)
+      {
+        box[a] = std::min(box[a], q[a]);
+        box[a + 3] = std::max(box[a + 3], q[a]);
+      }
+    }
+  }
+  return box;
+}
+
+void vtkDirectionalOcclusionVolumeMapper::SetVolumeUniforms(
+  vtkShaderProgram* program, vtkDOSliceGeometry* geometry, int v, bool gradient)
+{
+  const std::string i = std::to_string(v);
+  auto name = [&i](const char* base) { return std::string(base) + i; };
+  vtkDOVolumeTexture* volume = this->VolumeTextures[v];
+  vtkDOTransferFunctionTables* tables = this->TableSets[v];
+  program->SetUniformi(name("volumeTexture").c_str(), volume->GetTexture(0)->GetTextureUnit());
+  program->SetUniformi(
+    name("colorOpacityTable").c_str(), tables->GetColorOpacityTexture()->GetTextureUnit());
+  float scale, shift;
+  tables->GetNormalizedScalarToTexture(scale, shift);
+  const float scalarToTable[2] = { scale, shift };
+  program->SetUniform2f(name("scalarToTable").c_str(), scalarToTable);
+  program->SetUniform4f(name("extinctionScale").c_str(), tables->GetExtinctionScales().data());
+
+  const int* dims = volume->GetDimensions();
+  glm::dmat3 gradientToWorld = geometry->GetIndexGradientToWorld();
+  if (this->FrameVolumes.size() > 1)
+  {
+    const FrameVolume& frame = this->FrameVolumes[0];
+    const FrameVolume& own = this->FrameVolumes[v];
+    const glm::dmat4 frameToVolume =
+      TextureToTexture(frame.Image, frame.Volume->GetMatrix(), own.Image, own.Volume->GetMatrix());
+    float matrix[16];
+    for (int c = 0; c < 4; ++c)
+    {
+      for (int r = 0; r < 4; ++r)
+      {
+        matrix[4 * c + r] = static_cast<float>(frameToVolume[c][r]);
+      }
+    }
+    program->SetUniformMatrix4x4(name("frameToVolume").c_str(), matrix);
+    const glm::dvec3 boxMin(0.5 / dims[0], 0.5 / dims[1], 0.5 / dims[2]);
+    SetVec3(program, name("volumeBoxMin").c_str(), boxMin);
+    SetVec3(program, name("volumeBoxMax").c_str(), glm::dvec3(1.0) - boxMin);
+    // Gradients are covectors: index_v = A index_0 + b gives grad_0 = A^T grad_v.
+    const int* frameDims = this->VolumeTextures[0]->GetDimensions();
+    glm::dmat3 toIndex(1.0), fromFrameIndex(1.0), fromIndex(1.0);
+    for (int a = 0; a < 3; ++a)
+    {
+      toIndex[a][a] = dims[a];
+      fromFrameIndex[a][a] = 1.0 / frameDims[a];
+      fromIndex[a][a] = 1.0 / dims[a];
+    }
+    SetMat3(program, name("gradientToFrame").c_str(),
+      glm::transpose(toIndex * glm::dmat3(frameToVolume) * fromFrameIndex));
+    const glm::dmat3 textureToWorld(
+      vtkDOSliceGeometry::TextureToWorld(own.Image, own.Volume->GetMatrix()));
+    gradientToWorld = glm::transpose(glm::inverse(textureToWorld * fromIndex));
+  }
+  if (gradient)
+  {
+    const float texel[3] = { 1.0f / dims[0], 1.0f / dims[1], 1.0f / dims[2] };
+    program->SetUniform3f(name("texelSize").c_str(), texel);
+  }
+  if (tables->GetUsesGradientOpacity())
+  {
+    SetMat3(program, name("gradientToWorld").c_str(), gradientToWorld);
+    program->SetUniformi(
+      name("gradientOpacityTable").c_str(), tables->GetGradientOpacityTexture()->GetTextureUnit());
+    float scales[4], shifts[4];
+    for (int c = 0; c < 4; ++c)
+    {
+      tables->GetGradientToTexture(
+        std::min(c, tables->GetNumberOfClasses() - 1), scales[c], shifts[c]);
+    }
+    program->SetUniform4f(name("gradientToTableScale").c_str(), scales);
+    program->SetUniform4f(name("gradientToTableShift").c_str(), shifts);
+  }
+  if (tables->GetUsesTransferFunction2D())
+  {
+    program->SetUniformi(
+      name("transfer2D").c_str(), tables->GetTransfer2DTexture()->GetTextureUnit());
+    float mapping[4];
+    tables->GetTransfer2DMapping(mapping);
+    program->SetUniform4f(name("transfer2DMapping").c_str(), mapping);
+  }
+}
+
 void vtkDirectionalOcclusionVolumeMapper::SetCommonUniforms(vtkShaderProgram* program,
   vtkDOSliceGeometry* geometry, const std::vector<float>& clipPlanes, bool gradient)
 {
-  vtkDOVolumeTexture* volume = this->VolumeTexture;
-  program->SetUniformi("volumeTexture", volume->GetTexture(0)->GetTextureUnit());
+  vtkDOVolumeTexture* volume = this->VolumeTextures[0];
   const int bricks = volume->GetNumberOfBricks();
   if (bricks > 1)
   {
@@ -421,14 +665,10 @@ void vtkDirectionalOcclusionVolumeMapper::SetCommonUniforms(vtkShaderProgram* pr
     const float counts[3] = { float(grid.Counts[0]), float(grid.Counts[1]), float(grid.Counts[2]) };
     program->SetUniform3f("brickCounts", counts);
   }
-  program->SetUniformi(
-    "colorOpacityTable", this->Tables->GetColorOpacityTexture()->GetTextureUnit());
-  float scale, shift;
-  this->Tables->GetNormalizedScalarToTexture(scale, shift);
-  const float scalarToTable[2] = { scale, shift };
-  program->SetUniform2f("scalarToTable", scalarToTable);
-  const double unitDistance = std::max(this->Tables->GetUnitDistance(), 1e-12);
-  program->SetUniformf("extinctionScale", static_cast<float>(1.0 / unitDistance));
+  for (size_t v = 0; v < this->FrameVolumes.size(); ++v)
+  {
+    this->SetVolumeUniforms(program, geometry, static_cast<int>(v), gradient);
+  }
   program->SetUniformi("occupancyTexture", this->EmptySpace->GetTexture()->GetTextureUnit());
   float blockScale[3], inverseBlocks[3];
   this->EmptySpace->GetShaderScales(blockScale, inverseBlocks);
@@ -456,21 +696,6 @@ void vtkDirectionalOcclusionVolumeMapper::SetCommonUniforms(vtkShaderProgram* pr
     program->SetUniform1fv("croppingPlanes", 6, cropping);
     program->SetUniformi("croppingFlags", this->CroppingRegionFlags);
   }
-  if (gradient)
-  {
-    const int* dims = this->VolumeTexture->GetDimensions();
-    const float texel[3] = { 1.0f / dims[0], 1.0f / dims[1], 1.0f / dims[2] };
-    program->SetUniform3f("texelSize", texel);
-  }
-  if (this->Tables->GetUsesGradientOpacity())
-  {
-    SetMat3(program, "gradientToWorld", geometry->GetIndexGradientToWorld());
-    program->SetUniformi(
-      "gradientOpacityTable", this->Tables->GetGradientOpacityTexture()->GetTextureUnit());
-    this->Tables->GetGradientToTexture(scale, shift);
-    const float gradientToTable[2] = { scale, shift };
-    program->SetUniform2f("gradientToTable", gradientToTable);
-  }
 }
 
 int vtkDirectionalOcclusionVolumeMapper::Sweep(
@@ -478,7 +703,8 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
 {
   vtkOpenGLRenderWindow* context = this->Context;
   vtkOpenGLState* state = context->GetState();
-  vtkVolumeProperty* property = vol->GetProperty();
+  // Shading follows the first volume's property.
+  vtkVolumeProperty* property = this->FrameVolumes[0].Volume->GetProperty();
   const bool occlusion = this->RunsOcclusionPasses();
 
   const std::vector<glm::dvec4> planes = geometry->PlanesToTexture(this->ClippingPlanes);
@@ -509,15 +735,24 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
   features.OcclusionStride = this->OcclusionStride();
   features.PrefilteredExtinction = this->UsesPrefilteredExtinction();
   features.Shade = property->GetShade(0) != 0;
-  features.GradientOpacity = this->Tables->GetUsesGradientOpacity();
+  features.Volumes.clear();
+  for (size_t v = 0; v < this->FrameVolumes.size(); ++v)
+  {
+    vtkDOShaderPrograms::VolumeFeatures f;
+    f.Components = this->VolumeTextures[v]->GetNumberOfComponents();
+    f.Independent = this->TableSets[v]->GetNumberOfClasses() > 1;
+    f.GradientOpacity = this->TableSets[v]->GetUsesGradientOpacity();
+    f.TransferFunction2D = this->TableSets[v]->GetUsesTransferFunction2D();
+    features.Volumes.push_back(f);
+  }
   features.ClipPlanes = static_cast<int>(planes.size());
   features.Cropping = this->Cropping != 0;
   features.Perspective = !geometry->GetParallelProjection();
   features.Jitter = this->UseJittering;
-  features.Bricks = this->VolumeTexture->GetNumberOfBricks();
+  features.Bricks = this->VolumeTextures[0]->GetNumberOfBricks();
   features.ViewOcclusion = this->DirectionalOcclusion && !occlusion;
   // With (nearly) no empty block, the per-sample block test only costs.
-  features.EmptySpaceSkipping = this->EmptySpaceSkipping &&
+  features.EmptySpaceSkipping = this->EmptySpaceSkipping && this->FrameVolumes.size() == 1 &&
     this->EmptySpace->GetNumberOfEmptyBlocks() > 0.05 * this->EmptySpace->GetNumberOfBlocks();
 
   vtkOpenGLQuadHelper* occlusionQuad =
@@ -536,12 +771,22 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
   state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 
   vtkDOOcclusionBuffers* buffers = this->Buffers;
-  std::vector<vtkTextureObject*> textures = { this->Tables->GetColorOpacityTexture(),
-    this->Tables->GetGradientOpacityTexture(), this->EmptySpace->GetTexture(),
+  std::vector<vtkTextureObject*> textures = { this->EmptySpace->GetTexture(),
     buffers->GetDepthTexture(), buffers->GetEyeTexture(0), buffers->GetEyeTexture(1) };
-  for (int b = 0; b < features.Bricks; ++b)
+  for (int b = 1; b < features.Bricks; ++b)
   {
-    textures.push_back(this->VolumeTexture->GetTexture(b));
+    textures.push_back(this->VolumeTextures[0]->GetTexture(b));
+  }
+  for (size_t v = 0; v < this->FrameVolumes.size(); ++v)
+  {
+    vtkDOTransferFunctionTables* tables = this->TableSets[v];
+    textures.push_back(this->VolumeTextures[v]->GetTexture(0));
+    textures.push_back(tables->GetColorOpacityTexture());
+    textures.push_back(tables->GetGradientOpacityTexture());
+    if (tables->GetUsesTransferFunction2D())
+    {
+      textures.push_back(tables->GetTransfer2DTexture());
+    }
   }
   if (features.PrefilteredExtinction)
   {
@@ -572,7 +817,7 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
     t->Activate();
   }
 
-  const bool gradient = features.Shade || features.GradientOpacity;
+  const bool gradient = features.Shade || features.ClassifiesByGradient();
   const int f = occlusion ? this->OcclusionImageSampleDistance : 1;
   const int occlusionWidth = buffers->GetOcclusionWidth();
   const int occlusionHeight = buffers->GetOcclusionHeight();
@@ -675,7 +920,7 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
   if (this->EarlyRayTermination && slices > group)
   {
     vtkDOShaderPrograms::SliceFeatures test = features;
-    test.Occlusion = test.Shade = test.GradientOpacity = test.ViewOcclusion = false;
+    test.Occlusion = test.Shade = test.ViewOcclusion = false;
     test.OpenRayTest = true;
     testQuad = this->Programs->BindEyeProgram(context, test);
     if (testQuad)
@@ -898,8 +1143,11 @@ void vtkDirectionalOcclusionVolumeMapper::Composite(
 
 void vtkDirectionalOcclusionVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
-  this->VolumeTexture->ReleaseGraphicsResources(window);
-  this->Tables->ReleaseGraphicsResources(window);
+  for (int v = 0; v < MaximumNumberOfVolumes; ++v)
+  {
+    this->VolumeTextures[v]->ReleaseGraphicsResources(window);
+    this->TableSets[v]->ReleaseGraphicsResources(window);
+  }
   this->EmptySpace->ReleaseGraphicsResources(window);
   this->Extinction->ReleaseGraphicsResources(window);
   this->Buffers->ReleaseGraphicsResources(window);

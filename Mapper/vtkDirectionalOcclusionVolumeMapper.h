@@ -11,12 +11,17 @@
  *
  * The mapper honours what VTK pipelines already set: vtkVolumeProperty colour,
  * scalar opacity (with ScalarOpacityUnitDistance) and gradient opacity transfer
- * functions, nearest/linear interpolation, Shade with the Phong coefficients,
- * the clipping planes of vtkAbstractMapper, the cropping regions of
- * vtkVolumeMapper, the vtkVolume's matrix and opaque geometry already drawn in
- * the renderer (the volume stops at the scene's depth buffer). Only single
- * component scalars and the composite blend mode are supported; other input is
- * refused with an error.
+ * functions, 2D transfer functions (TF_2D, scalar against gradient magnitude,
+ * for single-component input), 1 to 4 components with IndependentComponents
+ * on (each with its own functions and ComponentWeight) or off (2 components:
+ * colour, opacity; 4: RGB, opacity), nearest/linear interpolation, Shade with
+ * the Phong coefficients, the clipping planes of vtkAbstractMapper, the
+ * cropping regions of vtkVolumeMapper, the vtkVolume's matrix and opaque
+ * geometry already drawn in the renderer (the volume stops at the scene's
+ * depth buffer). Rendered through a vtkDirectionalOcclusionMultiVolume, the
+ * inputs of ports 0 to MaximumNumberOfVolumes - 1 are sampled on the same
+ * slices, so overlapping volumes occlude and shadow each other. Only the
+ * composite blend mode is supported; other input is refused with an error.
  */
 
 #ifndef vtkDirectionalOcclusionVolumeMapper_h
@@ -27,6 +32,7 @@
 #include "vtkWeakPointer.h"                 // for vtkWeakPointer
 
 #include "vtkVolumeMapper.h"
+
 #include <array>  // for std::array
 #include <vector> // for std::vector
 
@@ -42,6 +48,7 @@ class vtkDOVolumeTexture;
 class vtkFloatArray;
 class vtkDataArray;
 class vtkImageData;
+class vtkInformation;
 class vtkOpenGLRenderWindow;
 class vtkShaderProgram;
 class vtkVolumeProperty;
@@ -312,6 +319,15 @@ public:
   /// Most clipping planes one render takes.
   static constexpr int MaximumNumberOfClippingPlanes = 16;
 
+  /// Most volumes (input ports) one vtkDirectionalOcclusionMultiVolume renders.
+  static constexpr int MaximumNumberOfVolumes = 4;
+
+  /**
+   * Bounds of the data on input port `port` (data coordinates); false when
+   * nothing is connected there. For vtkDirectionalOcclusionMultiVolume.
+   */
+  bool GetBoundsFromPort(int port, double bounds[6]);
+
   void Render(vtkRenderer* ren, vtkVolume* vol) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
@@ -351,13 +367,26 @@ private:
   vtkDirectionalOcclusionVolumeMapper(const vtkDirectionalOcclusionVolumeMapper&) = delete;
   void operator=(const vtkDirectionalOcclusionVolumeMapper&) = delete;
 
-  bool ValidateInput(vtkImageData* input, vtkVolume* vol);
-  double ComputeSampleDistance(vtkImageData* input, vtkVolume* vol) const;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+
+  // One volume of this frame: port `index` of FrameVolumes.
+  struct FrameVolume
+  {
+    vtkImageData* Image;
+    vtkDataArray* Scalars;
+    vtkVolume* Volume;
+  };
+  // The prop's member volumes (vtkDirectionalOcclusionMultiVolume) or the
+  // prop itself, validated; false, with an error, when one is unusable.
+  bool CollectVolumes(vtkVolume* vol);
+  bool ValidateInput(vtkImageData* input, vtkVolume* vol, int port);
+  double ComputeSampleDistance() const;
+  // All volumes' voxel boxes together, in the frame's texture coordinates.
+  std::array<double, 6> ComputeFrameBox() const;
   bool UsesPrefilteredExtinction();
   // Whether occlusion passes run: occlusion on and a cone wider than 0.
   bool RunsOcclusionPasses() const;
-  bool UpdateResources(vtkOpenGLRenderWindow* context, vtkImageData* input, vtkDataArray* scalars,
-    vtkVolumeProperty* property, const int size[2], int occlusionFactor);
+  bool UpdateResources(vtkOpenGLRenderWindow* context, const int size[2], int occlusionFactor);
   int StackDepth(const int size[2], int factor) const;
   // Straight lines: directions (multiple of 4, <= 16); else 0.
   int LineDirections() const;
@@ -368,12 +397,16 @@ private:
   // Uniforms of vtkDOCommon.glsl, the same for both passes over one frame.
   void SetCommonUniforms(vtkShaderProgram* program, vtkDOSliceGeometry* geometry,
     const std::vector<float>& clipPlanes, bool gradient);
+  // Uniforms of volume v's instance of vtkDOVolume.glsl.
+  void SetVolumeUniforms(
+    vtkShaderProgram* program, vtkDOSliceGeometry* geometry, int v, bool gradient);
   void SetLightingUniforms(vtkRenderer* ren, vtkVolume* vol, vtkShaderProgram* program);
   void ReadFloatImage(int target);
   void Composite(const int origin[2], vtkDOSliceGeometry* geometry, int target);
 
-  vtkNew<vtkDOVolumeTexture> VolumeTexture;
-  vtkNew<vtkDOTransferFunctionTables> Tables;
+  std::array<vtkNew<vtkDOVolumeTexture>, MaximumNumberOfVolumes> VolumeTextures;
+  std::array<vtkNew<vtkDOTransferFunctionTables>, MaximumNumberOfVolumes> TableSets;
+  std::vector<FrameVolume> FrameVolumes;
   vtkNew<vtkDOOcclusionBuffers> Buffers;
   vtkNew<vtkDOShaderPrograms> Programs;
   vtkNew<vtkDOConeKernel> Kernel;

@@ -1,15 +1,13 @@
-// Shared by the occlusion and eye passes: the volume, its transfer functions,
-// the empty-space grid, what hides part of it (box, clipping planes, cropping),
-// and the opacity of one slab. Options arrive as #defines: DOVR_GRADIENT, DOVR_GRADIENT_OPACITY,
-// DOVR_CLIP_PLANES, DOVR_CROPPING, DOVR_PERSPECTIVE, DOVR_BRICKS, DOVR_EMPTY_SPACE_SKIPPING.
-// Scalars are stored normalised to [0, 1] over their finite range.
+// Shared by the occlusion and eye passes: the volumes (vtkDOVolume.glsl, once
+// per volume) and their classification, the empty-space grid, what hides part
+// of them (box, clipping planes, cropping). Options arrive as #defines:
+// DOVR_VOLUMES, DOVR_MULTI, DOVR_GRADIENT, DOVR_CLIP_PLANES, DOVR_CROPPING,
+// DOVR_PERSPECTIVE, DOVR_BRICKS, DOVR_EMPTY_SPACE_SKIPPING, and the per-volume
+// ones of vtkDOVolume.glsl. Positions are in the frame's texture coordinates:
+// those of volume 0, which the others map from.
 
-uniform sampler3D volumeTexture; // the volume, or its first brick
-uniform sampler2D colorOpacityTable;
-uniform vec2 scalarToTable;    // table coordinate = s * x + y
-uniform float extinctionScale; // 1 / ScalarOpacityUnitDistance
-uniform vec3 boxMin;           // texture coordinates of the first and last voxels
-uniform vec3 boxMax;
+uniform vec3 boxMin;           // the frame: texture coordinates of the first and last voxels
+uniform vec3 boxMax;           // (of the volumes' common box, with several)
 uniform float sliceSpacing;    // distance between slices, along the view axis
 
 #ifdef DOVR_CLIP_PLANES
@@ -19,10 +17,6 @@ uniform vec4 clipPlanes[DOVR_CLIP_PLANES]; // texture space, kept where >= 0
 #ifdef DOVR_CROPPING
 uniform float croppingPlanes[6]; // texture space xmin, xmax, ymin, ymax, zmin, zmax
 uniform int croppingFlags;       // bit r set: region r (of 27) is visible
-#endif
-
-#ifdef DOVR_GRADIENT
-uniform vec3 texelSize;
 #endif
 
 uniform sampler3D occupancyTexture; // one texel per block: anything visible there?
@@ -58,12 +52,6 @@ int stepsInBlock(vec3 p, vec3 texStep)
   return max(0, int(ceil(t)) - 1);
 }
 
-#ifdef DOVR_GRADIENT_OPACITY
-uniform mat3 gradientToWorld;
-uniform sampler2D gradientOpacityTable;
-uniform vec2 gradientToTable;
-#endif
-
 // 1 - exp(-x) for x >= 0 (-expm1(-x)), with a series where it would cancel.
 float oneMinusExp(float x)
 {
@@ -77,11 +65,6 @@ float opticalDepth(float a)
   return a < 1.0e-3 ? a * (1.0 + a * (0.5 + a / 3.0)) : -log(1.0 - a);
 }
 
-// Opacity a per unit distance -> opacity over `distance` units.
-float slabOpacity(float a, float distance)
-{
-  return oneMinusExp(opticalDepth(a) * distance * extinctionScale);
-}
 
 bool insideCropping(vec3 p)
 {
@@ -118,128 +101,46 @@ bool isVisibleSample(vec3 p)
   return insideCropping(p);
 }
 
-#ifdef DOVR_BRICKS
-// A grid of bricks that share their boundary voxels: the brick holding the
-// sample's interpolation cell is chosen per sample.
-#if DOVR_BRICKS > 1
-uniform sampler3D volumeBrick1;
-#endif
-#if DOVR_BRICKS > 2
-uniform sampler3D volumeBrick2;
-#endif
-#if DOVR_BRICKS > 3
-uniform sampler3D volumeBrick3;
-#endif
-#if DOVR_BRICKS > 4
-uniform sampler3D volumeBrick4;
-#endif
-#if DOVR_BRICKS > 5
-uniform sampler3D volumeBrick5;
-#endif
-#if DOVR_BRICKS > 6
-uniform sampler3D volumeBrick6;
-#endif
-#if DOVR_BRICKS > 7
-uniform sampler3D volumeBrick7;
-#endif
-uniform vec3 volumeDimensions;
-uniform vec3 brickStep;                // voxel intervals per brick along each axis
-uniform vec3 brickCounts;            // bricks along each axis
-uniform vec3 brickScale[DOVR_BRICKS]; // volume texture coordinate -> brick's
-uniform vec3 brickShift[DOVR_BRICKS];
-
-float sampleVolume(vec3 p)
+// A gradient, or zero where it is undefined (beside a NaN voxel).
+vec3 finiteGradient(vec3 g)
 {
-  vec3 b = clamp(floor((p * volumeDimensions - 0.5) / brickStep), vec3(0.0), brickCounts - 1.0);
-  int i = int(b.x + brickCounts.x * (b.y + brickCounts.y * b.z) + 0.5);
-  vec3 q = p * brickScale[i] + brickShift[i];
-  // Samplers cannot be indexed by a varying value in GLSL 1.50.
-#if DOVR_BRICKS > 1
-  if (i == 1)
-  {
-    return textureLod(volumeBrick1, q, 0.0).r;
-  }
-#endif
-#if DOVR_BRICKS > 2
-  if (i == 2)
-  {
-    return textureLod(volumeBrick2, q, 0.0).r;
-  }
-#endif
-#if DOVR_BRICKS > 3
-  if (i == 3)
-  {
-    return textureLod(volumeBrick3, q, 0.0).r;
-  }
-#endif
-#if DOVR_BRICKS > 4
-  if (i == 4)
-  {
-    return textureLod(volumeBrick4, q, 0.0).r;
-  }
-#endif
-#if DOVR_BRICKS > 5
-  if (i == 5)
-  {
-    return textureLod(volumeBrick5, q, 0.0).r;
-  }
-#endif
-#if DOVR_BRICKS > 6
-  if (i == 6)
-  {
-    return textureLod(volumeBrick6, q, 0.0).r;
-  }
-#endif
-#if DOVR_BRICKS > 7
-  if (i == 7)
-  {
-    return textureLod(volumeBrick7, q, 0.0).r;
-  }
-#endif
-  return textureLod(volumeTexture, q, 0.0).r;
+  return any(isnan(g)) || any(isinf(g)) ? vec3(0.0) : g;
 }
-#else
-float sampleVolume(vec3 p)
-{
-  return texture(volumeTexture, p).r;
-}
-#endif
 
-#ifdef DOVR_GRADIENT
-// Central differences, in normalised scalar units per voxel along each index axis.
-vec3 indexGradient(vec3 p)
-{
-  return 0.5 * vec3(
-    sampleVolume(p + vec3(texelSize.x, 0.0, 0.0)) - sampleVolume(p - vec3(texelSize.x, 0.0, 0.0)),
-    sampleVolume(p + vec3(0.0, texelSize.y, 0.0)) - sampleVolume(p - vec3(0.0, texelSize.y, 0.0)),
-    sampleVolume(p + vec3(0.0, 0.0, texelSize.z)) - sampleVolume(p - vec3(0.0, 0.0, texelSize.z)));
-}
-#endif
+//DOVR::Volumes
 
-// Colour and opacity (per unit distance) of the sample at p; g gets the index
-// gradient when one is computed.
+// Colour and extinction (optical depth per world unit) at frame position p,
+// of all volumes together: extinctions add, and colour and shading gradient
+// are their extinction-weighted means. g gets the gradient (frame volume's
+// index units; zero when none is computed).
 vec4 classify(vec3 p, out vec3 g)
 {
-  float s = sampleVolume(p);
-  g = vec3(0.0);
-  if (isnan(s))
-  {
-    return vec4(0.0); // NaN voxels (and what interpolates them) are empty
-  }
-  vec4 tf = texture(colorOpacityTable, vec2(s * scalarToTable.x + scalarToTable.y, 0.5));
-#ifdef DOVR_GRADIENT
-  if (tf.a > 0.0)
-  {
-    g = indexGradient(p);
-    if (any(isnan(g)) || any(isinf(g)))
-    {
-      g = vec3(0.0); // beside a NaN voxel: no direction to light by
-    }
-  }
+#if DOVR_VOLUMES == 1
+  return classify0(p, g);
+#else
+  vec4 total = classify0(p, g);
+  total.rgb *= total.a;
+  g *= total.a;
+  vec3 gv;
+  vec4 v = classify1(p, gv);
+  total += vec4(v.rgb * v.a, v.a);
+  g += v.a * gv;
+#if DOVR_VOLUMES > 2
+  v = classify2(p, gv);
+  total += vec4(v.rgb * v.a, v.a);
+  g += v.a * gv;
 #endif
-#ifdef DOVR_GRADIENT_OPACITY
-  float magnitude = length(gradientToWorld * g);
-  tf.a *= texture(gradientOpacityTable, vec2(magnitude * gradientToTable.x + gradientToTable.y, 0.5)).r;
+#if DOVR_VOLUMES > 3
+  v = classify3(p, gv);
+  total += vec4(v.rgb * v.a, v.a);
+  g += v.a * gv;
 #endif
-  return tf;
+  if (total.a <= 0.0)
+  {
+    g = vec3(0.0);
+    return vec4(0.0);
+  }
+  g /= total.a;
+  return vec4(total.rgb / total.a, total.a);
+#endif
 }

@@ -190,7 +190,7 @@ void main()
     vec4 tf = classify(p, g);
     if (tf.a > 0.0)
     {
-      float alpha = slabOpacity(tf.a, rayLength * (t1 - t0));
+      float alpha = oneMinusExp(tf.a * rayLength * (t1 - t0));
       vec3 color = tf.rgb;
 #ifdef DOVR_SHADE
       color = shade(color, g, toViewer);

@@ -60,7 +60,7 @@ uniform sampler3D extinctionTexture;
 uniform vec3 extinctionTextureScale;
 #endif
 
-// Optical depth (times extinctionScale) of slice m's slab per unit path length.
+// Optical depth of slice m's slab per unit path length.
 float slabDepth(vec3 p, int m)
 {
   if (m >= sliceCount || !isVisibleSample(p))
@@ -68,14 +68,14 @@ float slabDepth(vec3 p, int m)
     return 0.0;
   }
 #ifdef DOVR_PREFILTERED_EXTINCTION
-  return texture(extinctionTexture, p * extinctionTextureScale).r * extinctionScale;
+  return texture(extinctionTexture, p * extinctionTextureScale).r * extinctionScale0.x;
 #else
   if (!isOccupied(p))
   {
     return 0.0;
   }
   vec3 g;
-  return opticalDepth(classify(p, g).a) * extinctionScale;
+  return classify(p, g).a;
 #endif
 }
 

@@ -1,7 +1,12 @@
 // Bad input gives one clear error and draws nothing; it never crashes: poly
-// data, a rectilinear grid, three components, an empty or flat image, no
-// scalars.
+// data, a rectilinear grid, components the property cannot classify (five;
+// three dependent ones; a 2D transfer function over two), an empty or flat
+// image, no scalars, a multi-volume member without data (an empty
+// multi-volume draws nothing).
 #include "dovrTestScene.h"
+#include "vtkDirectionalOcclusionMultiVolume.h"
+
+#include <functional>
 
 #include "vtkDoubleArray.h"
 #include "vtkPolyData.h"
@@ -10,11 +15,15 @@
 
 namespace
 {
-int Expect(const char* what, vtkImageData* image, const char* words, int components = 1)
+int Expect(const char* what, vtkImageData* image, const char* words,
+  const std::function<void(dovrTest::Scene&)>& configure = nullptr)
 {
-  (void)components;
   dovrTest::Scene scene(image, 48, 48);
   dovrTest::ApplyWhite(scene.Property);
+  if (configure)
+  {
+    configure(scene);
+  }
   dovrTest::ErrorCatcher catcher(scene.Mapper);
   scene.Renderer->ResetCamera();
   scene.Window->Render();
@@ -40,7 +49,51 @@ int TestDOBadInput(int, char*[])
   vtkNew<vtkImageData> rgb;
   rgb->SetDimensions(8, 8, 8);
   rgb->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
-  failures += Expect("three components", rgb, "components");
+  failures += Expect("three dependent components", rgb, "IndependentComponents off",
+    [](dovrTest::Scene& scene) { scene.Property->IndependentComponentsOff(); });
+  vtkNew<vtkImageData> five;
+  five->SetDimensions(8, 8, 8);
+  five->AllocateScalars(VTK_FLOAT, 5);
+  failures += Expect("five components", five, "1 to 4");
+  vtkNew<vtkImageData> two;
+  two->SetDimensions(8, 8, 8);
+  two->AllocateScalars(VTK_FLOAT, 2);
+  failures += Expect("2D transfer function over two components", two, "single-component",
+    [](dovrTest::Scene& scene)
+    { scene.Property->SetTransferFunctionMode(vtkVolumeProperty::TF_2D); });
+
+  // A multi-volume with no member, and one whose second member has no data.
+  auto multi = [](int members)
+  {
+    return [members](dovrTest::Scene& scene)
+    {
+      vtkNew<vtkDirectionalOcclusionMultiVolume> prop;
+      prop->SetMapper(scene.Mapper);
+      for (int port = 0; port < members; ++port)
+      {
+        vtkNew<vtkVolume> member;
+        member->SetProperty(scene.Property);
+        prop->SetVolume(member, port);
+      }
+      scene.Renderer->RemoveVolume(scene.Volume);
+      scene.Renderer->AddVolume(prop);
+    };
+  };
+  vtkNew<vtkImageData> cube;
+  cube->SetDimensions(8, 8, 8);
+  cube->AllocateScalars(VTK_FLOAT, 1);
+  {
+    // An empty multi-volume has no bounds: VTK culls it, nothing is drawn.
+    dovrTest::Scene scene(cube, 48, 48);
+    multi(0)(scene);
+    scene.Window->Render();
+    if (scene.Mapper->GetLastNumberOfSlices() != 0)
+    {
+      std::cerr << "ERROR: an empty multi-volume drew slices\n";
+      ++failures;
+    }
+  }
+  failures += Expect("multi-volume member without data", cube, "No input on port 1", multi(2));
 
   vtkNew<vtkImageData> empty;
   failures += Expect("empty image", empty, "empty");

@@ -1,0 +1,243 @@
+// One volume of the sweep, instantiated once per volume with @V@ replaced by
+// its index (vtkDOShaderPrograms). Options, per volume:
+//   DOVR_COMPONENTS_@V@        1 to 4 components, stored normalised over each
+//                               component's range (direct RGB: over its type's)
+//   DOVR_INDEPENDENT_@V@       components classified apart, each with its own
+//                               transfer functions and weight (else dependent:
+//                               2 components colour + opacity, 4 RGB + opacity)
+//   DOVR_TF2D_@V@              2D transfer function, scalar x gradient magnitude
+//   DOVR_GRADIENT_OPACITY_@V@  gradient opacity tables
+// and for all volumes DOVR_GRADIENT (gradients computed), DOVR_MULTI (more
+// than one volume: each maps the frame's coordinates to its own and stops at
+// its own box) and, for volume 0 only, DOVR_BRICKS.
+
+uniform sampler3D volumeTexture@V@; // the volume, or its first brick
+uniform sampler2D colorOpacityTable@V@; // one row per independent component
+uniform vec2 scalarToTable@V@;    // table coordinate = s * x + y
+uniform vec4 extinctionScale@V@;  // per component: weight / ScalarOpacityUnitDistance
+
+#ifdef DOVR_MULTI
+uniform mat4 frameToVolume@V@;  // frame texture coordinates -> this volume's
+uniform vec3 volumeBoxMin@V@;   // its first and last voxel centres
+uniform vec3 volumeBoxMax@V@;
+uniform mat3 gradientToFrame@V@; // its index gradients -> the frame volume's
+#endif
+
+#ifdef DOVR_GRADIENT
+uniform vec3 texelSize@V@;
+#endif
+
+#ifdef DOVR_GRADIENT_OPACITY_@V@
+uniform mat3 gradientToWorld@V@;
+uniform sampler2D gradientOpacityTable@V@; // one row per independent component
+uniform vec4 gradientToTableScale@V@;      // per component
+uniform vec4 gradientToTableShift@V@;
+#endif
+
+#ifdef DOVR_TF2D_@V@
+uniform sampler2D transfer2D@V@; // x: normalised scalar, y: gradient magnitude
+uniform vec4 transfer2DMapping@V@; // x scale, x shift, y scale, y shift
+#endif
+
+#if @V@ == 0 && defined(DOVR_BRICKS)
+// A grid of bricks that share their boundary voxels: the brick holding the
+// sample's interpolation cell is chosen per sample.
+#if DOVR_BRICKS > 1
+uniform sampler3D volumeBrick1;
+#endif
+#if DOVR_BRICKS > 2
+uniform sampler3D volumeBrick2;
+#endif
+#if DOVR_BRICKS > 3
+uniform sampler3D volumeBrick3;
+#endif
+#if DOVR_BRICKS > 4
+uniform sampler3D volumeBrick4;
+#endif
+#if DOVR_BRICKS > 5
+uniform sampler3D volumeBrick5;
+#endif
+#if DOVR_BRICKS > 6
+uniform sampler3D volumeBrick6;
+#endif
+#if DOVR_BRICKS > 7
+uniform sampler3D volumeBrick7;
+#endif
+uniform vec3 volumeDimensions;
+uniform vec3 brickStep;               // voxel intervals per brick along each axis
+uniform vec3 brickCounts;             // bricks along each axis
+uniform vec3 brickScale[DOVR_BRICKS]; // volume texture coordinate -> brick's
+uniform vec3 brickShift[DOVR_BRICKS];
+
+vec4 sampleVolume@V@(vec3 p)
+{
+  vec3 b = clamp(floor((p * volumeDimensions - 0.5) / brickStep), vec3(0.0), brickCounts - 1.0);
+  int i = int(b.x + brickCounts.x * (b.y + brickCounts.y * b.z) + 0.5);
+  vec3 q = p * brickScale[i] + brickShift[i];
+  // Samplers cannot be indexed by a varying value in GLSL 1.50.
+#if DOVR_BRICKS > 1
+  if (i == 1)
+  {
+    return textureLod(volumeBrick1, q, 0.0);
+  }
+#endif
+#if DOVR_BRICKS > 2
+  if (i == 2)
+  {
+    return textureLod(volumeBrick2, q, 0.0);
+  }
+#endif
+#if DOVR_BRICKS > 3
+  if (i == 3)
+  {
+    return textureLod(volumeBrick3, q, 0.0);
+  }
+#endif
+#if DOVR_BRICKS > 4
+  if (i == 4)
+  {
+    return textureLod(volumeBrick4, q, 0.0);
+  }
+#endif
+#if DOVR_BRICKS > 5
+  if (i == 5)
+  {
+    return textureLod(volumeBrick5, q, 0.0);
+  }
+#endif
+#if DOVR_BRICKS > 6
+  if (i == 6)
+  {
+    return textureLod(volumeBrick6, q, 0.0);
+  }
+#endif
+#if DOVR_BRICKS > 7
+  if (i == 7)
+  {
+    return textureLod(volumeBrick7, q, 0.0);
+  }
+#endif
+  return textureLod(volumeTexture@V@, q, 0.0);
+}
+#else
+vec4 sampleVolume@V@(vec3 p)
+{
+  return textureLod(volumeTexture@V@, p, 0.0);
+}
+#endif
+
+#ifdef DOVR_GRADIENT
+// Central differences of every component, in normalised units per voxel
+// along each index axis: component c's gradient is (gx[c], gy[c], gz[c]).
+void indexGradients@V@(vec3 p, out vec4 gx, out vec4 gy, out vec4 gz)
+{
+  vec3 h = texelSize@V@;
+  gx = 0.5 * (sampleVolume@V@(p + vec3(h.x, 0.0, 0.0)) - sampleVolume@V@(p - vec3(h.x, 0.0, 0.0)));
+  gy = 0.5 * (sampleVolume@V@(p + vec3(0.0, h.y, 0.0)) - sampleVolume@V@(p - vec3(0.0, h.y, 0.0)));
+  gz = 0.5 * (sampleVolume@V@(p + vec3(0.0, 0.0, h.z)) - sampleVolume@V@(p - vec3(0.0, 0.0, h.z)));
+}
+#endif
+
+// Row of component c in the tables.
+float tableRow@V@(int c)
+{
+#ifdef DOVR_INDEPENDENT_@V@
+  return (float(c) + 0.5) / float(DOVR_COMPONENTS_@V@);
+#else
+  return 0.5;
+#endif
+}
+
+// Colour and extinction (optical depth per world unit) of volume @V@ at
+// frame texture position p; g gets the gradient that shades it, in the frame
+// volume's index units (zero when none is computed).
+vec4 classify@V@(vec3 p, out vec3 g)
+{
+  g = vec3(0.0);
+#ifdef DOVR_MULTI
+  p = (frameToVolume@V@ * vec4(p, 1.0)).xyz;
+  if (any(lessThan(p, volumeBoxMin@V@)) || any(greaterThan(p, volumeBoxMax@V@)))
+  {
+    return vec4(0.0);
+  }
+#endif
+  vec4 s = sampleVolume@V@(p);
+  if (any(isnan(s)))
+  {
+    return vec4(0.0); // NaN voxels (and what interpolates them) are empty
+  }
+  const int components = DOVR_COMPONENTS_@V@;
+#if defined(DOVR_INDEPENDENT_@V@)
+  const int classes = components;
+#else
+  const int classes = 1;
+#endif
+  // Colour and opacity per unit distance of each class (independent
+  // component, or the one dependent sample).
+  vec4 tf[4];
+  bool visible = false;
+  for (int c = 0; c < classes; ++c)
+  {
+#if defined(DOVR_INDEPENDENT_@V@) || DOVR_COMPONENTS_@V@ == 1
+    tf[c] = texture(colorOpacityTable@V@,
+      vec2(s[c] * scalarToTable@V@.x + scalarToTable@V@.y, tableRow@V@(c)));
+#elif DOVR_COMPONENTS_@V@ == 2
+    // Colour from the first component, opacity from the second.
+    tf[c] = vec4(
+      texture(colorOpacityTable@V@, vec2(s.x * scalarToTable@V@.x + scalarToTable@V@.y, 0.5)).rgb,
+      texture(colorOpacityTable@V@, vec2(s.y * scalarToTable@V@.x + scalarToTable@V@.y, 0.5)).a);
+#else
+    // RGB given directly, opacity from the last component.
+    tf[c] = vec4(s.rgb,
+      texture(colorOpacityTable@V@, vec2(s[components - 1] * scalarToTable@V@.x + scalarToTable@V@.y, 0.5)).a);
+#endif
+    visible = visible || tf[c].a > 0.0;
+  }
+#ifdef DOVR_TF2D_@V@
+  visible = true; // the 2D function decides, with the gradient
+#endif
+  if (!visible)
+  {
+    return vec4(0.0);
+  }
+#ifdef DOVR_GRADIENT
+  vec4 gx, gy, gz;
+  indexGradients@V@(p, gx, gy, gz);
+#endif
+  float extinction = 0.0;
+  vec3 color = vec3(0.0);
+  for (int c = 0; c < classes; ++c)
+  {
+    vec3 gc = vec3(0.0);
+#ifdef DOVR_GRADIENT
+    // A dependent sample is lit by its opacity component's gradient.
+    int k = classes > 1 ? c : components - 1;
+    gc = finiteGradient(vec3(gx[k], gy[k], gz[k]));
+#endif
+#ifdef DOVR_TF2D_@V@
+    tf[c] = texture(transfer2D@V@, vec2(s.x * transfer2DMapping@V@.x + transfer2DMapping@V@.y,
+      length(gc) * transfer2DMapping@V@.z + transfer2DMapping@V@.w));
+#endif
+#ifdef DOVR_GRADIENT_OPACITY_@V@
+    float magnitude = length(gradientToWorld@V@ * gc);
+    tf[c].a *= texture(gradientOpacityTable@V@,
+      vec2(magnitude * gradientToTableScale@V@[c] + gradientToTableShift@V@[c], tableRow@V@(c))).r;
+#endif
+    float e = opticalDepth(tf[c].a) * extinctionScale@V@[c];
+    extinction += e;
+    color += e * tf[c].rgb;
+    g += e * gc;
+  }
+  if (extinction <= 0.0)
+  {
+    g = vec3(0.0);
+    return vec4(0.0);
+  }
+  // Mixed by extinction: colour and shading normal of what absorbs most.
+  color /= extinction;
+  g /= extinction;
+#if defined(DOVR_MULTI) && @V@ > 0
+  g = gradientToFrame@V@ * g;
+#endif
+  return vec4(color, extinction);
+}

@@ -13,7 +13,11 @@ vtk_add_test_cxx(dovrCxxTests tests
   TestDOCameraInside.cxx
   TestDOOpaqueSphere.cxx
   TestDOShade.cxx
-  TestDOCropping.cxx)
+  TestDOCropping.cxx
+  TestDOTwoComponents.cxx
+  TestDOFourComponents.cxx
+  TestDOTransferFunction2D.cxx
+  TestDOMultiVolume.cxx)
 
 vtk_add_test_cxx(dovrCxxTests tests
   NO_VALID
@@ -35,7 +39,8 @@ vtk_add_test_cxx(dovrCxxTests tests
   TestDOStressScenes.cxx
   TestDOInvariants.cxx
   TestDOSkipping.cxx
-  TestDOLevelOfDetail.cxx)
+  TestDOLevelOfDetail.cxx
+  TestDOComponentsAndVolumes.cxx)
 
 vtk_test_cxx_executable(dovrCxxTests tests
   RENDERING_FACTORY

@@ -195,6 +195,26 @@ struct Scene
   }
 };
 
+/// Component 0 of each image (same structure), interleaved into one image of
+/// that many components of type `vtkType`.
+inline vtkSmartPointer<vtkImageData> Interleave(
+  const std::vector<vtkImageData*>& parts, int vtkType)
+{
+  auto out = vtkSmartPointer<vtkImageData>::New();
+  out->CopyStructure(parts[0]);
+  out->AllocateScalars(vtkType, static_cast<int>(parts.size()));
+  vtkDataArray* target = out->GetPointData()->GetScalars();
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    for (size_t c = 0; c < parts.size(); ++c)
+    {
+      target->SetComponent(
+        i, static_cast<int>(c), parts[c]->GetPointData()->GetScalars()->GetComponent(i, 0));
+    }
+  }
+  return out;
+}
+
 inline double Mean(const std::vector<float>& v)
 {
   double sum = 0.0;

@@ -60,3 +60,16 @@ target_link_libraries(dovr-skip-bench
     VTK::glew)
 target_compile_options(dovr-skip-bench PRIVATE ${DOVR_WARNING_FLAGS})
 vtk_module_autoinit(TARGETS dovr-skip-bench MODULES VTK::RenderingOpenGL2 VTK::IOImage)
+
+# What more volumes (one multi-volume) and more components cost, on one
+# screen footprint. A program, not a test: run it with scripts/bench-multi.sh.
+add_executable(dovr-multi-bench dovr-multi-bench.cxx)
+target_link_libraries(dovr-multi-bench
+  PRIVATE
+    DOVR::DirectionalOcclusion
+    dovrExampleSupport
+    VTK::RenderingOpenGL2
+    VTK::opengl
+    VTK::glew)
+target_compile_options(dovr-multi-bench PRIVATE ${DOVR_WARNING_FLAGS})
+vtk_module_autoinit(TARGETS dovr-multi-bench MODULES VTK::RenderingOpenGL2 VTK::IOImage)

@@ -41,6 +41,7 @@ find_package(VTK REQUIRED
     ImagingCore
     InteractionStyle
     InteractionWidgets
+    RenderingFreeType
     FiltersSources
     ChartsCore
     ViewsContext2D

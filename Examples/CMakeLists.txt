@@ -3,16 +3,30 @@
 
 find_package(OpenEXR REQUIRED)
 
-# Readers and transfer-function presets, shared with the benchmarks.
+# Readers and transfer-function presets, shared with the benchmarks, and the
+# interactive viewer of dovr-render --interactive (dovrViewer.h), shared with
+# its test (Testing/Cxx/TestDOViewerInteraction.cxx).
 add_library(dovrExampleSupport STATIC
   dovrInput.cxx
   dovrInput.h
   dovrPresets.cxx
-  dovrPresets.h)
+  dovrPresets.h
+  dovrViewer.cxx
+  dovrViewer.h)
 target_include_directories(dovrExampleSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(dovrExampleSupport
   PUBLIC VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore
-  PRIVATE VTK::CommonExecutionModel VTK::ImagingCore VTK::IOImage VTK::IOXML)
+  PRIVATE
+    DOVR::DirectionalOcclusion
+    VTK::CommonExecutionModel
+    VTK::ImagingCore
+    VTK::IOImage
+    VTK::IOXML
+    VTK::InteractionStyle
+    VTK::InteractionWidgets
+    VTK::RenderingFreeType
+    VTK::RenderingOpenGL2
+    VTK::RenderingVolume)
 target_compile_options(dovrExampleSupport PRIVATE ${DOVR_WARNING_FLAGS})
 
 add_executable(dovr-render

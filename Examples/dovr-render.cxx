@@ -6,24 +6,19 @@
 #include "dovrInput.h"
 #include "dovrOptions.h"
 #include "dovrPresets.h"
+#include "dovrViewer.h"
 
 #include "vtkDirectionalOcclusionVolumeMapper.h"
 
-#include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
-#include "vtkCommand.h"
 #include "vtkErrorCode.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
-#include "vtkImplicitPlaneRepresentation.h"
-#include "vtkImplicitPlaneWidget2.h"
-#include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkNew.h"
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
 #include "vtkPNGWriter.h"
 #include "vtkPlane.h"
 #include "vtkPointData.h"
-#include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
@@ -258,14 +253,6 @@ void SetUpCamera(vtkRenderer* renderer, const Options& opt)
   renderer->ResetCameraClippingRange();
 }
 
-// Keeps the widget's plane, one of the mapper's clipping planes, in step.
-void OnPlaneMoved(vtkObject* caller, unsigned long, void* clientData, void*)
-{
-  auto* widget = static_cast<vtkImplicitPlaneWidget2*>(caller);
-  auto* rep = static_cast<vtkImplicitPlaneRepresentation*>(widget->GetRepresentation());
-  rep->GetPlane(static_cast<vtkPlane*>(clientData));
-}
-
 std::string Format(const char* format, double v)
 {
   char text[64];
@@ -365,38 +352,17 @@ int Run(const Options& opt)
   window->AddRenderer(renderer);
   SetUpCamera(renderer, opt);
 
-  // Interaction (set up before the first render opens the window).
+  // Interaction (set up before the first render opens the window):
+  // dovrViewer.h has the keys.
   vtkNew<vtkRenderWindowInteractor> interactor;
-  vtkNew<vtkInteractorStyleTrackballCamera> style;
-  vtkNew<vtkImplicitPlaneRepresentation> planeRep;
-  vtkNew<vtkImplicitPlaneWidget2> planeWidget;
-  vtkNew<vtkPlane> widgetPlane;
-  vtkNew<vtkCallbackCommand> planeMoved;
+  std::unique_ptr<dovr::Viewer> viewer;
   if (opt.Interactive)
   {
     interactor->SetRenderWindow(window);
-    interactor->SetInteractorStyle(style);
-    double bounds[6];
-    volume->GetBounds(bounds);
-    planeRep->SetPlaceFactor(1.0);
-    planeRep->PlaceWidget(bounds);
-    planeRep->SetOrigin(
-      0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5]));
-    // Facing the default camera and keeping the front half: pushing the plane
-    // peels the head from the face inwards.
-    planeRep->SetNormal(0.0, 1.0, 0.0);
-    planeRep->GetPlaneProperty()->SetOpacity(0.2);
-    planeRep->OutlineTranslationOff();
-    planeRep->ScaleEnabledOff();
-    planeRep->GetPlane(widgetPlane);
-    mapper->AddClippingPlane(widgetPlane);
-    planeWidget->SetInteractor(interactor);
-    planeWidget->SetRepresentation(planeRep);
-    planeMoved->SetCallback(OnPlaneMoved);
-    planeMoved->SetClientData(widgetPlane.Get());
-    planeWidget->AddObserver(vtkCommand::InteractionEvent, planeMoved);
     interactor->Initialize();
-    planeWidget->On();
+    viewer = std::make_unique<dovr::Viewer>(
+      renderer, volume, mapper, doMapper, range, spacing, presetName);
+    viewer->SetUp(interactor);
   }
 
   window->Render();
@@ -469,6 +435,7 @@ int Run(const Options& opt)
   }
   if (opt.Interactive)
   {
+    std::cout << dovr::Viewer::GetHelpText() << std::flush;
     interactor->Start();
   }
   return 0;

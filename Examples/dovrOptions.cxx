@@ -76,9 +76,25 @@ Modes
                       frame, glFinish after each; the last line printed is
                       "ms/frame median=X min=Y frames=N". -o is written at
                       the end only if given.
-  --interactive       trackball camera and a clipping-plane widget (adds one
-                      clipping plane); -o, if given, is written from the
-                      first frame
+  --interactive       open a window to explore the volume: trackball camera
+                      (left drag rotates, middle pans, right or wheel
+                      zooms) and a clipping-plane widget through the
+                      centre (one more clipping plane; drag the plane to
+                      push it, its arrow to turn it). The text at the
+                      bottom shows ms/frame and the settings. While a
+                      button is down the window asks for 10 frames/s and
+                      the do mapper spreads its slices to keep up; at
+                      rest it renders at full quality. Keys:
+                        , .   cone angle -/+ 5 degrees, 0..89 (do only)
+                        [ ]   sample distance finer/coarser (x 1/1.25, x 1.25)
+                        o     occlusion mode disk blur/straight lines (do only)
+                        d     directional occlusion on/off (do only)
+                        n N   next/previous preset (colour and opacity; the
+                              --tf layer goes, shading stays)
+                        x z   add (at most 4) / remove the last plane widget
+                        h     list the keys;  r reset the camera;  q quit
+                      -o, if given, is written from the first frame (with
+                      the widget and the text)
   -h, --help          show this text
 
 On success prints "wrote FILE (WxH, mapper=M, slices=S, sample-distance=D)"

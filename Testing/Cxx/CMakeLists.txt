@@ -4,6 +4,12 @@
 set(DOVR_DATA_DIR "$ENV{DOVR_DATA_DIR}" CACHE PATH
   "Folder with the fetched volumes (scripts/fetch-data.sh); empty: ~/.cache/dovr")
 
+# The viewer of dovr-render --interactive lives in Examples/ (dovrExampleSupport).
+set(dovr_viewer_tests)
+if (DOVR_BUILD_EXAMPLES)
+  set(dovr_viewer_tests TestDOViewerInteraction.cxx)
+endif ()
+
 vtk_add_test_cxx(dovrCxxTests tests
   TestDOCTHead.cxx
   TestDOOff.cxx
@@ -35,13 +41,17 @@ vtk_add_test_cxx(dovrCxxTests tests
   TestDOStressScenes.cxx
   TestDOInvariants.cxx
   TestDOSkipping.cxx
-  TestDOLevelOfDetail.cxx)
+  TestDOLevelOfDetail.cxx
+  ${dovr_viewer_tests})
 
 vtk_test_cxx_executable(dovrCxxTests tests
   RENDERING_FACTORY
   DISABLE_FLOATING_POINT_EXCEPTIONS)
 target_compile_options(dovrCxxTests PRIVATE ${DOVR_WARNING_FLAGS})
 target_link_libraries(dovrCxxTests PRIVATE glm::glm dovrAccuracy VTK::opengl VTK::glew)
+if (DOVR_BUILD_EXAMPLES)
+  target_link_libraries(dovrCxxTests PRIVATE dovrExampleSupport VTK::InteractionWidgets)
+endif ()
 
 get_property(dovr_tests DIRECTORY PROPERTY TESTS)
 if (DOVR_DATA_DIR)

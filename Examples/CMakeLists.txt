@@ -69,11 +69,27 @@ vtk_module_autoinit(
   TARGETS dovr-render
   MODULES ${dovr_render_vtk_modules})
 
-install(TARGETS dovr-render RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+# dovr-multivolume: a CT and a segmentation made from it, in one multi-volume.
+add_executable(dovr-multivolume dovr-multivolume.cxx)
+target_link_libraries(dovr-multivolume
+  PRIVATE
+    DOVR::DirectionalOcclusion
+    dovrExampleSupport
+    ${dovr_render_vtk_modules})
+target_compile_options(dovr-multivolume PRIVATE ${DOVR_WARNING_FLAGS})
+vtk_module_autoinit(
+  TARGETS dovr-multivolume
+  MODULES ${dovr_render_vtk_modules})
+
+install(TARGETS dovr-render dovr-multivolume RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 
 if (DOVR_BUILD_TESTING)
   # Good and bad command lines; the script says what each case checks.
   add_test(NAME dovr-render-cli
     COMMAND bash "${PROJECT_SOURCE_DIR}/Testing/CLI/TestDovrRender.sh" "$<TARGET_FILE:dovr-render>")
   set_tests_properties(dovr-render-cli PROPERTIES TIMEOUT 300)
+  add_test(NAME dovr-multivolume-cli
+    COMMAND bash "${PROJECT_SOURCE_DIR}/Testing/CLI/TestDovrMultivolume.sh"
+      "$<TARGET_FILE:dovr-multivolume>")
+  set_tests_properties(dovr-multivolume-cli PROPERTIES TIMEOUT 300)
 endif ()

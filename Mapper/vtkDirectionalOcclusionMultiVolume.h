@@ -22,10 +22,13 @@
  * Ports must be filled from 0 on without gaps; at most
  * vtkDirectionalOcclusionVolumeMapper::MaximumNumberOfVolumes. The prop's own
  * matrix is not used (move the members instead); its bounds are those of all
- * members together. Shading (on or off and the Phong coefficients), the
- * interpolation type and the mapper's clipping planes and cropping (in the
- * first volume's data coordinates) apply to all members alike; each member's
- * transfer functions, component weights and unit distance are its own.
+ * members together. Shading (on or off and the Phong coefficients, from the
+ * first member's property) and the mapper's clipping planes and cropping (in
+ * the first volume's data coordinates) apply to all members alike; each
+ * member's transfer functions, components, weights, unit distance and
+ * interpolation type are its own. Only the first volume may be split into
+ * bricks, and empty-space skipping and the prefiltered occlusion extinction
+ * are off while more than one volume is drawn.
  * docs/multivolume.md compares this with separate volumes and mappers, which
  * VTK depth-sorts and composites one after another.
  */

@@ -152,58 +152,91 @@ bool vtkDirectionalOcclusionVolumeMapper::UpdateResources(
     }
   }
 
-  vtkDOVolumeTexture* volume = this->VolumeTextures[0];
-  vtkDOTransferFunctionTables* tables = this->TableSets[0];
-  const FrameVolume& first = this->FrameVolumes[0];
-  const vtkMTimeType scalarsTime = std::max(first.Scalars->GetMTime(), first.Image->GetMTime());
-  const int* dims = volume->GetDimensions();
-  std::vector<std::array<double, 2>> ranges;
-  for (int c = 0; c < volume->GetNumberOfComponents(); ++c)
+  for (int v = 0; v < count; ++v)
   {
-    ranges.push_back({ volume->GetScalarRange(c)[0], volume->GetScalarRange(c)[1] });
+    vtkDOVolumeTexture* volume = this->VolumeTextures[v];
+    const FrameVolume& frame = this->FrameVolumes[v];
+    std::vector<std::array<double, 2>> ranges;
+    for (int c = 0; c < volume->GetNumberOfComponents(); ++c)
+    {
+      ranges.push_back({ volume->GetScalarRange(c)[0], volume->GetScalarRange(c)[1] });
+    }
+    if (!this->EmptySpaces[v]->Update(context, frame.Scalars, volume->GetDimensions(),
+          std::max(frame.Scalars->GetMTime(), frame.Image->GetMTime()), ranges,
+          this->TableSets[v]->GetOpacityChannels(), this->TableSets[v]->GetBuildTime()))
+    {
+      return false;
+    }
   }
-  const vtkMTimeType tablesTime = tables->GetBuildTime();
-  return this->EmptySpace->Update(context, first.Scalars, dims, scalarsTime, ranges,
-           tables->GetOpacityChannels(), tablesTime) &&
-    (!this->UsesPrefilteredExtinction() ||
-      this->Extinction->Update(context, first.Scalars, dims, scalarsTime,
-        tables->GetOpacityChannels()[0].Values, volume->GetScalarRange(0), tablesTime)) &&
-    this->Buffers->Allocate(context, size[0], size[1], this->RunsOcclusionPasses(), occlusionFactor,
-      this->StackDepth(size, occlusionFactor), std::max(1, this->LineDirections() / 4),
-      this->LineDirections() > 0 ? 4 : 1);
+  if (this->UsesPrefilteredExtinction())
+  {
+    for (int v = 0; v < count; ++v)
+    {
+      const FrameVolume& frame = this->FrameVolumes[v];
+      vtkDOTransferFunctionTables* t = this->TableSets[v];
+      if (!this->Extinctions[v]->Update(context, frame.Scalars,
+            this->VolumeTextures[v]->GetDimensions(),
+            std::max(frame.Scalars->GetMTime(), frame.Image->GetMTime()),
+            t->GetOpacityChannels()[0].Values, this->VolumeTextures[v]->GetScalarRange(0),
+            t->GetBuildTime()))
+      {
+        return false;
+      }
+    }
+  }
+  return this->Buffers->Allocate(context, size[0], size[1], this->RunsOcclusionPasses(),
+    occlusionFactor, this->StackDepth(size, occlusionFactor),
+    std::max(1, this->LineDirections() / 4), this->LineDirections() > 0 ? 4 : 1);
 }
 
 bool vtkDirectionalOcclusionVolumeMapper::UsesPrefilteredExtinction()
 {
-  // Only for one single-component volume with a 1D transfer function.
-  vtkDOTransferFunctionTables* tables = this->TableSets[0];
-  if (!this->RunsOcclusionPasses() || this->OcclusionImageSampleDistance < 2 ||
-    tables->GetUsesGradientOpacity() || tables->GetUsesTransferFunction2D() ||
-    this->FrameVolumes.size() != 1 || this->VolumeTextures[0]->GetNumberOfComponents() != 1)
+  // Only for single-component volumes with a 1D transfer function (the
+  // block means are of one opacity), every volume of the frame alike.
+  if (!this->RunsOcclusionPasses() || this->OcclusionImageSampleDistance < 2)
   {
     return false;
   }
-  // The blocks' texture is one brick: too large, and the occlusion passes
-  // point-sample the volume instead.
-  const int* dims = this->VolumeTextures[0]->GetDimensions();
-  const int f = vtkDOExtinctionVolume::Factor;
-  const int maxSide = this->Context ? vtkTextureObject::GetMaximumTextureSize3D(this->Context) : 0;
-  double bytes = 4.0;
-  for (int a = 0; a < 3; ++a)
+  for (size_t v = 0; v < this->FrameVolumes.size(); ++v)
   {
-    const int blocks = (dims[a] + f - 1) / f;
-    if (maxSide > 0 && blocks > maxSide)
+    vtkDOTransferFunctionTables* tables = this->TableSets[v];
+    if (tables->GetUsesGradientOpacity() || tables->GetUsesTransferFunction2D() ||
+      this->VolumeTextures[v]->GetNumberOfComponents() != 1)
     {
       return false;
     }
-    bytes *= blocks;
+    // The blocks' texture is one brick: too large, and the occlusion passes
+    // point-sample the volume instead.
+    const int* dims = this->VolumeTextures[v]->GetDimensions();
+    const int f = vtkDOExtinctionVolume::Factor;
+    const int maxSide =
+      this->Context ? vtkTextureObject::GetMaximumTextureSize3D(this->Context) : 0;
+    double bytes = 4.0;
+    for (int a = 0; a < 3; ++a)
+    {
+      const int blocks = (dims[a] + f - 1) / f;
+      if (maxSide > 0 && blocks > maxSide)
+      {
+        return false;
+      }
+      bytes *= blocks;
+    }
+    if (bytes > this->BrickMemoryLimit * 1024.0 * 1024.0)
+    {
+      return false;
+    }
   }
-  return bytes <= this->BrickMemoryLimit * 1024.0 * 1024.0;
+  return true;
 }
 
 int vtkDirectionalOcclusionVolumeMapper::GetNumberOfBlocks()
 {
-  return this->EmptySpace->GetNumberOfBlocks();
+  int blocks = 0;
+  for (size_t v = 0; v < std::max<size_t>(1, this->FrameVolumes.size()); ++v)
+  {
+    blocks += this->EmptySpaces[v]->GetNumberOfBlocks();
+  }
+  return blocks;
 }
 
 int vtkDirectionalOcclusionVolumeMapper::GetNumberOfBricks()
@@ -456,13 +489,15 @@ void vtkDirectionalOcclusionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vo
   }
 
   // Several volumes: the slices cover the box around all of them, in the
-  // first one's texture coordinates, and only the first has a block grid.
+  // first one's texture coordinates (the frame).
   const bool multiple = this->FrameVolumes.size() > 1;
-  double contentBox[6];
-  const bool hasContent = multiple || this->EmptySpace->GetOccupiedBox(contentBox);
+  std::array<double, 6> contentBox;
+  const bool hasContent = this->ComputeFrameBox(true, contentBox);
   if (multiple)
   {
-    geometry->SetFrameBox(this->ComputeFrameBox().data());
+    std::array<double, 6> frameBox;
+    this->ComputeFrameBox(false, frameBox);
+    geometry->SetFrameBox(frameBox.data());
   }
   if (this->TightSlicing)
   {
@@ -473,9 +508,13 @@ void vtkDirectionalOcclusionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vo
     geometry->Update(this->FrameVolumes[0].Image, this->FrameVolumes[0].Volume->GetMatrix(),
       ren->GetActiveCamera(), ren->GetTiledAspectRatio(), size, sampleDistance,
       this->MaximumNumberOfSlices, occlusionFactor,
-      this->EmptySpaceSkipping && !multiple ? contentBox : nullptr,
+      this->EmptySpaceSkipping ? contentBox.data() : nullptr,
       this->RunsOcclusionPasses() ? this->OcclusionStride() : 1);
-  this->LastNumberOfEmptyBlocks = this->EmptySpace->GetNumberOfEmptyBlocks();
+  this->LastNumberOfEmptyBlocks = 0;
+  for (size_t v = 0; v < this->FrameVolumes.size(); ++v)
+  {
+    this->LastNumberOfEmptyBlocks += this->EmptySpaces[v]->GetNumberOfEmptyBlocks();
+  }
   if (visible && geometry->GetSliceSpacing() > sampleDistance * 1.000001 && !this->WarnedSliceLimit)
   {
     vtkWarningMacro("MaximumNumberOfSlices (" << this->MaximumNumberOfSlices
@@ -525,24 +564,45 @@ void vtkDirectionalOcclusionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vo
   }
 }
 
-std::array<double, 6> vtkDirectionalOcclusionVolumeMapper::ComputeFrameBox() const
+bool vtkDirectionalOcclusionVolumeMapper::ComputeFrameBox(
+  bool occupied, std::array<double, 6>& box) const
 {
-  // Every volume's voxel box, mapped into the first volume's texture space.
-  std::array<double, 6> box = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
-    -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  // Every volume's voxel box (or the box of its occupied blocks), mapped into
+  // the first volume's texture space.
+  box = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
+    -VTK_DOUBLE_MAX };
+  bool any = false;
   for (size_t v = 0; v < this->FrameVolumes.size(); ++v)
   {
-    const glm::dmat4 volumeToFrame = glm::inverse(
-      TextureToTexture(this->FrameVolumes[0].Image, this->FrameVolumes[0].Volume->GetMatrix(),
-        this->FrameVolumes[v].Image, this->FrameVolumes[v].Volume->GetMatrix()));
+    const FrameVolume& frame = this->FrameVolumes[0];
+    const FrameVolume& own = this->FrameVolumes[v];
     int dims[3];
-    this->FrameVolumes[v].Image->GetDimensions(dims);
+    own.Image->GetDimensions(dims);
+    double local[6];
+    if (occupied)
+    {
+      if (!this->EmptySpaces[v]->GetOccupiedBox(local))
+      {
+        continue;
+      }
+    }
+    else
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        local[a] = 0.5 / dims[a];
+        local[a + 3] = 1.0 - 0.5 / dims[a];
+      }
+    }
+    any = true;
+    const glm::dmat4 volumeToFrame =
+      TextureToTexture(own.Image, own.Volume->GetMatrix(), frame.Image, frame.Volume->GetMatrix());
     for (int corner = 0; corner < 8; ++corner)
     {
       glm::dvec4 p(1.0);
       for (int a = 0; a < 3; ++a)
       {
-        p[a] = ((corner >> a) & 1) ? 1.0 - 0.5 / dims[a] : 0.5 / dims[a];
+        p[a] = local[a + (((corner >> a) & 1) ? 3 : 0)];
       }
       const glm::dvec4 q = volumeToFrame * p;
       for (int a = 0; a < 3; ++a)
@@ -552,7 +612,7 @@ std::array<double, 6> vtkDirectionalOcclusionVolumeMapper::ComputeFrameBox() con
       }
     }
   }
-  return box;
+  return any;
 }
 
 void vtkDirectionalOcclusionVolumeMapper::SetVolumeUniforms(
@@ -570,6 +630,12 @@ void vtkDirectionalOcclusionVolumeMapper::SetVolumeUniforms(
   const float scalarToTable[2] = { scale, shift };
   program->SetUniform2f(name("scalarToTable").c_str(), scalarToTable);
   program->SetUniform4f(name("extinctionScale").c_str(), tables->GetExtinctionScales().data());
+  vtkDOEmptySpaceGrid* grid = this->EmptySpaces[v];
+  program->SetUniformi(name("occupancyTexture").c_str(), grid->GetTexture()->GetTextureUnit());
+  float blockScale[3], inverseBlocks[3];
+  grid->GetShaderScales(blockScale, inverseBlocks);
+  program->SetUniform3f(name("blockScale").c_str(), blockScale);
+  program->SetUniform3f(name("inverseBlocks").c_str(), inverseBlocks);
 
   const int* dims = volume->GetDimensions();
   glm::dmat3 gradientToWorld = geometry->GetIndexGradientToWorld();
@@ -669,11 +735,6 @@ void vtkDirectionalOcclusionVolumeMapper::SetCommonUniforms(vtkShaderProgram* pr
   {
     this->SetVolumeUniforms(program, geometry, static_cast<int>(v), gradient);
   }
-  program->SetUniformi("occupancyTexture", this->EmptySpace->GetTexture()->GetTextureUnit());
-  float blockScale[3], inverseBlocks[3];
-  this->EmptySpace->GetShaderScales(blockScale, inverseBlocks);
-  program->SetUniform3f("blockScale", blockScale);
-  program->SetUniform3f("inverseBlocks", inverseBlocks);
   SetVec3(program, "boxMin", geometry->GetTextureBoxMin());
   SetVec3(program, "boxMax", geometry->GetTextureBoxMax());
   program->SetUniformf("sliceSpacing", static_cast<float>(geometry->GetSliceSpacing()));
@@ -752,8 +813,11 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
   features.Bricks = this->VolumeTextures[0]->GetNumberOfBricks();
   features.ViewOcclusion = this->DirectionalOcclusion && !occlusion;
   // With (nearly) no empty block, the per-sample block test only costs.
+  // Several volumes keep only the slices cut to their occupied blocks: their
+  // grids do not line up, so rays cannot jump, and testing every sample
+  // against every grid cost more than it saved (2 CT heads: 785 -> 1065 ms).
   features.EmptySpaceSkipping = this->EmptySpaceSkipping && this->FrameVolumes.size() == 1 &&
-    this->EmptySpace->GetNumberOfEmptyBlocks() > 0.05 * this->EmptySpace->GetNumberOfBlocks();
+    this->LastNumberOfEmptyBlocks > 0.05 * this->GetNumberOfBlocks();
 
   vtkOpenGLQuadHelper* occlusionQuad =
     occlusion ? this->Programs->BindOcclusionProgram(context, features) : nullptr;
@@ -771,8 +835,8 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
   state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 
   vtkDOOcclusionBuffers* buffers = this->Buffers;
-  std::vector<vtkTextureObject*> textures = { this->EmptySpace->GetTexture(),
-    buffers->GetDepthTexture(), buffers->GetEyeTexture(0), buffers->GetEyeTexture(1) };
+  std::vector<vtkTextureObject*> textures = { buffers->GetDepthTexture(), buffers->GetEyeTexture(0),
+    buffers->GetEyeTexture(1) };
   for (int b = 1; b < features.Bricks; ++b)
   {
     textures.push_back(this->VolumeTextures[0]->GetTexture(b));
@@ -781,6 +845,7 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
   {
     vtkDOTransferFunctionTables* tables = this->TableSets[v];
     textures.push_back(this->VolumeTextures[v]->GetTexture(0));
+    textures.push_back(this->EmptySpaces[v]->GetTexture());
     textures.push_back(tables->GetColorOpacityTexture());
     textures.push_back(tables->GetGradientOpacityTexture());
     if (tables->GetUsesTransferFunction2D())
@@ -790,7 +855,10 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
   }
   if (features.PrefilteredExtinction)
   {
-    textures.push_back(this->Extinction->GetTexture());
+    for (size_t v = 0; v < this->FrameVolumes.size(); ++v)
+    {
+      textures.push_back(this->Extinctions[v]->GetTexture());
+    }
   }
   if (occlusion)
   {
@@ -883,12 +951,14 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
         "occlusionPathScale", static_cast<float>(vtkDOConeKernel::MeanSecant(theta)));
     }
     SetMat3(program, "eyeToTexture", geometry->GetEyeToTextureLinear());
-    if (features.PrefilteredExtinction)
+    for (size_t v = 0; features.PrefilteredExtinction && v < this->FrameVolumes.size(); ++v)
     {
-      program->SetUniformi("extinctionTexture", this->Extinction->GetTexture()->GetTextureUnit());
+      const std::string i = std::to_string(v);
+      program->SetUniformi(
+        ("extinctionTexture" + i).c_str(), this->Extinctions[v]->GetTexture()->GetTextureUnit());
       float scale3[3];
-      this->Extinction->GetTextureScale(scale3);
-      program->SetUniform3f("extinctionTextureScale", scale3);
+      this->Extinctions[v]->GetTextureScale(scale3);
+      program->SetUniform3f(("extinctionTextureScale" + i).c_str(), scale3);
     }
     // One texel beyond the rectangle, for the eye pass's bilinear reads. (A
     // margin of the cone's whole sideways reach was tried: on the CT head it
@@ -1148,8 +1218,14 @@ void vtkDirectionalOcclusionVolumeMapper::ReleaseGraphicsResources(vtkWindow* wi
     this->VolumeTextures[v]->ReleaseGraphicsResources(window);
     this->TableSets[v]->ReleaseGraphicsResources(window);
   }
-  this->EmptySpace->ReleaseGraphicsResources(window);
-  this->Extinction->ReleaseGraphicsResources(window);
+  for (auto& grid : this->EmptySpaces)
+  {
+    grid->ReleaseGraphicsResources(window);
+  }
+  for (auto& extinction : this->Extinctions)
+  {
+    extinction->ReleaseGraphicsResources(window);
+  }
   this->Buffers->ReleaseGraphicsResources(window);
   this->Programs->ReleaseGraphicsResources(window);
   if (this->SaturationQuery)

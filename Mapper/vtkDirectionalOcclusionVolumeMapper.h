@@ -381,8 +381,9 @@ private:
   bool CollectVolumes(vtkVolume* vol);
   bool ValidateInput(vtkImageData* input, vtkVolume* vol, int port);
   double ComputeSampleDistance() const;
-  // All volumes' voxel boxes together, in the frame's texture coordinates.
-  std::array<double, 6> ComputeFrameBox() const;
+  // All volumes' voxel boxes (or boxes of occupied blocks) together, in the
+  // frame's texture coordinates; false when no volume has any.
+  bool ComputeFrameBox(bool occupied, std::array<double, 6>& box) const;
   bool UsesPrefilteredExtinction();
   // Whether occlusion passes run: occlusion on and a cone wider than 0.
   bool RunsOcclusionPasses() const;
@@ -410,8 +411,8 @@ private:
   vtkNew<vtkDOOcclusionBuffers> Buffers;
   vtkNew<vtkDOShaderPrograms> Programs;
   vtkNew<vtkDOConeKernel> Kernel;
-  vtkNew<vtkDOEmptySpaceGrid> EmptySpace;
-  vtkNew<vtkDOExtinctionVolume> Extinction;
+  std::array<vtkNew<vtkDOEmptySpaceGrid>, MaximumNumberOfVolumes> EmptySpaces;
+  std::array<vtkNew<vtkDOExtinctionVolume>, MaximumNumberOfVolumes> Extinctions;
   vtkWeakPointer<vtkOpenGLRenderWindow> Context;
   vtkNew<vtkImageData> FloatImage;
   unsigned int SaturationQuery = 0;

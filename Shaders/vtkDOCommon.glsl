@@ -19,24 +19,56 @@ uniform float croppingPlanes[6]; // texture space xmin, xmax, ymin, ymax, zmin, 
 uniform int croppingFlags;       // bit r set: region r (of 27) is visible
 #endif
 
-uniform sampler3D occupancyTexture; // one texel per block: anything visible there?
-uniform vec3 blockScale;            // texture coordinate -> block coordinate
-uniform vec3 inverseBlocks;         // block coordinate -> occupancy texture coordinate
+// 1 - exp(-x) for x >= 0 (-expm1(-x)), with a series where it would cancel.
+float oneMinusExp(float x)
+{
+  return x < 1.0e-3 ? x * (1.0 - x * (0.5 - x / 6.0)) : 1.0 - exp(-x);
+}
 
+// Optical depth of opacity a per unit distance, -log(1 - a) (-log1p(-a)).
+float opticalDepth(float a)
+{
+  a = clamp(a, 0.0, 0.999999);
+  return a < 1.0e-3 ? a * (1.0 + a * (0.5 + a / 3.0)) : -log(1.0 - a);
+}
+
+// A gradient, or zero where it is undefined (beside a NaN voxel).
+vec3 finiteGradient(vec3 g)
+{
+  return any(isnan(g)) || any(isinf(g)) ? vec3(0.0) : g;
+}
+
+//DOVR::Volumes
+
+// Whether some volume's block holding p has anything visible.
 bool isOccupied(vec3 p)
 {
 #ifdef DOVR_EMPTY_SPACE_SKIPPING
-  return texture(occupancyTexture, p * blockScale * inverseBlocks).r > 0.0;
+  bool occupied = isOccupied0(p);
+#if DOVR_VOLUMES > 1
+  occupied = occupied || isOccupied1(p);
+#endif
+#if DOVR_VOLUMES > 2
+  occupied = occupied || isOccupied2(p);
+#endif
+#if DOVR_VOLUMES > 3
+  occupied = occupied || isOccupied3(p);
+#endif
+  return occupied;
 #else
   return true;
 #endif
 }
 
 // Steps of `texStep` after which the ray leaves the block holding p (>= 0).
+// The blocks of several volumes do not line up: then every sample is tested.
 int stepsInBlock(vec3 p, vec3 texStep)
 {
-  vec3 q = p * blockScale;
-  vec3 d = texStep * blockScale;
+#ifdef DOVR_MULTI
+  return 0;
+#else
+  vec3 q = p * blockScale0;
+  vec3 d = texStep * blockScale0;
   float t = 1.0e30;
   for (int a = 0; a < 3; ++a)
   {
@@ -50,19 +82,7 @@ int stepsInBlock(vec3 p, vec3 texStep)
     }
   }
   return max(0, int(ceil(t)) - 1);
-}
-
-// 1 - exp(-x) for x >= 0 (-expm1(-x)), with a series where it would cancel.
-float oneMinusExp(float x)
-{
-  return x < 1.0e-3 ? x * (1.0 - x * (0.5 - x / 6.0)) : 1.0 - exp(-x);
-}
-
-// Optical depth of opacity a per unit distance, -log(1 - a) (-log1p(-a)).
-float opticalDepth(float a)
-{
-  a = clamp(a, 0.0, 0.999999);
-  return a < 1.0e-3 ? a * (1.0 + a * (0.5 + a / 3.0)) : -log(1.0 - a);
+#endif
 }
 
 
@@ -101,13 +121,23 @@ bool isVisibleSample(vec3 p)
   return insideCropping(p);
 }
 
-// A gradient, or zero where it is undefined (beside a NaN voxel).
-vec3 finiteGradient(vec3 g)
+#ifdef DOVR_PREFILTERED_EXTINCTION
+// The volumes' prefiltered extinctions, added.
+float prefilteredExtinction(vec3 p)
 {
-  return any(isnan(g)) || any(isinf(g)) ? vec3(0.0) : g;
+  float e = prefilteredExtinction0(p);
+#if DOVR_VOLUMES > 1
+  e += prefilteredExtinction1(p);
+#endif
+#if DOVR_VOLUMES > 2
+  e += prefilteredExtinction2(p);
+#endif
+#if DOVR_VOLUMES > 3
+  e += prefilteredExtinction3(p);
+#endif
+  return e;
 }
-
-//DOVR::Volumes
+#endif
 
 // Colour and extinction (optical depth per world unit) at frame position p,
 // of all volumes together: extinctions add, and colour and shading gradient

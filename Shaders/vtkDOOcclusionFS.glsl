@@ -53,13 +53,6 @@ uniform vec2 kernelScale;                  // disk radius in texture units (x, y
 uniform float occlusionPathScale;          // mean secant over the cone
 #endif
 
-#ifdef DOVR_PREFILTERED_EXTINCTION
-// Optical depth per unit distance, averaged over 2^3 voxels (the occlusion
-// texel's footprint), instead of point samples that alias thin layers.
-uniform sampler3D extinctionTexture;
-uniform vec3 extinctionTextureScale;
-#endif
-
 // Optical depth of slice m's slab per unit path length.
 float slabDepth(vec3 p, int m)
 {
@@ -68,7 +61,7 @@ float slabDepth(vec3 p, int m)
     return 0.0;
   }
 #ifdef DOVR_PREFILTERED_EXTINCTION
-  return texture(extinctionTexture, p * extinctionTextureScale).r * extinctionScale0.x;
+  return prefilteredExtinction(p); // averaged over 2^3 voxels, against aliasing
 #else
   if (!isOccupied(p))
   {

@@ -39,6 +39,42 @@ uniform sampler2D transfer2D@V@; // x: normalised scalar, y: gradient magnitude
 uniform vec4 transfer2DMapping@V@; // x scale, x shift, y scale, y shift
 #endif
 
+uniform sampler3D occupancyTexture@V@; // one texel per block: anything visible there?
+uniform vec3 blockScale@V@;            // texture coordinate -> block coordinate
+uniform vec3 inverseBlocks@V@;         // block coordinate -> occupancy texture coordinate
+
+// Whether volume @V@'s block holding frame position p has anything visible.
+bool isOccupied@V@(vec3 p)
+{
+#ifdef DOVR_MULTI
+  p = (frameToVolume@V@ * vec4(p, 1.0)).xyz;
+  if (any(lessThan(p, volumeBoxMin@V@)) || any(greaterThan(p, volumeBoxMax@V@)))
+  {
+    return false;
+  }
+#endif
+  return texture(occupancyTexture@V@, p * blockScale@V@ * inverseBlocks@V@).r > 0.0;
+}
+
+#ifdef DOVR_PREFILTERED_EXTINCTION
+// Optical depth per unit distance averaged over 2^3 voxels (an occlusion
+// texel's footprint), for the occlusion passes.
+uniform sampler3D extinctionTexture@V@;
+uniform vec3 extinctionTextureScale@V@;
+
+float prefilteredExtinction@V@(vec3 p)
+{
+#ifdef DOVR_MULTI
+  p = (frameToVolume@V@ * vec4(p, 1.0)).xyz;
+  if (any(lessThan(p, volumeBoxMin@V@)) || any(greaterThan(p, volumeBoxMax@V@)))
+  {
+    return 0.0;
+  }
+#endif
+  return texture(extinctionTexture@V@, p * extinctionTextureScale@V@).r * extinctionScale@V@.x;
+}
+#endif
+
 #if @V@ == 0 && defined(DOVR_BRICKS)
 // A grid of bricks that share their boundary voxels: the brick holding the
 // sample's interpolation cell is chosen per sample.

@@ -11,6 +11,7 @@
 //     the fourth).
 // Each row is the median ms/frame over --frames frames of each of --rounds
 // rounds (glFinish after each frame); the configurations alternate per round.
+#include "dovrBenchOptions.h"
 #include "dovrInput.h"
 #include "dovrPresets.h"
 #include "vtkCamera.h"
@@ -38,13 +39,6 @@
 
 namespace
 {
-int Usage(const char* program)
-{
-  std::cerr << "Usage: " << program << " [--size N] [--frames N] [--rounds N] [--data DIR]\n"
-            << "  defaults: --size 512 --frames 5 --rounds 3 --data $DOVR_DATA_DIR or "
-               "~/.cache/dovr\n";
-  return 2;
-}
 
 // One configuration: a renderer with its props, and the mapper to read back.
 struct Config
@@ -80,33 +74,13 @@ vtkSmartPointer<vtkImageData> Components(vtkImageData* ct, int components, bool 
 
 int main(int argc, char* argv[])
 {
-  int size = 512;
-  int frames = 5;
-  int rounds = 3;
-  const char* env = std::getenv("DOVR_DATA_DIR");
-  std::string data =
-    env ? env : std::string(std::getenv("HOME") ? std::getenv("HOME") : ".") + "/.cache/dovr";
-  for (int i = 1; i < argc; ++i)
+  dovr::BenchOptions options;
+  if (!options.Parse(argc, argv))
   {
-    const std::string arg = argv[i];
-    if ((arg == "--size" || arg == "--frames" || arg == "--rounds") && i + 1 < argc)
-    {
-      const int v = std::atoi(argv[++i]);
-      if (v < 1 || v > 8192)
-      {
-        return Usage(argv[0]);
-      }
-      (arg == "--size" ? size : (arg == "--frames" ? frames : rounds)) = v;
-    }
-    else if (arg == "--data" && i + 1 < argc)
-    {
-      data = argv[++i];
-    }
-    else
-    {
-      return Usage(argv[0]);
-    }
+    return 2;
   }
+  const int size = options.Size, frames = options.Frames, rounds = options.Rounds;
+  const std::string& data = options.Data;
 
   std::string error;
   vtkSmartPointer<vtkImageData> ct = dovr::ReadVolume(data + "/cranium_ct.mhd", error);

@@ -7,6 +7,7 @@
 // counter, and the RMSE and largest difference of its linear float image
 // against the all-off image (skipping must not change the picture). The
 // configurations alternate over --rounds rounds.
+#include "dovrBenchOptions.h"
 #include "dovrImageMetrics.h"
 #include "dovrInput.h"
 #include "dovrPresets.h"
@@ -50,50 +51,17 @@ struct Config
   bool EmptySpace, Tight, Termination;
 };
 
-int Usage(const char* program)
-{
-  std::cerr << "Usage: " << program << " [--size N] [--frames N] [--rounds N] [--data DIR]\n"
-            << "  defaults: --size 512 --frames 5 --rounds 3 --data $DOVR_DATA_DIR or "
-               "~/.cache/dovr\n";
-  return 2;
-}
 }
 
 int main(int argc, char* argv[])
 {
-  int size = 512;
-  int frames = 5;
-  int rounds = 3;
-  std::string data;
-  if (const char* dir = std::getenv("DOVR_DATA_DIR"))
+  dovr::BenchOptions options;
+  if (!options.Parse(argc, argv))
   {
-    data = dir;
+    return 2;
   }
-  else
-  {
-    data = std::string(std::getenv("HOME") ? std::getenv("HOME") : ".") + "/.cache/dovr";
-  }
-  for (int i = 1; i < argc; ++i)
-  {
-    const std::string arg = argv[i];
-    if ((arg == "--size" || arg == "--frames" || arg == "--rounds") && i + 1 < argc)
-    {
-      const int v = std::atoi(argv[++i]);
-      if (v < 1 || v > 8192)
-      {
-        return Usage(argv[0]);
-      }
-      (arg == "--size" ? size : (arg == "--frames" ? frames : rounds)) = v;
-    }
-    else if (arg == "--data" && i + 1 < argc)
-    {
-      data = argv[++i];
-    }
-    else
-    {
-      return Usage(argv[0]);
-    }
-  }
+  const int size = options.Size, frames = options.Frames, rounds = options.Rounds;
+  const std::string& data = options.Data;
 
   std::string error;
   vtkSmartPointer<vtkImageData> ct = dovr::ReadVolume(data + "/cranium_ct.mhd", error);

@@ -4,7 +4,6 @@
 // 0..255) through the scalar opacity function.
 #include "dovrTestScene.h"
 
-#include "vtkRegressionTestImage.h"
 
 int TestDOFourComponents(int argc, char* argv[])
 {
@@ -50,12 +49,5 @@ int TestDOFourComponents(int argc, char* argv[])
   scene.Property->SetScalarOpacity(opacity);
   scene.Property->SetScalarOpacityUnitDistance(1.0);
   scene.Property->SetInterpolationTypeToLinear();
-  scene.FrontView();
-  scene.Window->Render();
-  if (scene.Mapper->GetLastNumberOfSlices() == 0)
-  {
-    return dovrTest::Fail("nothing was drawn");
-  }
-  const int retVal = vtkRegressionTestImage(scene.Window);
-  return retVal == vtkRegressionTester::FAILED ? EXIT_FAILURE : EXIT_SUCCESS;
+  return dovrTest::CompareFrontViewWithBaseline(scene, argc, argv);
 }

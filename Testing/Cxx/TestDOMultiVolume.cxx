@@ -6,7 +6,6 @@
 #include "dovrTestScene.h"
 #include "vtkDirectionalOcclusionMultiVolume.h"
 
-#include "vtkRegressionTestImage.h"
 #include "vtkTransform.h"
 
 int TestDOMultiVolume(int argc, char* argv[])
@@ -53,12 +52,5 @@ int TestDOMultiVolume(int argc, char* argv[])
   multi->SetVolume(ballVolume, 1);
   scene.Renderer->RemoveVolume(scene.Volume);
   scene.Renderer->AddVolume(multi);
-  scene.FrontView();
-  scene.Window->Render();
-  if (scene.Mapper->GetLastNumberOfSlices() == 0)
-  {
-    return dovrTest::Fail("nothing was drawn");
-  }
-  const int retVal = vtkRegressionTestImage(scene.Window);
-  return retVal == vtkRegressionTester::FAILED ? EXIT_FAILURE : EXIT_SUCCESS;
+  return dovrTest::CompareFrontViewWithBaseline(scene, argc, argv);
 }

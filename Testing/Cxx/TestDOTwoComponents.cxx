@@ -4,7 +4,6 @@
 // CT's colours.
 #include "dovrTestScene.h"
 
-#include "vtkRegressionTestImage.h"
 
 int TestDOTwoComponents(int argc, char* argv[])
 {
@@ -33,12 +32,5 @@ int TestDOTwoComponents(int argc, char* argv[])
   dovrTest::Scene scene(pair);
   dovrTest::ApplyCTSkin(scene.Property);
   scene.Property->IndependentComponentsOff();
-  scene.FrontView();
-  scene.Window->Render();
-  if (scene.Mapper->GetLastNumberOfSlices() == 0)
-  {
-    return dovrTest::Fail("nothing was drawn");
-  }
-  const int retVal = vtkRegressionTestImage(scene.Window);
-  return retVal == vtkRegressionTester::FAILED ? EXIT_FAILURE : EXIT_SUCCESS;
+  return dovrTest::CompareFrontViewWithBaseline(scene, argc, argv);
 }

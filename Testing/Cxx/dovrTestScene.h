@@ -18,6 +18,7 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
+#include "vtkTesting.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtk_glew.h"
@@ -296,6 +297,23 @@ inline int Fail(const std::string& message)
 {
   std::cerr << "ERROR: " << message << "\n";
   return EXIT_FAILURE;
+}
+
+/**
+ * Renders the scene from the front and compares the window with the test's
+ * baseline (vtkRegressionTestImage's test, with argc and argv of the test);
+ * a frame that drew no slice fails first.
+ */
+inline int CompareFrontViewWithBaseline(Scene& scene, int argc, char* argv[])
+{
+  scene.FrontView();
+  scene.Window->Render();
+  if (scene.Mapper->GetLastNumberOfSlices() == 0)
+  {
+    return Fail("nothing was drawn");
+  }
+  const int result = vtkTesting::Test(argc, argv, scene.Window, 0.15);
+  return result == vtkTesting::FAILED ? EXIT_FAILURE : EXIT_SUCCESS;
 }
 }
 

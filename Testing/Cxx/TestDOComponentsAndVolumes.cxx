@@ -11,6 +11,7 @@
 //   - two copies of a volume at half the extinction on ports 0 and 1 of a
 //     multi-volume equal one volume, and a transparent second volume reaching
 //     far outside the first changes nothing;
+//   - odd components (constant, NaN, infinite) render finite values;
 //   - an opaque plate in front of a ball, in one multi-volume, darkens the
 //     ball beside the plate (directional occlusion across volumes), which two
 //     separate mappers cannot do.
@@ -20,7 +21,9 @@
 #include "vtkTransform.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <cmath>
 #include <functional>
+#include <limits>
 #include <sstream>
 
 namespace
@@ -279,6 +282,50 @@ int TestDOComponentsAndVolumes(int, char*[])
       d > 0.05 && MaxAlpha(core) > 0.05 && MaxAlpha(shell) > 0.05,
       "max difference " + Describe(d) + ", max alpha " + Describe(MaxAlpha(core)) + " / " +
         Describe(MaxAlpha(shell)));
+  }
+
+  // Odd components: one constant, one with NaN and infinities; shaded, with
+  // gradient opacity. Finite values in [0, 1], no OpenGL error.
+  {
+    vtkNew<vtkImageData> odd;
+    odd->CopyStructure(ball);
+    odd->AllocateScalars(VTK_FLOAT, 1);
+    vtkDataArray* v = odd->GetPointData()->GetScalars();
+    for (vtkIdType i = 0; i < odd->GetNumberOfPoints(); ++i)
+    {
+      const double b = ball->GetPointData()->GetScalars()->GetComponent(i, 0);
+      v->SetComponent(i, 0,
+        i % 97 == 0 ? std::numeric_limits<double>::quiet_NaN()
+                    : (i % 89 == 0 ? std::numeric_limits<double>::infinity() : b));
+    }
+    vtkNew<vtkImageData> constant;
+    constant->CopyStructure(ball);
+    constant->AllocateScalars(VTK_FLOAT, 1);
+    constant->GetPointData()->GetScalars()->Fill(0.7);
+    auto three = dovrTest::Interleave({ ball, constant, odd }, VTK_FLOAT);
+    dovrTest::Scene scene(three, Size, Size);
+    for (int c = 0; c < 3; ++c)
+    {
+      ApplyRamp(scene.Property, c, 0.4, 0.05);
+      vtkNew<vtkPiecewiseFunction> gradient;
+      gradient->AddPoint(0.0, 0.2);
+      gradient->AddPoint(5.0, 1.0);
+      scene.Property->SetGradientOpacity(c, gradient);
+    }
+    scene.Property->ShadeOn();
+    scene.Renderer->GetActiveCamera()->DeepCopy(camera);
+    scene.Renderer->ResetCameraClippingRange();
+    dovrTest::CountGLErrors(scene.Window);
+    const std::vector<float> image = scene.RenderFloat();
+    bool finite = !image.empty();
+    for (float x : image)
+    {
+      finite = finite && std::isfinite(x) && x >= -1e-6f && x <= 1.0f + 1e-5f;
+    }
+    const int glErrors = dovrTest::CountGLErrors(scene.Window);
+    dovrTest::Check(failures, "odd independent components render finite values in [0, 1]",
+      finite && glErrors == 0 && MaxAlpha(image) > 0.1,
+      "OpenGL errors " + Describe(glErrors) + ", max alpha " + Describe(MaxAlpha(image)));
   }
 
   // Several volumes in one sweep.

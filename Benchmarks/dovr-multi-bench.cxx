@@ -3,8 +3,8 @@
 // footprint (each volume is the head on the same grid and placement):
 //   - 1 volume, plain vtkVolume (empty-space skipping on, as by default);
 //   - 1 volume without empty-space skipping (what a multi-volume runs with);
-//   - 1, 2 and 3 volumes in one vtkDirectionalOcclusionMultiVolume (skin,
-//     bone and a soft-tissue function, each at a third of its extinction so the
+//   - 1, 2 and 3 volumes in one vtkDirectionalOcclusionMultiVolume (the skin,
+//     bone and again skin presets, each at 1/n of its extinction so the
 //     pictures stay alike);
 //   - 1 component against 4 components, independent (each its own functions
 //     at a quarter of the extinction) and dependent (RGB given, opacity from

@@ -1266,6 +1266,7 @@ void vtkDirectionalOcclusionVolumeMapper::PrintSelf(ostream& os, vtkIndent inden
   os << indent << "LastNumberOfPixelSlices: " << this->LastNumberOfPixelSlices << "\n";
   os << indent << "LastNumberOfSkippedSlices: " << this->LastNumberOfSkippedSlices << "\n";
   os << indent << "LastNumberOfEmptyBlocks: " << this->LastNumberOfEmptyBlocks << "\n";
+  os << indent << "VolumesOfLastFrame: " << this->FrameVolumes.size() << "\n";
   os << indent << "CaptureFloatImage: " << this->CaptureFloatImage << "\n";
   os << indent << "LastNumberOfSlices: " << this->LastNumberOfSlices << "\n";
   os << indent << "LastSampleDistance: " << this->LastSampleDistance << "\n";

@@ -11,13 +11,16 @@
 //   - two copies of a volume at half the extinction on ports 0 and 1 of a
 //     multi-volume equal one volume, and a transparent second volume reaching
 //     far outside the first changes nothing;
-//   - odd components (constant, NaN, infinite) render finite values;
+//   - odd components (constant, NaN, infinite) render finite values, and so
+//     do a camera inside two clipped, cropped volumes and a four-component
+//     member beside one with a 2D function;
 //   - an opaque plate in front of a ball, in one multi-volume, darkens the
 //     ball beside the plate (directional occlusion across volumes), which two
 //     separate mappers cannot do.
 #include "dovrTestScene.h"
 #include "vtkDirectionalOcclusionMultiVolume.h"
 
+#include "vtkPlane.h"
 #include "vtkTransform.h"
 #include "vtkUnsignedCharArray.h"
 
@@ -85,10 +88,16 @@ struct Member
   vtkMatrix4x4* Matrix;
 };
 
-std::vector<float> RenderMulti(const std::vector<Member>& members, vtkCamera* camera)
+std::vector<float> RenderMulti(const std::vector<Member>& members, vtkCamera* camera,
+  const std::function<void(vtkDirectionalOcclusionVolumeMapper*)>& configure = nullptr,
+  int* glErrors = nullptr)
 {
   dovrTest::Scene scene(members[0].Image, Size, Size);
   scene.Mapper->SetOcclusionImageSampleDistance(1);
+  if (configure)
+  {
+    configure(scene.Mapper);
+  }
   vtkNew<vtkDirectionalOcclusionMultiVolume> multi;
   multi->SetMapper(scene.Mapper);
   for (size_t v = 0; v < members.size(); ++v)
@@ -106,7 +115,23 @@ std::vector<float> RenderMulti(const std::vector<Member>& members, vtkCamera* ca
   scene.Renderer->AddVolume(multi);
   scene.Renderer->GetActiveCamera()->DeepCopy(camera);
   scene.Renderer->ResetCameraClippingRange();
-  return scene.RenderFloat();
+  dovrTest::CountGLErrors(scene.Window);
+  std::vector<float> image = scene.RenderFloat();
+  if (glErrors)
+  {
+    *glErrors = dovrTest::CountGLErrors(scene.Window);
+  }
+  return image;
+}
+
+bool FiniteUnit(const std::vector<float>& image)
+{
+  bool ok = !image.empty();
+  for (float x : image)
+  {
+    ok = ok && std::isfinite(x) && x >= -1e-6f && x <= 1.0f + 1e-5f;
+  }
+  return ok;
 }
 }
 
@@ -351,6 +376,59 @@ int TestDOComponentsAndVolumes(int, char*[])
     const double d = dovrTest::MaxDifference(pair, reference);
     dovrTest::Check(failures, "a transparent second volume changes nothing", d < 1e-3,
       "max difference " + Describe(d));
+  }
+
+  // Hard cases for the shared frame: a camera inside both volumes, clipping
+  // planes, cropping, straight lines, a member of four components next to one
+  // with a 2D function.
+  {
+    vtkNew<vtkVolumeProperty> full;
+    ApplyRamp(full, 0, 0.5, 0.05);
+    vtkNew<vtkTransform> turn;
+    turn->RotateX(40.0);
+    turn->Scale(1.5, 0.7, 1.2);
+    vtkNew<vtkCamera> inside;
+    inside->SetPosition(0.05, 0.1, 0.2);
+    inside->SetFocalPoint(0.0, 0.0, -1.0);
+    inside->SetViewAngle(60.0);
+    int errors = 0;
+    auto image = RenderMulti(
+      { { ball, full, nullptr }, { ball, half, turn->GetMatrix() } }, inside,
+      [](vtkDirectionalOcclusionVolumeMapper* m)
+      {
+        vtkNew<vtkPlane> plane;
+        plane->SetOrigin(0.0, 0.0, 0.0);
+        plane->SetNormal(0.3, 1.0, 0.2);
+        m->AddClippingPlane(plane);
+        m->CroppingOn();
+        m->SetCroppingRegionPlanes(-0.3, 0.3, -0.3, 0.3, -0.3, 0.3);
+        m->SetCroppingRegionFlagsToInvertedCross();
+        m->SetOcclusionModeToStraightLines();
+      },
+      &errors);
+    dovrTest::Check(failures, "camera inside two clipped, cropped volumes",
+      FiniteUnit(image) && errors == 0 && MaxAlpha(image) > 0.02,
+      "OpenGL errors " + Describe(errors) + ", max alpha " + Describe(MaxAlpha(image)));
+
+    auto four = dovrTest::Interleave({ ball, ball, ball, ball }, VTK_FLOAT);
+    vtkNew<vtkVolumeProperty> quad;
+    for (int c = 0; c < 4; ++c)
+    {
+      ApplyRamp(quad, c, 0.3, 0.1);
+    }
+    quad->ShadeOn();
+    vtkNew<vtkImageData> flat2D;
+    flat2D->SetDimensions(16, 8, 1);
+    flat2D->AllocateScalars(VTK_FLOAT, 4);
+    flat2D->GetPointData()->GetScalars()->Fill(0.3);
+    vtkNew<vtkVolumeProperty> twoD;
+    twoD->SetTransferFunction2D(flat2D);
+    twoD->SetTransferFunctionModeTo2D();
+    image = RenderMulti(
+      { { four, quad, nullptr }, { ball, twoD, turn->GetMatrix() } }, camera, nullptr, &errors);
+    dovrTest::Check(failures, "4 components next to a 2D function in one multi-volume",
+      FiniteUnit(image) && errors == 0 && MaxAlpha(image) > 0.3,
+      "OpenGL errors " + Describe(errors) + ", max alpha " + Describe(MaxAlpha(image)));
   }
 
   // An opaque plate in front of the right half of a ball (the camera looks

@@ -20,6 +20,8 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 option(BUILD_SHARED_LIBS "Build the module as a shared library" ON)
 option(DOVR_BUILD_TESTING "Build the regression tests" ON)
 option(DOVR_BUILD_EXAMPLES "Build the dovr-render command-line renderer" ON)
+option(DOVR_BUILD_PARAVIEW_PLUGIN
+  "Build the ParaView plugin (ParaViewPlugin/) when find_package(ParaView) succeeds" ON)
 
 set(DOVR_VTK_DIR "/usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk"
   CACHE PATH "Folder holding vtk-config.cmake (ParaView's VTK)")
@@ -112,6 +114,41 @@ if (DOVR_BUILD_TESTING)
 endif ()
 
 add_subdirectory(Accuracy)
+
+# The ParaView plugin: a "Directional Occlusion" volume representation. It needs
+# ParaView's own CMake package, which (unlike the VTK one) also wants Qt 5's
+# CMake packages (scripts/install-deps.sh installs them).
+if (DOVR_BUILD_PARAVIEW_PLUGIN)
+  set(DOVR_PARAVIEW_DIR "/usr/lib/x86_64-linux-gnu/cmake/paraview-5.11"
+    CACHE PATH "Folder holding paraview-config.cmake")
+  # VTK::Python (pulled in through ParaView's remoting modules) links
+  # Python3::Module; VTK's own find of it does not run when VTK was found first.
+  find_package(Python3 QUIET COMPONENTS Interpreter Development)
+  find_package(ParaView CONFIG QUIET
+    COMPONENTS RemotingViews VTKExtensionsMisc
+    PATHS "${DOVR_PARAVIEW_DIR}" NO_DEFAULT_PATH)
+  if (ParaView_FOUND)
+    message(STATUS "Building the ParaView plugin against ParaView ${ParaView_VERSION}")
+    paraview_plugin_scan(
+      PLUGIN_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/ParaViewPlugin/paraview.plugin"
+      PROVIDES_PLUGINS  dovr_plugins
+      ENABLE_BY_DEFAULT ON)
+    # The plugin lands in build/lib/paraview-5.11/plugins/DirectionalOcclusionPlugin/;
+    # its build RPATH names build/lib, where the mapper's library is.
+    paraview_plugin_build(
+      PLUGINS              ${dovr_plugins}
+      RUNTIME_DESTINATION  "${CMAKE_INSTALL_BINDIR}"
+      LIBRARY_DESTINATION  "${CMAKE_INSTALL_LIBDIR}"
+      LIBRARY_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins"
+      PLUGINS_FILE_NAME    "dovr.plugins.xml"
+      AUTOLOAD             ${dovr_plugins})
+    if (DOVR_BUILD_TESTING)
+      add_subdirectory(ParaViewPlugin/Testing)
+    endif ()
+  else ()
+    message(STATUS "ParaView not found (${DOVR_PARAVIEW_DIR}): not building the ParaView plugin")
+  endif ()
+endif ()
 
 if (DOVR_BUILD_EXAMPLES)
   add_subdirectory(Examples)

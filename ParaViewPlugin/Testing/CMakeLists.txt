@@ -1,0 +1,35 @@
+# Headless tests of the ParaView plugin (run under Xvfb by scripts/run-tests.sh):
+#   DOParaView-pvpython       pvpython, built-in server, against the baseline
+#   DOParaView-convert-data   fixture: the CT head as .vti (which pvbatch splits
+#                             over ranks; ParaView 5.11's MetaImage reader does not)
+#   DOParaView-pvbatch-mpi    pvbatch on 1 rank, then mpirun -np 2 with the image
+#                             split over both ranks; 2-rank image against 1-rank image
+#   DOParaView-client-server  pvpython client against a pvserver it starts on loopback
+# Baseline: ParaViewPlugin/Testing/Baseline/TestDirectionalOcclusionRepresentation.png
+# (300x300). Images are written to build/Testing/Temporary/paraview/.
+set(dovr_pv_driver "${CMAKE_CURRENT_SOURCE_DIR}/run-paraview-test.sh")
+set(dovr_pv_plugin "$<TARGET_FILE:DirectionalOcclusionPlugin>")
+set(dovr_pv_out "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview")
+set(dovr_pv_baseline
+  "${CMAKE_CURRENT_SOURCE_DIR}/Baseline/TestDirectionalOcclusionRepresentation.png")
+
+add_test(NAME DOParaView-pvpython
+  COMMAND bash "${dovr_pv_driver}" pvpython "${dovr_pv_plugin}" cranium_ct.mhd
+    "${dovr_pv_out}" "${dovr_pv_baseline}")
+add_test(NAME DOParaView-convert-data
+  COMMAND bash "${dovr_pv_driver}" convert "${dovr_pv_plugin}" cranium_ct.mhd "${dovr_pv_out}")
+add_test(NAME DOParaView-pvbatch-mpi
+  COMMAND bash "${dovr_pv_driver}" mpi "${dovr_pv_plugin}" "${dovr_pv_out}/cranium_ct.vti"
+    "${dovr_pv_out}")
+add_test(NAME DOParaView-client-server
+  COMMAND bash "${dovr_pv_driver}" cs "${dovr_pv_plugin}" cranium_ct.mhd
+    "${dovr_pv_out}" "${dovr_pv_baseline}")
+
+set_tests_properties(DOParaView-convert-data PROPERTIES
+  FIXTURES_SETUP dovr_pv_vti TIMEOUT 300)
+set_tests_properties(DOParaView-pvbatch-mpi PROPERTIES
+  FIXTURES_REQUIRED dovr_pv_vti)
+# The MPI test runs two ranks on this 2-core machine: nothing else beside it.
+set_tests_properties(DOParaView-pvbatch-mpi PROPERTIES RUN_SERIAL ON)
+set_tests_properties(DOParaView-pvpython DOParaView-pvbatch-mpi DOParaView-client-server
+  PROPERTIES TIMEOUT 600 LABELS paraview)

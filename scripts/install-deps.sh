@@ -29,6 +29,19 @@ packages=(
   liblz4-dev               # find_package(LZ4)
   libdouble-conversion-dev # find_package(double-conversion)
   libtiff-dev              # find_package(TIFF)
+  # find_package(ParaView), for the ParaView plugin, also wants Qt 5's CMake
+  # packages, which paraview-dev does not pull in:
+  qtbase5-dev
+  qttools5-dev
+  libqt5svg5-dev
+  libqt5x11extras5-dev
+  libqt5opengl5-dev
+  libqt5xmlpatterns5-dev
+  python3-dev              # VTK::Python links Python3::Module
+  # The plugin's tests: pvpython/pvbatch/pvserver come with paraview (a
+  # dependency of paraview-dev), mpirun with openmpi-bin (of libopenmpi-dev);
+  # the image comparison uses numpy:
+  python3-numpy
   # The project's own needs:
   libglm-dev               # GLM maths, find_package(glm)
   libopenexr-dev           # OpenEXR (float image output)

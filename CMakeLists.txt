@@ -118,7 +118,11 @@ add_subdirectory(Accuracy)
 # The ParaView plugin: a "Directional Occlusion" volume representation. It needs
 # ParaView's own CMake package, which (unlike the VTK one) also wants Qt 5's
 # CMake packages (scripts/install-deps.sh installs them).
-if (DOVR_BUILD_PARAVIEW_PLUGIN)
+# An instrumented plugin cannot load into the uninstrumented pvpython/pvbatch
+# (the sanitizer runtime must come first), so a sanitized build leaves it out.
+if (DOVR_BUILD_PARAVIEW_PLUGIN AND DOVR_SANITIZE)
+  message(STATUS "DOVR_SANITIZE is set: not building the ParaView plugin")
+elseif (DOVR_BUILD_PARAVIEW_PLUGIN)
   set(DOVR_PARAVIEW_DIR "/usr/lib/x86_64-linux-gnu/cmake/paraview-5.11"
     CACHE PATH "Folder holding paraview-config.cmake")
   # VTK::Python (pulled in through ParaView's remoting modules) links

@@ -5,6 +5,7 @@
 #include "vtkDirectionalOcclusionVolumeMapper.h"
 #include "vtkImageData.h"
 #include "vtkInformationVector.h"
+#include "vtkLogger.h"
 #include "vtkMath.h"
 #include "vtkMultiProcessController.h"
 #include "vtkNew.h"
@@ -207,6 +208,8 @@ void vtkDirectionalOcclusionRepresentation::GatherPieces()
   }
   this->LastNumberOfGatheredPieces = size;
   this->LastGatherTime = 1000.0 * (vtkTimerLog::GetUniversalTime() - start);
+  vtkLogF(INFO, "Directional Occlusion: gathered %d pieces onto rank 0 in %.1f ms (%.1f MiB here)",
+    size, this->LastGatherTime, this->DataSize / 1024.0);
 }
 
 //----------------------------------------------------------------------------

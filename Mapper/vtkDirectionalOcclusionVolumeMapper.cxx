@@ -14,12 +14,14 @@
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkInformationObjectBaseVectorKey.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderPass.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
@@ -59,6 +61,29 @@ void SetMat3(vtkShaderProgram* program, const char* name, const glm::dmat3& m)
     }
   }
   program->SetUniformMatrix3x3(name, f);
+}
+
+// Whether `prop` is being drawn inside the dual depth peeling of volumes
+// (vtkRenderer::UseDepthPeelingForVolumes with translucent geometry): that
+// pass draws volumes once per peel into its own targets and expects the
+// GPU ray caster's shader hooks, so a slice sweep there would be garbage.
+bool InsideVolumePeeling(vtkProp* prop)
+{
+  vtkInformation* keys = prop->GetPropertyKeys();
+  if (!keys || !keys->Has(vtkOpenGLRenderPass::RenderPasses()))
+  {
+    return false;
+  }
+  const int passes = keys->Length(vtkOpenGLRenderPass::RenderPasses());
+  for (int i = 0; i < passes; ++i)
+  {
+    vtkObjectBase* pass = keys->Get(vtkOpenGLRenderPass::RenderPasses(), i);
+    if (pass && pass->IsA("vtkDualDepthPeelingPass"))
+    {
+      return true;
+    }
+  }
+  return false;
 }
 
 // Texture coordinates of image `from` (placed by `fromMatrix`) to those of `to`.
@@ -454,6 +479,19 @@ void vtkDirectionalOcclusionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vo
   {
     return;
   }
+  if (InsideVolumePeeling(vol))
+  {
+    if (!this->WarnedVolumePeeling)
+    {
+      vtkWarningMacro("The renderer peels volumes with translucent geometry "
+                      "(UseDepthPeelingForVolumes), which this mapper cannot take part in: the "
+                      "volume is not drawn. Turn UseDepthPeelingForVolumes off to draw it after "
+                      "the translucent geometry.");
+      this->WarnedVolumePeeling = true;
+    }
+    return;
+  }
+  this->WarnedVolumePeeling = false;
   if (this->Context && this->Context != context)
   {
     this->ReleaseGraphicsResources(this->Context);

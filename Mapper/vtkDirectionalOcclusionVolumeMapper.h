@@ -22,6 +22,10 @@
  * inputs of ports 0 to MaximumNumberOfVolumes - 1 are sampled on the same
  * slices, so overlapping volumes occlude and shadow each other. Only the
  * composite blend mode is supported; other input is refused with an error.
+ * The mapper does not take part in the renderer's depth peeling of volumes
+ * (UseDepthPeelingForVolumes with translucent geometry in the scene): there it
+ * draws nothing and warns once; with that option off, the volume is drawn
+ * after the translucent geometry.
  */
 
 #ifndef vtkDirectionalOcclusionVolumeMapper_h
@@ -418,6 +422,7 @@ private:
   unsigned int SaturationQuery = 0;
   bool WarnedSliceLimit = false;
   bool WarnedDepthCopy = false;
+  bool WarnedVolumePeeling = false;
 };
 
 #endif

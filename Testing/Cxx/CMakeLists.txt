@@ -47,6 +47,7 @@ vtk_add_test_cxx(dovrCxxTests tests
   TestDOSkipping.cxx
   TestDOLevelOfDetail.cxx
   TestDOComponentsAndVolumes.cxx
+  TestDODepthPeeling.cxx
   ${dovr_viewer_tests})
 
 vtk_test_cxx_executable(dovrCxxTests tests

@@ -13,6 +13,7 @@
 #include "vtkOutlineSource.h"
 #include "vtkPVLODVolume.h"
 #include "vtkPVPlane.h"
+#include "vtkPVRenderView.h"
 #include "vtkPlane.h"
 #include "vtkPointData.h"
 #include "vtkTimerLog.h"
@@ -122,6 +123,15 @@ void vtkDirectionalOcclusionRepresentation::SetUseClipPlane(int index, bool use)
 }
 
 //----------------------------------------------------------------------------
+bool vtkDirectionalOcclusionRepresentation::AddToView(vtkView* view)
+{
+  if (auto* renderView = vtkPVRenderView::SafeDownCast(view))
+  {
+    renderView->SetUseDepthPeelingForVolumes(false);
+  }
+  return this->Superclass::AddToView(view);
+}
+
 int vtkDirectionalOcclusionRepresentation::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {

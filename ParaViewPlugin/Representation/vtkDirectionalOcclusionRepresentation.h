@@ -108,6 +108,15 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  /**
+   * Also turns the render view's depth peeling of volumes off
+   * (vtkPVRenderView::SetUseDepthPeelingForVolumes, ParaView's default is on):
+   * that pass draws volumes once per peel through the GPU ray caster's shader
+   * hooks, which the mapper cannot take part in (it would draw nothing and
+   * warn). Volumes are then drawn after the peeled translucent geometry.
+   */
+  bool AddToView(vtkView* view) override;
+
   /// Passes the clipping planes on and hides the volume on ranks that hold no data.
   void UpdateMapperParameters() override;
 

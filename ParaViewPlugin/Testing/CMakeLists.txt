@@ -5,6 +5,8 @@
 #   DOParaView-pvbatch-mpi    pvbatch on 1 rank, then mpirun -np 2 with the image
 #                             split over both ranks; 2-rank image against 1-rank image
 #   DOParaView-client-server  pvpython client against a pvserver it starts on loopback
+#   DOParaView-client-server-mpi  the same with the pvserver on 2 MPI ranks, the
+#                             image split over both, against the baseline
 # Baseline: ParaViewPlugin/Testing/Baseline/TestDirectionalOcclusionRepresentation.png
 # (300x300). Images are written to build/Testing/Temporary/paraview/.
 set(dovr_pv_driver "${CMAKE_CURRENT_SOURCE_DIR}/run-paraview-test.sh")
@@ -24,12 +26,16 @@ add_test(NAME DOParaView-pvbatch-mpi
 add_test(NAME DOParaView-client-server
   COMMAND bash "${dovr_pv_driver}" cs "${dovr_pv_plugin}" cranium_ct.mhd
     "${dovr_pv_out}" "${dovr_pv_baseline}")
+add_test(NAME DOParaView-client-server-mpi
+  COMMAND bash "${dovr_pv_driver}" cs-mpi "${dovr_pv_plugin}" "${dovr_pv_out}/cranium_ct.vti"
+    "${dovr_pv_out}" "${dovr_pv_baseline}")
 
 set_tests_properties(DOParaView-convert-data PROPERTIES
   FIXTURES_SETUP dovr_pv_vti TIMEOUT 300)
-set_tests_properties(DOParaView-pvbatch-mpi PROPERTIES
+set_tests_properties(DOParaView-pvbatch-mpi DOParaView-client-server-mpi PROPERTIES
   FIXTURES_REQUIRED dovr_pv_vti)
-# The MPI test runs two ranks on this 2-core machine: nothing else beside it.
-set_tests_properties(DOParaView-pvbatch-mpi PROPERTIES RUN_SERIAL ON)
+# The MPI tests run two ranks on this 2-core machine: nothing else beside them.
+set_tests_properties(DOParaView-pvbatch-mpi DOParaView-client-server-mpi PROPERTIES
+  RUN_SERIAL ON)
 set_tests_properties(DOParaView-pvpython DOParaView-pvbatch-mpi DOParaView-client-server
-  PROPERTIES TIMEOUT 600 LABELS paraview)
+  DOParaView-client-server-mpi PROPERTIES TIMEOUT 600 LABELS paraview)

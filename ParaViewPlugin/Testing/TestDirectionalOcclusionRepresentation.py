@@ -143,7 +143,7 @@ def render(args):
             ok = False
     if args.baseline:
         ok = compare(args.output, args.baseline, args.max_rmse, args.max_diff,
-                     "against baseline")
+                     "against baseline") and ok
 
     if args.frames > 0:
         times = []

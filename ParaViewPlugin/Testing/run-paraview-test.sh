@@ -11,6 +11,8 @@
 #                     (the image must be split over both), compare 2 ranks with 1
 #   MODE cs           start a pvserver on a free loopback port, render from a
 #                     pvpython client connected to it, compare with BASELINE
+#   MODE cs-mpi       the same with the pvserver on 2 MPI ranks and DATA split
+#                     over both (the .vti), compared with BASELINE
 # Environment: DOVR_PVPYTHON, DOVR_PVBATCH, DOVR_PVSERVER, DOVR_MPIEXEC override
 # the programs; DOVR_TEST_TIMEOUT (default 240) is the limit of one program run.
 set -euo pipefail
@@ -31,6 +33,38 @@ fi
 
 run() { timeout -k 10 "${limit}" "$@"; }
 
+# Open MPI refuses to run as root without --allow-run-as-root, and with more
+# ranks than cores without --oversubscribe. Shared-memory transport without
+# the CMA single-copy mechanism (often denied in containers).
+mpi_args=(--oversubscribe)
+if [[ "$(id -u)" -eq 0 ]]; then
+  mpi_args+=(--allow-run-as-root)
+fi
+export OMPI_MCA_btl_vader_single_copy_mechanism=none
+export OMPI_MCA_rmaps_base_oversubscribe=1
+
+# Starts a pvserver (on `ranks` MPI ranks when > 1) on a free loopback port;
+# sets `port`, and stops it when the script exits.
+start_server() {
+  local ranks="$1" log="${outdir}/pvserver-${1}.log"
+  port="$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1]); s.close()')"
+  local server_cmd=("${pvserver}")
+  if [[ "${ranks}" -gt 1 ]]; then
+    server_cmd=("${mpiexec}" "${mpi_args[@]}" -np "${ranks}" "${pvserver}" --mpi)
+  fi
+  timeout -k 10 "${limit}" "${server_cmd[@]}" --force-offscreen-rendering \
+    --hostname=localhost --server-port="${port}" >"${log}" 2>&1 &
+  server=$!
+  trap 'kill "${server}" 2>/dev/null || true; wait "${server}" 2>/dev/null || true' EXIT
+  for _ in $(seq 1 150); do
+    grep -q "Accepting connection" "${log}" && break
+    kill -0 "${server}" 2>/dev/null || { cat "${log}"; echo "pvserver exited early"; exit 1; }
+    sleep 0.2
+  done
+  grep -q "Accepting connection" "${log}" || { cat "${log}"; echo "pvserver did not start"; exit 1; }
+  echo "pvserver (${ranks} rank(s)) listening on localhost:${port}"
+}
+
 case "${mode}" in
   convert)
     run "${pvpython}" "${script}" --convert "${data}" "${outdir}/cranium_ct.vti"
@@ -40,15 +74,6 @@ case "${mode}" in
       --data "${data}" --output "${outdir}/pvpython.png" --baseline "${baseline}" --frames 5
     ;;
   mpi)
-    # Open MPI refuses to run as root without --allow-run-as-root, and with
-    # more ranks than cores without --oversubscribe. Shared-memory transport
-    # without the CMA single-copy mechanism (often denied in containers).
-    mpi_args=(--oversubscribe)
-    if [[ "$(id -u)" -eq 0 ]]; then
-      mpi_args+=(--allow-run-as-root)
-    fi
-    export OMPI_MCA_btl_vader_single_copy_mechanism=none
-    export OMPI_MCA_rmaps_base_oversubscribe=1
     run "${pvbatch}" --force-offscreen-rendering "${script}" --plugin "${plugin}" \
       --data "${data}" --output "${outdir}/pvbatch-1rank.png" --frames 5
     run "${mpiexec}" "${mpi_args[@]}" -np 2 "${pvbatch}" --mpi --force-offscreen-rendering \
@@ -57,22 +82,16 @@ case "${mode}" in
       --max-rmse 3.0 --max-diff 96
     ;;
   cs)
-    port="$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1]); s.close()')"
-    log="${outdir}/pvserver.log"
-    timeout -k 10 "${limit}" "${pvserver}" --force-offscreen-rendering \
-      --hostname=localhost --server-port="${port}" >"${log}" 2>&1 &
-    server=$!
-    trap 'kill "${server}" 2>/dev/null || true; wait "${server}" 2>/dev/null || true' EXIT
-    for _ in $(seq 1 100); do
-      grep -q "Accepting connection" "${log}" && break
-      kill -0 "${server}" 2>/dev/null || { cat "${log}"; echo "pvserver exited early"; exit 1; }
-      sleep 0.2
-    done
-    grep -q "Accepting connection" "${log}" || { cat "${log}"; echo "pvserver did not start"; exit 1; }
-    echo "pvserver listening on localhost:${port}"
+    start_server 1
     run "${pvpython}" --force-offscreen-rendering "${script}" --plugin "${plugin}" \
       --data "${data}" --output "${outdir}/client-server.png" --baseline "${baseline}" \
       --connect "localhost:${port}" --frames 5
+    ;;
+  cs-mpi)
+    start_server 2
+    run "${pvpython}" --force-offscreen-rendering "${script}" --plugin "${plugin}" \
+      --data "${data}" --output "${outdir}/client-server-2ranks.png" --baseline "${baseline}" \
+      --connect "localhost:${port}" --frames 5 --require-split --max-rmse 3.0 --max-diff 96
     ;;
   *)
     echo "unknown mode '${mode}'" >&2

@@ -25,6 +25,12 @@ need_cmd xvfb-run ctest
 build="$(dovr_build_dir)"
 cd "${build}"
 
+# install-deps.sh installs what the ParaView plugin needs, so a tree without
+# its tests means find_package(ParaView) failed: say so instead of passing.
+if ! ctest -N -L paraview | grep -q "Total Tests: [1-9]"; then
+  die "the ParaView plugin's tests are missing: find_package(ParaView) failed (see the CMake output; DOVR_PARAVIEW_DIR)"
+fi
+
 log "running ctest in ${build} (DOVR_DATA_DIR=${DOVR_DATA_DIR})"
 rc=0
 xvfb-run -a -s "${DOVR_XVFB_SERVER_ARGS}" \

@@ -48,6 +48,7 @@ vtk_add_test_cxx(dovrCxxTests tests
   TestDOLevelOfDetail.cxx
   TestDOComponentsAndVolumes.cxx
   TestDODepthPeeling.cxx
+  TestDOMultiVolumeCycle.cxx
   ${dovr_viewer_tests})
 
 vtk_test_cxx_executable(dovrCxxTests tests

@@ -15,6 +15,7 @@
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 vtkStandardNewMacro(vtkDOTransferFunctionTables);
@@ -267,7 +268,9 @@ bool vtkDOTransferFunctionTables::BuildTransfer2D(
       for (int c = 0; c < 4; ++c)
       {
         const double v = values->GetComponent(id, c);
-        rgba[4 * id + c] = c == 3 ? Clamp01(v) : static_cast<float>(v);
+        // Opacity in [0, 1]; a colour that is not finite would poison its
+        // filtered neighbours: black.
+        rgba[4 * id + c] = c == 3 ? Clamp01(v) : (std::isfinite(v) ? static_cast<float>(v) : 0.0f);
       }
       channel.Values[x] = std::max(channel.Values[x], rgba[4 * id + 3]);
     }

@@ -421,12 +421,20 @@ int TestDOComponentsAndVolumes(int, char*[])
     flat2D->SetDimensions(16, 8, 1);
     flat2D->AllocateScalars(VTK_FLOAT, 4);
     flat2D->GetPointData()->GetScalars()->Fill(0.3);
+    // Non-finite entries: NaN and infinite colours, NaN and negative opacity.
+    flat2D->GetPointData()->GetScalars()->SetComponent(
+      17, 0, std::numeric_limits<double>::quiet_NaN());
+    flat2D->GetPointData()->GetScalars()->SetComponent(
+      18, 1, std::numeric_limits<double>::infinity());
+    flat2D->GetPointData()->GetScalars()->SetComponent(
+      19, 3, std::numeric_limits<double>::quiet_NaN());
+    flat2D->GetPointData()->GetScalars()->SetComponent(20, 3, -5.0);
     vtkNew<vtkVolumeProperty> twoD;
     twoD->SetTransferFunction2D(flat2D);
     twoD->SetTransferFunctionModeTo2D();
     image = RenderMulti(
       { { four, quad, nullptr }, { ball, twoD, turn->GetMatrix() } }, camera, nullptr, &errors);
-    dovrTest::Check(failures, "4 components next to a 2D function in one multi-volume",
+    dovrTest::Check(failures, "4 components next to a 2D function with non-finite entries",
       FiniteUnit(image) && errors == 0 && MaxAlpha(image) > 0.3,
       "OpenGL errors " + Describe(errors) + ", max alpha " + Describe(MaxAlpha(image)));
   }

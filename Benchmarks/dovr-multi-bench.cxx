@@ -5,7 +5,9 @@
 //   - 1 volume without empty-space skipping (what a multi-volume runs with);
 //   - 1, 2 and 3 volumes in one vtkDirectionalOcclusionMultiVolume (the skin,
 //     bone and again skin presets, each at 1/n of its extinction so the
-//     pictures stay alike);
+//     pictures stay alike), on the first one's grid (rays jump over blocks
+//     empty in all of them) and with the later ones turned by half a degree
+//     about the centre (grids not aligned: no jumps);
 //   - 1 component against 4 components, independent (each its own functions
 //     at a quarter of the extinction) and dependent (RGB given, opacity from
 //     the fourth).
@@ -134,7 +136,11 @@ int main(int argc, char* argv[])
   };
   single("1 volume", ct, property("ct-skin", 1.0), true);
   single("1 volume, no empty-space skipping", ct, property("ct-skin", 1.0), false);
-  for (int n = 1; n <= 3; ++n)
+  // The later volumes on the first one's grid, or turned by half a degree
+  // about the head's centre (the same footprint, grids no longer aligned).
+  double centre[3];
+  ct->GetCenter(centre);
+  auto multiVolume = [&](int n, bool turned)
   {
     auto mapper = vtkSmartPointer<vtkDirectionalOcclusionVolumeMapper>::New();
     auto multi = vtkSmartPointer<vtkDirectionalOcclusionMultiVolume>::New();
@@ -144,12 +150,24 @@ int main(int argc, char* argv[])
       mapper->SetInputDataObject(v, ct);
       auto member = vtkSmartPointer<vtkVolume>::New();
       member->SetProperty(property(presets[v], n));
+      if (turned && v > 0)
+      {
+        member->SetOrigin(centre);
+        member->RotateZ(0.5 * v);
+      }
       multi->SetVolume(member, v);
     }
     keep.push_back(multi);
-    add(
-      std::to_string(n) + (n == 1 ? " volume" : " volumes") + " in a multi-volume", mapper, multi);
+    add(std::to_string(n) + (n == 1 ? " volume" : " volumes") + " in a multi-volume" +
+        (turned ? ", later ones turned 0.5 deg" : ""),
+      mapper, multi);
+  };
+  for (int n = 1; n <= 3; ++n)
+  {
+    multiVolume(n, false);
   }
+  multiVolume(2, true);
+  multiVolume(3, true);
   auto four = Components(ct, 4, false);
   auto independent = vtkSmartPointer<vtkVolumeProperty>::New();
   for (int c = 0; c < 4; ++c)

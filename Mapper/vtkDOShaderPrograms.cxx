@@ -52,6 +52,10 @@ std::string vtkDOShaderPrograms::SliceFeatures::Defines() const
   if (volumes > 1)
   {
     d << "#define DOVR_MULTI\n";
+    if (this->AlignedVolumes)
+    {
+      d << "#define DOVR_ALIGNED_VOLUMES\n";
+    }
   }
   for (int v = 0; v < volumes; ++v)
   {

@@ -61,8 +61,9 @@ public:
     bool Jitter = false;
     bool ViewOcclusion = false; // ConeAngle 0: V from the eye pass's own opacity
     bool EmptySpaceSkipping = true;
-    bool OpenRayTest = false; // the eye pass as the "is any ray still open" query
-    int Bricks = 1;           // > 1: the volume is a grid of this many brick textures
+    bool OpenRayTest = false;    // the eye pass as the "is any ray still open" query
+    int Bricks = 1;              // > 1: the volume is a grid of this many brick textures
+    bool AlignedVolumes = false; // several volumes on one grid and placement
 
     std::string Defines() const;
     // Whether some volume needs gradients for its classification.

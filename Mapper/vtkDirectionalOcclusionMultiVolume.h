@@ -27,8 +27,9 @@
  * the first volume's data coordinates) apply to all members alike; each
  * member's transfer functions, components, weights, unit distance and
  * interpolation type are its own. Only the first volume may be split into
- * bricks, and empty-space skipping and the prefiltered occlusion extinction
- * are off while more than one volume is drawn.
+ * bricks. Slices cover only the members' occupied blocks; rays jump over
+ * empty blocks only when all members share the first one's grid and
+ * placement (as a segmentation on the CT's grid does).
  * docs/multivolume.md compares this with separate volumes and mappers, which
  * VTK depth-sorts and composites one after another.
  */

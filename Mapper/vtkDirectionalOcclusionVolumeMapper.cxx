@@ -602,6 +602,37 @@ void vtkDirectionalOcclusionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vo
   }
 }
 
+bool vtkDirectionalOcclusionVolumeMapper::VolumesAligned() const
+{
+  const FrameVolume& frame = this->FrameVolumes[0];
+  int frameDims[3];
+  frame.Image->GetDimensions(frameDims);
+  for (size_t v = 1; v < this->FrameVolumes.size(); ++v)
+  {
+    const FrameVolume& own = this->FrameVolumes[v];
+    int dims[3];
+    own.Image->GetDimensions(dims);
+    if (!std::equal(dims, dims + 3, frameDims))
+    {
+      return false;
+    }
+    const glm::dmat4 map =
+      TextureToTexture(frame.Image, frame.Volume->GetMatrix(), own.Image, own.Volume->GetMatrix());
+    for (int c = 0; c < 4; ++c)
+    {
+      for (int r = 0; r < 4; ++r)
+      {
+        // Texture coordinates: a millionth of the volume is far below a voxel.
+        if (std::abs(map[c][r] - (c == r ? 1.0 : 0.0)) > 1e-6)
+        {
+          return false;
+        }
+      }
+    }
+  }
+  return true;
+}
+
 bool vtkDirectionalOcclusionVolumeMapper::ComputeFrameBox(
   bool occupied, std::array<double, 6>& box) const
 {
@@ -851,10 +882,14 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(
   features.Bricks = this->VolumeTextures[0]->GetNumberOfBricks();
   features.ViewOcclusion = this->DirectionalOcclusion && !occlusion;
   // With (nearly) no empty block, the per-sample block test only costs.
-  // Several volumes keep only the slices cut to their occupied blocks: their
-  // grids do not line up, so rays cannot jump, and testing every sample
-  // against every grid cost more than it saved (2 CT heads: 785 -> 1065 ms).
-  features.EmptySpaceSkipping = this->EmptySpaceSkipping && this->FrameVolumes.size() == 1 &&
+  // Several volumes on different grids keep only the slices cut to their
+  // occupied blocks: the grids do not line up, so rays cannot jump, and
+  // testing every sample against every grid cost more than it saved (2
+  // rotated heads). On one grid and placement (a segmentation of the CT's
+  // grid) they share the blocks: rays jump where no volume has anything.
+  features.AlignedVolumes = this->FrameVolumes.size() > 1 && this->VolumesAligned();
+  features.EmptySpaceSkipping = this->EmptySpaceSkipping &&
+    (this->FrameVolumes.size() == 1 || features.AlignedVolumes) &&
     this->LastNumberOfEmptyBlocks > 0.05 * this->GetNumberOfBlocks();
 
   vtkOpenGLQuadHelper* occlusionQuad =

@@ -388,6 +388,8 @@ private:
   // All volumes' voxel boxes (or boxes of occupied blocks) together, in the
   // frame's texture coordinates; false when no volume has any.
   bool ComputeFrameBox(bool occupied, std::array<double, 6>& box) const;
+  // Whether every volume has the first one's grid and placement.
+  bool VolumesAligned() const;
   bool UsesPrefilteredExtinction();
   // Whether occlusion passes run: occlusion on and a cone wider than 0.
   bool RunsOcclusionPasses() const;

@@ -1,7 +1,8 @@
 // Shared by the occlusion and eye passes: the volumes (vtkDOVolume.glsl, once
 // per volume) and their classification, the empty-space grid, what hides part
 // of them (box, clipping planes, cropping). Options arrive as #defines:
-// DOVR_VOLUMES, DOVR_MULTI, DOVR_GRADIENT, DOVR_CLIP_PLANES, DOVR_CROPPING,
+// DOVR_VOLUMES, DOVR_MULTI, DOVR_ALIGNED_VOLUMES (all volumes on the first's
+// grid and placement: no mapping, shared block geometry), DOVR_GRADIENT, DOVR_CLIP_PLANES, DOVR_CROPPING,
 // DOVR_PERSPECTIVE, DOVR_BRICKS, DOVR_EMPTY_SPACE_SKIPPING, and the per-volume
 // ones of vtkDOVolume.glsl. Positions are in the frame's texture coordinates:
 // those of volume 0, which the others map from.
@@ -61,10 +62,11 @@ bool isOccupied(vec3 p)
 }
 
 // Steps of `texStep` after which the ray leaves the block holding p (>= 0).
-// The blocks of several volumes do not line up: then every sample is tested.
+// The blocks of several volumes on different grids do not line up: then
+// every sample is tested.
 int stepsInBlock(vec3 p, vec3 texStep)
 {
-#ifdef DOVR_MULTI
+#if defined(DOVR_MULTI) && !defined(DOVR_ALIGNED_VOLUMES)
   return 0;
 #else
   vec3 q = p * blockScale0;

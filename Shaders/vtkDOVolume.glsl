@@ -46,7 +46,7 @@ uniform vec3 inverseBlocks@V@;         // block coordinate -> occupancy texture 
 // Whether volume @V@'s block holding frame position p has anything visible.
 bool isOccupied@V@(vec3 p)
 {
-#ifdef DOVR_MULTI
+#if defined(DOVR_MULTI) && !defined(DOVR_ALIGNED_VOLUMES)
   p = (frameToVolume@V@ * vec4(p, 1.0)).xyz;
   if (any(lessThan(p, volumeBoxMin@V@)) || any(greaterThan(p, volumeBoxMax@V@)))
   {
@@ -64,7 +64,7 @@ uniform vec3 extinctionTextureScale@V@;
 
 float prefilteredExtinction@V@(vec3 p)
 {
-#ifdef DOVR_MULTI
+#if defined(DOVR_MULTI) && !defined(DOVR_ALIGNED_VOLUMES)
   p = (frameToVolume@V@ * vec4(p, 1.0)).xyz;
   if (any(lessThan(p, volumeBoxMin@V@)) || any(greaterThan(p, volumeBoxMax@V@)))
   {
@@ -190,7 +190,7 @@ float tableRow@V@(int c)
 vec4 classify@V@(vec3 p, out vec3 g)
 {
   g = vec3(0.0);
-#ifdef DOVR_MULTI
+#if defined(DOVR_MULTI) && !defined(DOVR_ALIGNED_VOLUMES)
   p = (frameToVolume@V@ * vec4(p, 1.0)).xyz;
   if (any(lessThan(p, volumeBoxMin@V@)) || any(greaterThan(p, volumeBoxMax@V@)))
   {

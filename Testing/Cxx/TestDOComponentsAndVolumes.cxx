@@ -376,6 +376,12 @@ int TestDOComponentsAndVolumes(int, char*[])
     const double d = dovrTest::MaxDifference(pair, reference);
     dovrTest::Check(failures, "a transparent second volume changes nothing", d < 1e-3,
       "max difference " + Describe(d));
+    // On one grid (rays jump over the blocks empty in both): a transparent
+    // first volume, everything in the second.
+    auto aligned = RenderMulti({ { zeros, clear, nullptr }, { ball, full, nullptr } }, camera);
+    const double e = dovrTest::MaxDifference(aligned, reference);
+    dovrTest::Check(failures, "on one grid, a transparent first volume changes nothing", e < 1e-3,
+      "max difference " + Describe(e));
   }
 
   // Hard cases for the shared frame: a camera inside both volumes, clipping

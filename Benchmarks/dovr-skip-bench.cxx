@@ -61,13 +61,10 @@ int main(int argc, char* argv[])
     return 2;
   }
   const int size = options.Size, frames = options.Frames, rounds = options.Rounds;
-  const std::string& data = options.Data;
 
-  std::string error;
-  vtkSmartPointer<vtkImageData> ct = dovr::ReadVolume(data + "/cranium_ct.mhd", error);
+  vtkSmartPointer<vtkImageData> ct = options.LoadCTHead("dovr-skip-bench");
   if (!ct)
   {
-    std::cerr << "dovr-skip-bench: " << error << " (run scripts/fetch-data.sh)\n";
     return 1;
   }
   const double ctRange[2] = { -1024.0, 3071.0 };

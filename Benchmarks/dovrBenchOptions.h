@@ -6,6 +6,10 @@
 #ifndef dovrBenchOptions_h
 #define dovrBenchOptions_h
 
+#include "dovrInput.h"
+#include "vtkImageData.h"
+#include "vtkSmartPointer.h"
+
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -50,6 +54,18 @@ struct BenchOptions
       }
     }
     return true;
+  }
+
+  /// The CT head from Data, or nullptr with a message naming `program`.
+  vtkSmartPointer<vtkImageData> LoadCTHead(const char* program) const
+  {
+    std::string error;
+    vtkSmartPointer<vtkImageData> ct = dovr::ReadVolume(this->Data + "/cranium_ct.mhd", error);
+    if (!ct)
+    {
+      std::cerr << program << ": " << error << " (run scripts/fetch-data.sh)\n";
+    }
+    return ct;
   }
 
 private:

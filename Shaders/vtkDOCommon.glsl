@@ -61,14 +61,11 @@ bool isOccupied(vec3 p)
 #endif
 }
 
-// Steps of `texStep` after which the ray leaves the block holding p (>= 0).
-// The blocks of several volumes on different grids do not line up: then
-// every sample is tested.
+// Steps of `texStep` after which the ray leaves the block holding p (>= 0),
+// in the first volume's blocks. Several volumes skip empty space only on the
+// first one's grid (the mapper leaves DOVR_EMPTY_SPACE_SKIPPING off otherwise).
 int stepsInBlock(vec3 p, vec3 texStep)
 {
-#if defined(DOVR_MULTI) && !defined(DOVR_ALIGNED_VOLUMES)
-  return 0;
-#else
   vec3 q = p * blockScale0;
   vec3 d = texStep * blockScale0;
   float t = 1.0e30;
@@ -84,7 +81,6 @@ int stepsInBlock(vec3 p, vec3 texStep)
     }
   }
   return max(0, int(ceil(t)) - 1);
-#endif
 }
 
 

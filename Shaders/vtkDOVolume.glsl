@@ -44,15 +44,10 @@ uniform vec3 blockScale@V@;            // texture coordinate -> block coordinate
 uniform vec3 inverseBlocks@V@;         // block coordinate -> occupancy texture coordinate
 
 // Whether volume @V@'s block holding frame position p has anything visible.
+// Only asked with one volume or with volumes on the frame's grid
+// (DOVR_ALIGNED_VOLUMES), whose texture coordinates are the frame's.
 bool isOccupied@V@(vec3 p)
 {
-#if defined(DOVR_MULTI) && !defined(DOVR_ALIGNED_VOLUMES)
-  p = (frameToVolume@V@ * vec4(p, 1.0)).xyz;
-  if (any(lessThan(p, volumeBoxMin@V@)) || any(greaterThan(p, volumeBoxMax@V@)))
-  {
-    return false;
-  }
-#endif
   return texture(occupancyTexture@V@, p * blockScale@V@ * inverseBlocks@V@).r > 0.0;
 }
 

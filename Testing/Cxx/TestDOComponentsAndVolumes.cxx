@@ -342,14 +342,9 @@ int TestDOComponentsAndVolumes(int, char*[])
     scene.Renderer->ResetCameraClippingRange();
     dovrTest::CountGLErrors(scene.Window);
     const std::vector<float> image = scene.RenderFloat();
-    bool finite = !image.empty();
-    for (float x : image)
-    {
-      finite = finite && std::isfinite(x) && x >= -1e-6f && x <= 1.0f + 1e-5f;
-    }
     const int glErrors = dovrTest::CountGLErrors(scene.Window);
     dovrTest::Check(failures, "odd independent components render finite values in [0, 1]",
-      finite && glErrors == 0 && MaxAlpha(image) > 0.1,
+      FiniteUnit(image) && glErrors == 0 && MaxAlpha(image) > 0.1,
       "OpenGL errors " + Describe(glErrors) + ", max alpha " + Describe(MaxAlpha(image)));
   }
 

@@ -20,21 +20,6 @@ vtk_module_autoinit(TARGETS dovr-accuracy-bench
   MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::RenderingContextOpenGL2
     VTK::IOImage)
 
-# Soak run: thousands of randomized frames, checking OpenGL errors, the heap,
-# VmRSS and live OpenGL objects. A program, not a test: run it with
-# scripts/soak.sh (docs/soak.md).
-add_executable(dovr-soak dovr-soak.cxx)
-target_link_libraries(dovr-soak
-  PRIVATE
-    DOVR::DirectionalOcclusion
-    dovrAccuracy
-    VTK::FiltersSources
-    VTK::RenderingOpenGL2
-    VTK::opengl
-    VTK::glew)
-target_compile_options(dovr-soak PRIVATE ${DOVR_WARNING_FLAGS})
-vtk_module_autoinit(TARGETS dovr-soak MODULES VTK::RenderingOpenGL2)
-
 # Large volumes (bricking): first-frame and per-frame time and peak memory. A
 # program, not a test: run it with scripts/bench-large.sh.
 add_executable(dovr-large-bench dovr-large-bench.cxx)

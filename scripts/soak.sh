@@ -5,7 +5,7 @@
 # inputs, ReleaseGraphicsResources) and checks glGetError after every frame,
 # the heap in use, VmRSS and the live OpenGL objects. It exits 1 on an OpenGL
 # or VTK error or on growth beyond the limits (docs/soak.md). Builds only the
-# dovr-soak target.
+# dovr-soak target (Testing/Soak/, built with DOVR_BUILD_TESTING).
 #
 # Usage: scripts/soak.sh [dovr-soak options: --frames N --seed S --size N
 #        --warmup N --every N --csv FILE --names N --heap-limit MIB

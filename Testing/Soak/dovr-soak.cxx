@@ -1,6 +1,6 @@
 // dovr-soak: a long randomized run of the directional-occlusion mapper that
-// looks for OpenGL errors, growing memory and leaked OpenGL objects. A
-// program, not a test: run it with scripts/soak.sh (docs/soak.md).
+// looks for OpenGL errors, growing memory and leaked OpenGL objects. Run it
+// with scripts/soak.sh (docs/soak.md); ctest runs a short one (dovr-soak).
 //
 // Every frame a seeded RNG changes some of: the camera (orbit, zoom, now and
 // then inside the volume), the transfer functions (points added, moved and

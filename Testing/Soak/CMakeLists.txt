@@ -1,0 +1,18 @@
+# Soak run: randomized frames, checking OpenGL errors, the heap, VmRSS and live
+# OpenGL objects (docs/soak.md). scripts/soak.sh runs thousands of frames; ctest
+# runs a short one that still passes the warm-up and samples after it.
+add_executable(dovr-soak dovr-soak.cxx)
+target_link_libraries(dovr-soak
+  PRIVATE
+    DOVR::DirectionalOcclusion
+    dovrAccuracy
+    VTK::FiltersSources
+    VTK::RenderingOpenGL2
+    VTK::opengl
+    VTK::glew)
+target_compile_options(dovr-soak PRIVATE ${DOVR_WARNING_FLAGS})
+vtk_module_autoinit(TARGETS dovr-soak MODULES VTK::RenderingOpenGL2)
+
+add_test(NAME dovr-soak
+  COMMAND dovr-soak --frames 400 --warmup 128 --every 50 --size 32)
+set_tests_properties(dovr-soak PROPERTIES TIMEOUT 300 LABELS soak)

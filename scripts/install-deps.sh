@@ -44,6 +44,9 @@ packages=(
   python3-numpy
   # The project's own needs:
   libglm-dev               # GLM maths, find_package(glm)
+  clang-14                 # libFuzzer targets of the parsers (scripts/run-fuzz.sh)
+  libclang-rt-14-dev       # their runtimes: libclang_rt.fuzzer, asan, ubsan
+  clang-format-14          # the checked-in .clang-format
   libopenexr-dev           # OpenEXR (float image output)
   xvfb                     # virtual X server (xvfb-run): rendering is X11/GLX only
   xauth                    # needed by xvfb-run

@@ -9,6 +9,7 @@
 // Writes DIR/accuracy.csv, DIR/accuracy-<scene>.png (error against time) and
 // error maps of the default settings; prints a summary.
 #include "dovrImageMetrics.h"
+#include "dovrDataDirectory.h"
 #include "dovrInput.h"
 #include "dovrPresets.h"
 #include "dovrReferenceRenderer.h"
@@ -82,12 +83,7 @@ struct Point
 
 std::string DataDirectory()
 {
-  if (const char* dir = std::getenv("DOVR_DATA_DIR"))
-  {
-    return dir;
-  }
-  const char* home = std::getenv("HOME");
-  return std::string(home ? home : ".") + "/.cache/dovr";
+  return dovr::DataDirectory();
 }
 
 bool MakeScene(const std::string& name, Scene& scene, std::string& error)

@@ -6,6 +6,7 @@
 #ifndef dovrBenchOptions_h
 #define dovrBenchOptions_h
 
+#include "dovrDataDirectory.h"
 #include "dovrInput.h"
 #include "vtkImageData.h"
 #include "vtkSmartPointer.h"
@@ -29,9 +30,7 @@ struct BenchOptions
    */
   bool Parse(int argc, char* argv[])
   {
-    const char* dir = std::getenv("DOVR_DATA_DIR");
-    const char* home = std::getenv("HOME");
-    this->Data = dir && *dir ? dir : std::string(home ? home : ".") + "/.cache/dovr";
+    this->Data = dovr::DataDirectory();
     for (int i = 1; i < argc; ++i)
     {
       const std::string arg = argv[i];
@@ -72,8 +71,8 @@ private:
   static bool Usage(const char* program)
   {
     std::cerr << "Usage: " << program << " [--size N] [--frames N] [--rounds N] [--data DIR]\n"
-              << "  defaults: --size 512 --frames 5 --rounds 3 --data $DOVR_DATA_DIR or "
-                 "~/.cache/dovr\n";
+              << "  defaults: --size 512 --frames 5 --rounds 3 --data $DOVR_DATA_DIR, else "
+                 "$XDG_CACHE_HOME/dovr, else ~/.cache/dovr\n";
     return false;
   }
 };

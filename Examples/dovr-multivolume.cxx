@@ -8,12 +8,13 @@
 // them); SetInterpolationTypeToNearest shows the voxels instead.
 //
 // Usage: dovr-multivolume [--data DIR] [-o FILE.png] [--size W H] [--interactive]
-//   --data DIR     folder with cranium_ct.mhd (default: $DOVR_DATA_DIR or
-//                  ~/.cache/dovr; scripts/fetch-data.sh fetches it)
+//   --data DIR     folder with cranium_ct.mhd (default: dovr::DataDirectory(),
+//                  as scripts/fetch-data.sh uses it)
 //   -o FILE.png    where to write the picture (default: multivolume.png)
 //   --size W H     window size (default: 512 512)
 //   --interactive  open the viewer of dovr-render --interactive (keys: h)
 
+#include "dovrDataDirectory.h"
 #include "dovrInput.h"
 #include "dovrPresets.h"
 #include "dovrViewer.h"
@@ -75,10 +76,7 @@ vtkSmartPointer<vtkImageData> Segment(vtkImageData* ct)
 
 int main(int argc, char* argv[])
 {
-  const char* env = std::getenv("DOVR_DATA_DIR");
-  std::string data = env && *env
-    ? env
-    : std::string(std::getenv("HOME") ? std::getenv("HOME") : ".") + "/.cache/dovr";
+  std::string data = dovr::DataDirectory();
   std::string png = "multivolume.png";
   int width = 512, height = 512;
   bool interactive = false;

@@ -45,7 +45,9 @@ abs_path() {
   esac
 }
 
-# Where fetched volumes live: $DOVR_DATA_DIR, else $XDG_CACHE_HOME/dovr, else ~/.cache/dovr.
+# Where fetched volumes live: $DOVR_DATA_DIR, else $XDG_CACHE_HOME/dovr, else ~/.cache/dovr,
+# made absolute. Examples/dovrDataDirectory.h is the C++ copy (dovr-render --print-data-dir);
+# Testing/CLI/TestDataDirectory.sh checks that both agree.
 dovr_data_dir() {
   if [[ -n "${DOVR_DATA_DIR:-}" ]]; then
     abs_path "${DOVR_DATA_DIR}"
@@ -53,7 +55,7 @@ dovr_data_dir() {
     abs_path "${XDG_CACHE_HOME}/dovr"
   else
     [[ -n "${HOME:-}" ]] || die "neither DOVR_DATA_DIR, XDG_CACHE_HOME nor HOME is set; set DOVR_DATA_DIR"
-    printf '%s\n' "${HOME}/.cache/dovr"
+    abs_path "${HOME}/.cache/dovr"
   fi
 }
 

@@ -4,7 +4,7 @@
 # of blocking ctest.
 #
 # Usage: run-paraview-test.sh MODE PLUGIN DATA OUTDIR [BASELINE]
-#   DATA: a path, or a file name in $DOVR_DATA_DIR (default ~/.cache/dovr)
+#   DATA: a path, or a file name in the data folder (scripts/common.sh's dovr_data_dir)
 #   MODE convert      write DATA (the CT head .mhd) as OUTDIR/cranium_ct.vti
 #   MODE pvpython     render in pvpython (built-in server), compare with BASELINE
 #   MODE mpi          render DATA in pvbatch on 1 rank and under mpirun on 2 ranks
@@ -28,7 +28,9 @@ limit="${DOVR_TEST_TIMEOUT:-240}"
 mkdir -p "${outdir}"
 # A relative DATA is looked up where scripts/fetch-data.sh puts the volumes.
 if [[ "${data}" != /* ]]; then
-  data="${DOVR_DATA_DIR:-${XDG_CACHE_HOME:-${HOME}/.cache}/dovr}/${data}"
+  # shellcheck source=../../scripts/common.sh
+  source "${here}/../../scripts/common.sh"
+  data="$(dovr_data_dir)/${data}"
 fi
 
 run() { timeout -k 10 "${limit}" "$@"; }

@@ -6,7 +6,10 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd -P)"
 out="$(realpath -m "$1")" build="$(realpath "${2:-${here}/../../build}")"
 export DOVR_PV_PLUGIN="${build}/lib/paraview-5.11/plugins/DirectionalOcclusionPlugin/DirectionalOcclusionPlugin.so"
-export DOVR_PV_DATA="${DOVR_DATA_DIR:-${HOME}/.cache/dovr}/cranium_ct.mhd"
+# shellcheck source=../../scripts/common.sh
+source "${here}/../../scripts/common.sh"
+DOVR_PV_DATA="$(dovr_data_dir)/cranium_ct.mhd"
+export DOVR_PV_DATA
 home="$(mktemp -d)"
 mkdir -p "${home}/.config/ParaView"
 printf '[General]\nOutputMessages.AlwaysOpenForNewMessages=false\nGeneralSettings.ShowWelcomeDialog=false\n' \

@@ -56,6 +56,8 @@ vtk_test_cxx_executable(dovrCxxTests tests
   DISABLE_FLOATING_POINT_EXCEPTIONS)
 target_compile_options(dovrCxxTests PRIVATE ${DOVR_WARNING_FLAGS})
 target_link_libraries(dovrCxxTests PRIVATE glm::glm dovrAccuracy VTK::opengl VTK::glew)
+# dovrDataDirectory.h (header-only), also without DOVR_BUILD_EXAMPLES.
+target_include_directories(dovrCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Examples")
 if (DOVR_BUILD_EXAMPLES)
   target_link_libraries(dovrCxxTests PRIVATE dovrExampleSupport VTK::InteractionWidgets)
 endif ()

@@ -3,6 +3,7 @@
 #ifndef dovrTestScene_h
 #define dovrTestScene_h
 
+#include "dovrDataDirectory.h"
 #include "dovrSyntheticVolumes.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
@@ -35,12 +36,7 @@ namespace dovrTest
 /// Folder of the fetched data sets (scripts/fetch-data.sh).
 inline std::string DataDirectory()
 {
-  if (const char* dir = std::getenv("DOVR_DATA_DIR"))
-  {
-    return dir;
-  }
-  const char* home = std::getenv("HOME");
-  return std::string(home ? home : ".") + "/.cache/dovr";
+  return dovr::DataDirectory();
 }
 
 /// The CT head (256x256x108 short), or nullptr with a message.

@@ -183,7 +183,7 @@ int main(int argc, char* argv[])
   window->Render();
   glFinish();
   const double first = Seconds(start);
-  if (mapper->GetLastNumberOfSlices() == 0)
+  if (mapper->GetLastRenderStatistics().NumberOfSlices == 0)
   {
     std::cerr << "dovr-large-bench: nothing was drawn (see the errors above)\n";
     return 1;
@@ -202,8 +202,8 @@ int main(int argc, char* argv[])
   std::cout << "volume " << dims[0] << "x" << dims[1] << "x" << dims[2] << " unsigned short ("
             << dataMiB << " MiB), window " << size[0] << "x" << size[1] << "\n"
             << "  generated in " << generation << " s\n"
-            << "  bricks: " << mapper->GetNumberOfBricks() << " (limit " << brickLimit
-            << " MiB each), slices: " << mapper->GetLastNumberOfSlices() << "\n"
+            << "  bricks: " << mapper->GetLastRenderStatistics().Bricks << " (limit " << brickLimit
+            << " MiB each), slices: " << mapper->GetLastRenderStatistics().NumberOfSlices << "\n"
             << "  first frame (uploads and derived volumes): " << first << " s\n"
             << "  later frames: median " << 1000.0 * median << " ms of " << frames << "\n"
             << "  peak resident memory: " << peakBefore << " MiB before rendering, "

@@ -223,7 +223,7 @@ int main(int argc, char* argv[])
     const double median = c.Times[c.Times.size() / 2];
     one = one > 0.0 ? one : median;
     std::cout << c.Name << "," << std::fixed << std::setprecision(2) << median << ","
-              << median / one << "," << c.Mapper->GetLastNumberOfSlices() << "\n";
+              << median / one << "," << c.Mapper->GetLastRenderStatistics().NumberOfSlices << "\n";
   }
   for (Config& c : configs)
   {

@@ -169,9 +169,9 @@ int main(int argc, char* argv[])
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
               .count());
         }
-        pixelSlices[c] = mapper->GetLastNumberOfPixelSlices();
-        slices[c] = mapper->GetLastNumberOfSlices();
-        skipped[c] = mapper->GetLastNumberOfSkippedSlices();
+        pixelSlices[c] = mapper->GetLastRenderStatistics().PixelSlices;
+        slices[c] = mapper->GetLastRenderStatistics().NumberOfSlices;
+        skipped[c] = mapper->GetLastRenderStatistics().SkippedSlices;
         images[c] = dovr::FromVTK(mapper->GetFloatImage());
       }
     }

@@ -8,8 +8,8 @@
 // reference at V = 1, the same integral. The shadowed ray caster is timed only.
 // Writes DIR/accuracy.csv, DIR/accuracy-<scene>.png (error against time) and
 // error maps of the default settings; prints a summary.
-#include "dovrImageMetrics.h"
 #include "dovrDataDirectory.h"
+#include "dovrImageMetrics.h"
 #include "dovrInput.h"
 #include "dovrPresets.h"
 #include "dovrReferenceRenderer.h"
@@ -91,7 +91,7 @@ bool MakeScene(const std::string& name, Scene& scene, std::string& error)
   scene.Name = name;
   if (name == "ml")
   {
-    scene.Image = dovr::MakeMarschnerLobb(41); // model.md section 5
+    scene.Image = dovr::MakeMarschnerLobb(41); // docs/model.md section 5
     vtkNew<vtkColorTransferFunction> color;
     color->AddRGBPoint(0.0, 0.9, 0.8, 0.6);
     color->AddRGBPoint(1.0, 1.0, 1.0, 1.0);

@@ -205,7 +205,7 @@ int main(int argc, char* argv[])
     return 1;
   }
   std::cout << "wrote " << png << " (" << width << "x" << height
-            << ", volumes=2, slices=" << mapper->GetLastNumberOfSlices() << ")\n";
+            << ", volumes=2, slices=" << mapper->GetLastRenderStatistics().NumberOfSlices << ")\n";
   if (interactive)
   {
     interactor->Start();

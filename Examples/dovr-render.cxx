@@ -394,8 +394,9 @@ int Run(const Options& opt)
     }
   }
 
-  const int slices = doMapper ? doMapper->GetLastNumberOfSlices() : 0;
-  const double usedDistance = doMapper ? doMapper->GetLastSampleDistance() : sampleDistance;
+  const int slices = doMapper ? doMapper->GetLastRenderStatistics().NumberOfSlices : 0;
+  const double usedDistance =
+    doMapper ? doMapper->GetLastRenderStatistics().SampleDistance : sampleDistance;
   if (doMapper && std::abs(usedDistance - sampleDistance) > 1e-6 * sampleDistance)
   {
     std::cerr << "dovr-render: warning: the mapper used sample distance " << usedDistance

@@ -173,8 +173,8 @@ struct Viewer::Internals
       {
         return this->DOMapper->GetSampleDistance();
       }
-      const double last = this->DOMapper->GetLastSampleDistance();
-      const double lod = this->DOMapper->GetLastLODFactor();
+      const double last = this->DOMapper->GetLastRenderStatistics().SampleDistance;
+      const double lod = this->DOMapper->GetLastRenderStatistics().LODFactor;
       return last > 0.0 && lod > 0.0 ? last / lod : this->Spacing;
     }
     if (auto* gpu = vtkGPUVolumeRayCastMapper::SafeDownCast(this->Mapper))
@@ -552,9 +552,9 @@ std::string Viewer::GetStatusText() const
     }
   }
   s += "step " + Format("%.3g", d.CurrentSampleDistance());
-  if (d.DOMapper && d.DOMapper->GetLastLODFactor() > 1.0)
+  if (d.DOMapper && d.DOMapper->GetLastRenderStatistics().LODFactor > 1.0)
   {
-    s += " x" + Format("%.2f", d.DOMapper->GetLastLODFactor());
+    s += " x" + Format("%.2f", d.DOMapper->GetLastRenderStatistics().LODFactor);
   }
   return s;
 }

@@ -5,12 +5,16 @@ set(private_classes
   vtkDOExtinctionVolume
   vtkDOOcclusionBuffers
   vtkDOShaderPrograms
+  vtkDOShaderSource
   vtkDOSliceGeometry
+  vtkDOSweep
   vtkDOTransferFunctionTables
+  vtkDOVolumeInput
   vtkDOVolumeTexture)
 
 # GLSL sources live as real files in Shaders/ and become C strings here.
 set(dovr_shaders
+  vtkDOQuadVS
   vtkDOSliceVS
   vtkDOCommon
   vtkDOVolume
@@ -32,7 +36,8 @@ endforeach ()
 vtk_module_add_module(DOVR::DirectionalOcclusion
   CLASSES          vtkDirectionalOcclusionVolumeMapper vtkDirectionalOcclusionMultiVolume
   PRIVATE_CLASSES  ${private_classes}
+  HEADERS          vtkDOLimits.h vtkDORenderStatistics.h
   SOURCES          ${shader_sources} vtkDOTextures.cxx
-  PRIVATE_HEADERS  ${shader_headers} vtkDOTextures.h vtkDOScalarNormalization.h)
+  PRIVATE_HEADERS  ${shader_headers} vtkDOTextures.h vtkDOScalarNormalization.h vtkDOUniforms.h)
 vtk_module_link(DOVR::DirectionalOcclusion PRIVATE glm::glm)
 vtk_module_compile_options(DOVR::DirectionalOcclusion PRIVATE ${DOVR_WARNING_FLAGS})

@@ -1,196 +1,165 @@
 #include "vtkDOShaderPrograms.h"
 
+#include "vtkDOLimits.h"
 #include "vtkObjectFactory.h"
-#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLBufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLVertexArrayObject.h"
+#include "vtkShader.h"
 #include "vtkShaderProgram.h"
-
-#include "vtkDOCommon.h"
-#include "vtkDOCompositeFS.h"
-#include "vtkDOEyeFS.h"
-#include "vtkDOOcclusionFS.h"
-#include "vtkDOSliceVS.h"
-#include "vtkDOVolume.h"
-
-#include <algorithm>
-#include <cstdint>
-#include <sstream>
+#include "vtkSmartPointer.h"
+#include "vtk_glew.h"
 
 vtkStandardNewMacro(vtkDOShaderPrograms);
 
-vtkDOShaderPrograms::vtkDOShaderPrograms() = default;
+class vtkDOShaderPrograms::Quad
+{
+public:
+  vtkSmartPointer<vtkShaderProgram> Program = vtkSmartPointer<vtkShaderProgram>::New();
+  vtkNew<vtkOpenGLVertexArrayObject> VAO;
+
+  void ReleaseGraphicsResources(vtkOpenGLRenderWindow* context)
+  {
+    if (context)
+    {
+      context->MakeCurrent();
+      // The cache may still hold this program as the one bound.
+      context->GetShaderCache()->ReleaseCurrentShader();
+    }
+    this->Program->ReleaseGraphicsResources(context);
+    this->VAO->ReleaseGraphicsResources();
+  }
+};
+
+vtkDOShaderPrograms::vtkDOShaderPrograms()
+  : CacheSize(vtkDOLimits::ProgramCacheSize)
+{
+}
+
 vtkDOShaderPrograms::~vtkDOShaderPrograms() = default;
 
-std::string vtkDOShaderPrograms::SliceFeatures::Defines() const
+std::unique_ptr<vtkDOShaderPrograms::Quad> vtkDOShaderPrograms::Compile(
+  vtkOpenGLRenderWindow* context, const vtkDOShaderSource::Program& source)
 {
-  std::ostringstream d;
-  if (this->Occlusion)
+  if (!source.Error.empty())
   {
-    d << "#define DOVR_OCCLUSION\n";
-  }
-  if (this->KernelTaps > 0)
-  {
-    d << "#define DOVR_KERNEL_TAPS " << this->KernelTaps << "\n";
-    d << "#define DOVR_OCCLUSION_STRIDE " << this->OcclusionStride << "\n";
-    if (this->LineDirections > 0)
-    {
-      d << "#define DOVR_STRAIGHT_LINES\n#define DOVR_LINE_DIRECTIONS " << this->LineDirections
-        << "\n";
-    }
-    if (this->PrefilteredExtinction)
-    {
-      d << "#define DOVR_PREFILTERED_EXTINCTION\n";
-    }
-  }
-  if (this->Shade)
-  {
-    d << "#define DOVR_SHADE\n#define DOVR_MAX_LIGHTS " << MaximumNumberOfLights << "\n";
-  }
-  const int volumes = static_cast<int>(this->Volumes.size());
-  d << "#define DOVR_VOLUMES " << volumes << "\n";
-  if (volumes > 1)
-  {
-    d << "#define DOVR_MULTI\n";
-    if (this->AlignedVolumes)
-    {
-      d << "#define DOVR_ALIGNED_VOLUMES\n";
-    }
-  }
-  for (int v = 0; v < volumes; ++v)
-  {
-    const VolumeFeatures& f = this->Volumes[v];
-    d << "#define DOVR_COMPONENTS_" << v << " " << f.Components << "\n";
-    if (f.Independent && f.Components > 1)
-    {
-      d << "#define DOVR_INDEPENDENT_" << v << "\n";
-    }
-    if (f.GradientOpacity)
-    {
-      d << "#define DOVR_GRADIENT_OPACITY_" << v << "\n";
-    }
-    if (f.TransferFunction2D)
-    {
-      d << "#define DOVR_TF2D_" << v << "\n";
-    }
-  }
-  if (this->Shade || this->ClassifiesByGradient())
-  {
-    d << "#define DOVR_GRADIENT\n";
-  }
-  if (this->ClipPlanes > 0)
-  {
-    d << "#define DOVR_CLIP_PLANES " << this->ClipPlanes << "\n";
-  }
-  if (this->Cropping)
-  {
-    d << "#define DOVR_CROPPING\n";
-  }
-  if (this->Perspective)
-  {
-    d << "#define DOVR_PERSPECTIVE\n";
-  }
-  if (this->Jitter)
-  {
-    d << "#define DOVR_JITTER\n";
-  }
-  if (this->ViewOcclusion)
-  {
-    d << "#define DOVR_VIEW_OCCLUSION\n";
-  }
-  if (this->EmptySpaceSkipping)
-  {
-    d << "#define DOVR_EMPTY_SPACE_SKIPPING\n";
-  }
-  if (this->OpenRayTest)
-  {
-    d << "#define DOVR_OPEN_RAY_TEST\n";
-  }
-  if (this->Bricks > 1)
-  {
-    d << "#define DOVR_BRICKS " << this->Bricks << "\n";
-  }
-  return d.str();
-}
-
-bool vtkDOShaderPrograms::SliceFeatures::ClassifiesByGradient() const
-{
-  return std::any_of(this->Volumes.begin(), this->Volumes.end(),
-    [](const VolumeFeatures& f) { return f.GradientOpacity || f.TransferFunction2D; });
-}
-
-vtkOpenGLQuadHelper* vtkDOShaderPrograms::Bind(vtkOpenGLRenderWindow* context,
-  std::unique_ptr<vtkOpenGLQuadHelper>& helper, const char* vs, const std::string& fs)
-{
-  if (!helper)
-  {
-    helper = std::make_unique<vtkOpenGLQuadHelper>(context, vs, fs.c_str(), "");
-  }
-  if (!helper->Program || !helper->Program->GetCompiled())
-  {
-    vtkErrorMacro("Could not build a shader program of the directional occlusion mapper.");
+    vtkErrorMacro("Cannot build a program for this frame: " << source.Error << ".");
     return nullptr;
   }
-  context->GetShaderCache()->ReadyShaderProgram(helper->Program);
-  return helper.get();
-}
-
-vtkOpenGLQuadHelper* vtkDOShaderPrograms::BindPass(
-  vtkOpenGLRenderWindow* context, const char* source, const std::string& defines, int volumes)
-{
-  std::string fs = source;
-  vtkShaderProgram::Substitute(fs, "//DOVR::Defines", defines);
-  vtkShaderProgram::Substitute(fs, "//DOVR::Common", vtkDOCommon);
-  std::string instances;
-  for (int v = 0; v < volumes; ++v)
+  auto quad = std::make_unique<Quad>();
+  quad->Program->GetVertexShader()->SetSource(source.Vertex);
+  quad->Program->GetFragmentShader()->SetSource(source.Fragment);
+  quad->Program->SetNumberOfOutputs(source.Outputs);
+  // Compiles (the program is not entered in the window's cache) and binds.
+  if (!context->GetShaderCache()->ReadyShaderProgram(quad->Program))
   {
-    std::string volume = vtkDOVolume;
-    vtkShaderProgram::Substitute(volume, "@V@", std::to_string(v));
-    instances += volume;
+    vtkErrorMacro("Could not build a shader program of the directional occlusion mapper.");
+    quad->ReleaseGraphicsResources(context);
+    return nullptr;
   }
-  vtkShaderProgram::Substitute(fs, "//DOVR::Volumes", instances);
-  // The source pointer tells the two passes apart in the variant key.
-  const std::string key = std::to_string(reinterpret_cast<std::uintptr_t>(source)) + defines;
-  return this->Bind(context, this->Passes[key], vtkDOSliceVS, fs);
+  vtkOpenGLBufferObject* vertices = context->GetTQuad2DVBO();
+  const int stride = 4 * sizeof(float);
+  quad->VAO->Bind();
+  const bool bound = quad->VAO->AddAttributeArray(
+                       quad->Program, vertices, "ndCoordIn", 0, stride, VTK_FLOAT, 2, false) &&
+    quad->VAO->AddAttributeArray(
+      quad->Program, vertices, "texCoordIn", 2 * sizeof(float), stride, VTK_FLOAT, 2, false);
+  quad->VAO->Release();
+  if (!bound)
+  {
+    vtkErrorMacro("Could not bind the screen quad's vertices to a shader program.");
+    quad->ReleaseGraphicsResources(context);
+    return nullptr;
+  }
+  return quad;
 }
 
-vtkOpenGLQuadHelper* vtkDOShaderPrograms::BindOcclusionProgram(
+vtkDOShaderPrograms::Quad* vtkDOShaderPrograms::BindPass(
+  vtkOpenGLRenderWindow* context, const vtkDOShaderSource::Program& source)
+{
+  auto found = this->Index.find(source.Fragment);
+  if (found != this->Index.end())
+  {
+    this->Passes.splice(this->Passes.begin(), this->Passes, found->second);
+    Quad* quad = this->Passes.front().second.get();
+    Use(context, quad);
+    return quad;
+  }
+  std::unique_ptr<Quad> quad = this->Compile(context, source);
+  if (!quad)
+  {
+    return nullptr;
+  }
+  ++this->NumberOfCompiles;
+  while (static_cast<int>(this->Passes.size()) >= this->CacheSize)
+  {
+    this->Passes.back().second->ReleaseGraphicsResources(context);
+    this->Index.erase(this->Passes.back().first);
+    this->Passes.pop_back();
+  }
+  this->Passes.emplace_front(source.Fragment, std::move(quad));
+  this->Index[source.Fragment] = this->Passes.begin();
+  Quad* bound = this->Passes.front().second.get();
+  Use(context, bound); // releasing an evicted program unbinds whatever was bound
+  return bound;
+}
+
+vtkDOShaderPrograms::Quad* vtkDOShaderPrograms::BindOcclusionProgram(
   vtkOpenGLRenderWindow* context, const SliceFeatures& features)
 {
-  SliceFeatures f = features;
-  f.Shade = false;
-  f.Jitter = false;
-  return this->BindPass(context, vtkDOOcclusionFS, f.Defines(), static_cast<int>(f.Volumes.size()));
+  return this->BindPass(context, vtkDOShaderSource::OcclusionPass(features));
 }
 
-vtkOpenGLQuadHelper* vtkDOShaderPrograms::BindEyeProgram(
+vtkDOShaderPrograms::Quad* vtkDOShaderPrograms::BindEyeProgram(
   vtkOpenGLRenderWindow* context, const SliceFeatures& features)
 {
-  SliceFeatures f = features;
-  f.KernelTaps = 0;
-  f.LineDirections = 0;
-  f.PrefilteredExtinction = false;
-  return this->BindPass(context, vtkDOEyeFS, f.Defines(), static_cast<int>(f.Volumes.size()));
+  return this->BindPass(context, vtkDOShaderSource::EyePass(features));
 }
 
-vtkOpenGLQuadHelper* vtkDOShaderPrograms::BindCompositeProgram(vtkOpenGLRenderWindow* context)
+vtkDOShaderPrograms::Quad* vtkDOShaderPrograms::BindCompositeProgram(vtkOpenGLRenderWindow* context)
 {
-  return this->Bind(context, this->Composite, nullptr, vtkDOCompositeFS);
+  if (!this->Composite)
+  {
+    this->Composite = this->Compile(context, vtkDOShaderSource::Composite());
+    if (!this->Composite)
+    {
+      return nullptr;
+    }
+  }
+  Use(context, this->Composite.get());
+  return this->Composite.get();
+}
+
+void vtkDOShaderPrograms::Use(vtkOpenGLRenderWindow* context, Quad* quad)
+{
+  context->GetShaderCache()->ReadyShaderProgram(quad->Program);
+}
+
+vtkShaderProgram* vtkDOShaderPrograms::GetProgram(Quad* quad)
+{
+  return quad->Program;
+}
+
+void vtkDOShaderPrograms::Draw(Quad* quad)
+{
+  quad->VAO->Bind();
+  glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+  quad->VAO->Release();
 }
 
 void vtkDOShaderPrograms::ReleaseGraphicsResources(vtkWindow* window)
 {
-  for (auto& variant : this->Passes)
+  auto* context = vtkOpenGLRenderWindow::SafeDownCast(window);
+  for (Entry& entry : this->Passes)
   {
-    if (variant.second)
-    {
-      variant.second->ReleaseGraphicsResources(window);
-    }
+    entry.second->ReleaseGraphicsResources(context);
   }
   this->Passes.clear();
+  this->Index.clear();
   if (this->Composite)
   {
-    this->Composite->ReleaseGraphicsResources(window);
+    this->Composite->ReleaseGraphicsResources(context);
   }
   this->Composite.reset();
 }
@@ -198,6 +167,8 @@ void vtkDOShaderPrograms::ReleaseGraphicsResources(vtkWindow* window)
 void vtkDOShaderPrograms::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "NumberOfVariants: " << this->Passes.size() << "\n";
+  os << indent << "CacheSize: " << this->CacheSize << "\n";
+  os << indent << "NumberOfPrograms: " << this->Passes.size() << "\n";
+  os << indent << "NumberOfCompiles: " << this->NumberOfCompiles << "\n";
   os << indent << "Composite: " << (this->Composite ? "built" : "none") << "\n";
 }

@@ -1,29 +1,31 @@
 /**
  * @class vtkDOShaderPrograms
- * @brief The mapper's GLSL programs: the occlusion pass and the eye pass, one
- * variant per feature set, and the final composite.
+ * @brief The mapper's compiled GLSL programs: the occlusion pass and the eye
+ * pass, one variant per feature set (vtkDOShaderSource), and the composite.
  *
- * The pass shaders (Shaders/vtkDOOcclusionFS.glsl, vtkDOEyeFS.glsl, both
- * including vtkDOCommon.glsl, which holds vtkDOVolume.glsl once per volume)
- * are specialised with #defines, so a frame without shading, clipping or
- * occlusion runs none of that code. Variants are kept until
- * ReleaseGraphicsResources; the render window's shader cache owns the compiled
- * programs.
+ * The pass programs are owned here, not by the render window's shader cache,
+ * so that they can be bounded: at most vtkDOLimits::ProgramCacheSize pass
+ * programs stay compiled, and the least recently used one is deleted when
+ * another is needed. An application that keeps switching options then
+ * recompiles now and then instead of piling up programs (each a visible
+ * hitch on real drivers, and driver memory). Each program draws the render
+ * window's screen quad through a vertex array of its own.
  */
 
 #ifndef vtkDOShaderPrograms_h
 #define vtkDOShaderPrograms_h
 
 #include "dovrDirectionalOcclusionModule.h" // for export macro
+#include "vtkDOShaderSource.h"              // for the feature sets
 #include "vtkObject.h"
 
+#include <list>   // for std::list
 #include <map>    // for std::map
 #include <memory> // for std::unique_ptr
 #include <string> // for std::string
-#include <vector> // for std::vector
 
-class vtkOpenGLQuadHelper;
 class vtkOpenGLRenderWindow;
+class vtkShaderProgram;
 class vtkWindow;
 
 class DOVRDIRECTIONALOCCLUSION_EXPORT vtkDOShaderPrograms : public vtkObject
@@ -33,59 +35,47 @@ public:
   vtkTypeMacro(vtkDOShaderPrograms, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// How one volume of the sweep is classified (vtkDOVolume.glsl).
-  struct VolumeFeatures
-  {
-    int Components = 1;       // 1 to 4
-    bool Independent = false; // components classified apart
-    bool GradientOpacity = false;
-    bool TransferFunction2D = false;
-  };
+  using VolumeFeatures = vtkDOShaderSource::VolumeFeatures;
+  using SliceFeatures = vtkDOShaderSource::SliceFeatures;
 
-  /// Most volumes one sweep samples together.
-  static constexpr int MaximumNumberOfVolumes = 4;
-
-  /// What one pass program must do.
-  struct SliceFeatures
-  {
-    std::vector<VolumeFeatures> Volumes = std::vector<VolumeFeatures>(1);
-    bool Occlusion = true;
-    int KernelTaps = 8;
-    int OcclusionStride = 1;
-    int LineDirections = 0; // > 0: straight-line occlusion with this many directions
-    bool PrefilteredExtinction = false;
-    bool Shade = false;
-    int ClipPlanes = 0;
-    bool Cropping = false;
-    bool Perspective = true;
-    bool Jitter = false;
-    bool ViewOcclusion = false; // ConeAngle 0: V from the eye pass's own opacity
-    bool EmptySpaceSkipping = true;
-    bool OpenRayTest = false;    // the eye pass as the "is any ray still open" query
-    int Bricks = 1;              // > 1: the volume is a grid of this many brick textures
-    bool AlignedVolumes = false; // several volumes on one grid and placement
-
-    std::string Defines() const;
-    // Whether some volume needs gradients for its classification.
-    bool ClassifiesByGradient() const;
-  };
-
-  /// Most lights the shading loop takes from the renderer.
-  static constexpr int MaximumNumberOfLights = 6;
+  /// A compiled program with the vertex array that draws its screen quad.
+  class Quad;
 
   /**
    * The occlusion-pass or eye-pass program for `features`, compiled on first
-   * use and bound (ready for uniforms). nullptr, with an error, if it does not
-   * compile.
+   * use (or again after it was dropped) and bound, ready for uniforms.
+   * nullptr, with an error, if it does not compile.
    */
-  vtkOpenGLQuadHelper* BindOcclusionProgram(vtkOpenGLRenderWindow* context, const SliceFeatures& f);
-  vtkOpenGLQuadHelper* BindEyeProgram(vtkOpenGLRenderWindow* context, const SliceFeatures& f);
+  Quad* BindOcclusionProgram(vtkOpenGLRenderWindow* context, const SliceFeatures& f);
+  Quad* BindEyeProgram(vtkOpenGLRenderWindow* context, const SliceFeatures& f);
 
   /// The composite program, bound.
-  vtkOpenGLQuadHelper* BindCompositeProgram(vtkOpenGLRenderWindow* context);
+  Quad* BindCompositeProgram(vtkOpenGLRenderWindow* context);
 
-  /// Number of pass-program variants built so far.
-  int GetNumberOfVariants() const { return static_cast<int>(this->Passes.size()); }
+  /// Binds a program got from one of the Bind* calls again.
+  static void Use(vtkOpenGLRenderWindow* context, Quad* quad);
+
+  /// The program of a quad, for its uniforms.
+  static vtkShaderProgram* GetProgram(Quad* quad);
+
+  /// Draws the quad (a triangle strip over the viewport) with its program.
+  static void Draw(Quad* quad);
+
+  ///@{
+  /**
+   * Most pass programs kept compiled; default vtkDOLimits::ProgramCacheSize.
+   * Range [3, 1024]: one frame binds at most three (occlusion, eye and
+   * open-ray test).
+   */
+  vtkSetClampMacro(CacheSize, int, 3, 1024);
+  vtkGetMacro(CacheSize, int);
+  ///@}
+
+  /// Pass programs compiled now.
+  int GetNumberOfPrograms() const { return static_cast<int>(this->Passes.size()); }
+
+  /// Pass programs compiled so far (each compile, re-compiles included).
+  vtkGetMacro(NumberOfCompiles, int);
 
   void ReleaseGraphicsResources(vtkWindow* window);
 
@@ -97,14 +87,17 @@ private:
   vtkDOShaderPrograms(const vtkDOShaderPrograms&) = delete;
   void operator=(const vtkDOShaderPrograms&) = delete;
 
-  vtkOpenGLQuadHelper* Bind(vtkOpenGLRenderWindow* context, std::unique_ptr<vtkOpenGLQuadHelper>& h,
-    const char* vs, const std::string& fs);
+  Quad* BindPass(vtkOpenGLRenderWindow* context, const vtkDOShaderSource::Program& source);
+  std::unique_ptr<Quad> Compile(
+    vtkOpenGLRenderWindow* context, const vtkDOShaderSource::Program& source);
 
-  vtkOpenGLQuadHelper* BindPass(
-    vtkOpenGLRenderWindow* context, const char* source, const std::string& defines, int volumes);
-
-  std::map<std::string, std::unique_ptr<vtkOpenGLQuadHelper>> Passes;
-  std::unique_ptr<vtkOpenGLQuadHelper> Composite;
+  // Most recently used first; the map finds a program by its fragment source.
+  using Entry = std::pair<std::string, std::unique_ptr<Quad>>;
+  std::list<Entry> Passes;
+  std::map<std::string, std::list<Entry>::iterator> Index;
+  std::unique_ptr<Quad> Composite;
+  int CacheSize;
+  int NumberOfCompiles = 0;
 };
 
 #endif

@@ -22,6 +22,7 @@
 #define vtkDOVolumeTexture_h
 
 #include "dovrDirectionalOcclusionModule.h" // for export macro
+#include "vtkDOLimits.h"                    // for MaximumNumberOfBricks
 #include "vtkObject.h"
 #include "vtkSmartPointer.h" // for vtkSmartPointer
 
@@ -43,7 +44,7 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /// Most bricks one volume is split into (each takes a texture unit).
-  static constexpr int MaximumNumberOfBricks = 8;
+  static constexpr int MaximumNumberOfBricks = vtkDOLimits::MaximumNumberOfBricks;
 
   /// How a volume is split: bricks per axis and voxel intervals per brick.
   struct BrickGrid

@@ -7,7 +7,12 @@
  * slice and blurred by a cone kernel, so every sample is lit by the average
  * transmittance toward the viewer over a cone of half-angle ConeAngle
  * (docs/model.md, docs/shading.md). With DirectionalOcclusion off the mapper
- * performs plain emission-absorption compositing.
+ * performs plain emission-absorption compositing. Render orchestrates: each
+ * input port's vtkDOVolumeInput brings its resources up to date,
+ * vtkDOSliceGeometry lays out the slices, vtkDOSweep draws the passes into
+ * vtkDOOcclusionBuffers, and the result is composited over the framebuffer.
+ * TimeToDraw holds the last render's seconds, as VTK's level-of-detail
+ * machinery expects.
  *
  * The mapper honours what VTK pipelines already set: vtkVolumeProperty colour,
  * scalar opacity (with ScalarOpacityUnitDistance) and gradient opacity transfer
@@ -32,6 +37,8 @@
 #define vtkDirectionalOcclusionVolumeMapper_h
 
 #include "dovrDirectionalOcclusionModule.h" // for export macro
+#include "vtkDOLimits.h"                    // for the limits
+#include "vtkDORenderStatistics.h"          // for vtkDORenderStatistics
 #include "vtkNew.h"                         // for vtkNew
 #include "vtkWeakPointer.h"                 // for vtkWeakPointer
 
@@ -40,22 +47,14 @@
 #include <array>  // for std::array
 #include <vector> // for std::vector
 
-
-class vtkDOConeKernel;
-class vtkDOEmptySpaceGrid;
-class vtkDOExtinctionVolume;
 class vtkDOOcclusionBuffers;
 class vtkDOShaderPrograms;
 class vtkDOSliceGeometry;
-class vtkDOTransferFunctionTables;
-class vtkDOVolumeTexture;
-class vtkFloatArray;
-class vtkDataArray;
+class vtkDOSweep;
+class vtkDOVolumeInput;
 class vtkImageData;
 class vtkInformation;
 class vtkOpenGLRenderWindow;
-class vtkShaderProgram;
-class vtkVolumeProperty;
 
 class DOVRDIRECTIONALOCCLUSION_EXPORT vtkDirectionalOcclusionVolumeMapper : public vtkVolumeMapper
 {
@@ -214,23 +213,11 @@ public:
   vtkImageData* GetFloatImage();
 
   /**
-   * Number of slices drawn by the last render (0 when nothing was drawn).
+   * What the last render did: slices, passes, skipped work, the level of
+   * detail, programs compiled, uploads and table builds so far (each
+   * happens only when its input changed). See vtkDORenderStatistics.
    */
-  vtkGetMacro(LastNumberOfSlices, int);
-
-  /**
-   * Sample distance used by the last render, in world units.
-   */
-  vtkGetMacro(LastSampleDistance, double);
-
-  ///@{
-  /**
-   * How often the volume texture was uploaded and the transfer-function
-   * tables rebuilt so far: each happens only when its input changed.
-   */
-  int GetNumberOfVolumeUploads();
-  int GetNumberOfTableBuilds();
-  ///@}
+  const vtkDORenderStatistics& GetLastRenderStatistics() const { return this->Statistics; }
 
   ///@{
   /**
@@ -244,9 +231,6 @@ public:
   vtkSetClampMacro(BrickMemoryLimit, int, 1, 1048576);
   vtkGetMacro(BrickMemoryLimit, int);
   ///@}
-
-  /// Number of bricks of the volume texture (0 before the first upload).
-  int GetNumberOfBricks();
 
   ///@{
   /**
@@ -298,33 +282,14 @@ public:
   vtkGetMacro(MaximumLODFactor, double);
   ///@}
 
-  /// Spread of the slices the last render used (1: full quality).
-  vtkGetMacro(LastLODFactor, double);
-
   /// Opacity at which a ray stops when EarlyRayTermination is on.
-  static constexpr double TerminationOpacity = 0.998;
-
-  ///@{
-  /**
-   * Counters of the last render, for tests and benchmarks: eye and occlusion
-   * passes drawn, pixel-slices the eye passes covered (screen rectangle area
-   * times slices, summed over passes), slices skipped because every ray had
-   * stopped, and the empty-space grid's fully transparent blocks (of
-   * GetNumberOfBlocks()).
-   */
-  vtkGetMacro(LastNumberOfEyePasses, int);
-  vtkGetMacro(LastNumberOfOcclusionPasses, int);
-  vtkGetMacro(LastNumberOfPixelSlices, double);
-  vtkGetMacro(LastNumberOfSkippedSlices, int);
-  vtkGetMacro(LastNumberOfEmptyBlocks, int);
-  int GetNumberOfBlocks();
-  ///@}
+  static constexpr double TerminationOpacity = vtkDOLimits::TerminationOpacity;
 
   /// Most clipping planes one render takes.
-  static constexpr int MaximumNumberOfClippingPlanes = 16;
+  static constexpr int MaximumNumberOfClippingPlanes = vtkDOLimits::MaximumNumberOfClippingPlanes;
 
   /// Most volumes (input ports) one vtkDirectionalOcclusionMultiVolume renders.
-  static constexpr int MaximumNumberOfVolumes = 4;
+  static constexpr int MaximumNumberOfVolumes = vtkDOLimits::MaximumNumberOfVolumes;
 
   /**
    * Bounds of the data on input port `port` (data coordinates); false when
@@ -356,16 +321,6 @@ protected:
   bool EarlyRayTermination = true;
   bool AutoAdjustSampleDistances = true;
   double MaximumLODFactor = 4.0;
-  double LastLODFactor = 1.0;
-  double LastRenderSeconds = 0.0;
-
-  int LastNumberOfSlices = 0;
-  double LastSampleDistance = 0.0;
-  int LastNumberOfEyePasses = 0;
-  int LastNumberOfOcclusionPasses = 0;
-  double LastNumberOfPixelSlices = 0.0;
-  int LastNumberOfSkippedSlices = 0;
-  int LastNumberOfEmptyBlocks = 0;
 
 private:
   vtkDirectionalOcclusionVolumeMapper(const vtkDirectionalOcclusionVolumeMapper&) = delete;
@@ -373,55 +328,49 @@ private:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
 
-  // One volume of this frame: port `index` of FrameVolumes.
-  struct FrameVolume
-  {
-    vtkImageData* Image;
-    vtkDataArray* Scalars;
-    vtkVolume* Volume;
-  };
   // The prop's member volumes (vtkDirectionalOcclusionMultiVolume) or the
-  // prop itself, validated; false, with an error, when one is unusable.
+  // prop itself, validated, into Inputs; false, with an error, when one is
+  // unusable.
   bool CollectVolumes(vtkVolume* vol);
   bool ValidateInput(vtkImageData* input, vtkVolume* vol, int port);
   double ComputeSampleDistance() const;
+  double ComputeLODFactor(vtkVolume* vol) const;
   // All volumes' voxel boxes (or boxes of occupied blocks) together, in the
   // frame's texture coordinates; false when no volume has any.
   bool ComputeFrameBox(bool occupied, std::array<double, 6>& box) const;
   // Whether every volume has the first one's grid and placement.
   bool VolumesAligned() const;
-  bool UsesPrefilteredExtinction();
+  bool UsesPrefilteredExtinction() const;
   // Whether occlusion passes run: occlusion on and a cone wider than 0.
   bool RunsOcclusionPasses() const;
   bool UpdateResources(vtkOpenGLRenderWindow* context, const int size[2], int occlusionFactor);
+  // Lays out this frame's slices; false when nothing is to be drawn.
+  bool LayOutSlices(vtkRenderer* ren, const int size[2], double sampleDistance, int occlusionFactor,
+    vtkDOSliceGeometry* geometry);
   int StackDepth(const int size[2], int factor) const;
   // Straight lines: directions (multiple of 4, <= 16); else 0.
   int LineDirections() const;
   // Slices per occlusion update the render targets allow.
   int OcclusionStride() const;
-  // Runs the sweep; returns the eye buffer holding the result, -1 on failure.
-  int Sweep(vtkRenderer* ren, vtkVolume* vol, vtkDOSliceGeometry* geometry);
-  // Uniforms of vtkDOCommon.glsl, the same for both passes over one frame.
-  void SetCommonUniforms(vtkShaderProgram* program, vtkDOSliceGeometry* geometry,
-    const std::vector<float>& clipPlanes, bool gradient);
-  // Uniforms of volume v's instance of vtkDOVolume.glsl.
-  void SetVolumeUniforms(
-    vtkShaderProgram* program, vtkDOSliceGeometry* geometry, int v, bool gradient);
-  void SetLightingUniforms(vtkRenderer* ren, vtkVolume* vol, vtkShaderProgram* program);
+  // Draws the slices into the buffers; the eye buffer of the result, -1 on failure.
+  int Sweep(vtkRenderer* ren, vtkDOSliceGeometry* geometry);
   void ReadFloatImage(int target);
   void Composite(const int origin[2], vtkDOSliceGeometry* geometry, int target);
+  void FinishStatistics(double seconds);
+  // Frees this mapper's OpenGL objects when `context` goes away (and those
+  // of the previous window when it changes).
+  void WatchContext(vtkOpenGLRenderWindow* context);
 
-  std::array<vtkNew<vtkDOVolumeTexture>, MaximumNumberOfVolumes> VolumeTextures;
-  std::array<vtkNew<vtkDOTransferFunctionTables>, MaximumNumberOfVolumes> TableSets;
-  std::vector<FrameVolume> FrameVolumes;
+  std::array<vtkNew<vtkDOVolumeInput>, MaximumNumberOfVolumes> VolumeInputs;
+  std::vector<vtkDOVolumeInput*> Inputs; // this frame's, VolumeInputs[0 .. count - 1]
   vtkNew<vtkDOOcclusionBuffers> Buffers;
   vtkNew<vtkDOShaderPrograms> Programs;
-  vtkNew<vtkDOConeKernel> Kernel;
-  std::array<vtkNew<vtkDOEmptySpaceGrid>, MaximumNumberOfVolumes> EmptySpaces;
-  std::array<vtkNew<vtkDOExtinctionVolume>, MaximumNumberOfVolumes> Extinctions;
+  vtkNew<vtkDOSweep> SweepPasses;
   vtkWeakPointer<vtkOpenGLRenderWindow> Context;
+  unsigned long ContextObserver = 0;
   vtkNew<vtkImageData> FloatImage;
-  unsigned int SaturationQuery = 0;
+  vtkDORenderStatistics Statistics;
+  double LastRenderSeconds = 0.0;
   bool WarnedSliceLimit = false;
   bool WarnedDepthCopy = false;
   bool WarnedVolumePeeling = false;

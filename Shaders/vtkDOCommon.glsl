@@ -2,14 +2,16 @@
 // per volume) and their classification, the empty-space grid, what hides part
 // of them (box, clipping planes, cropping). Options arrive as #defines:
 // DOVR_VOLUMES, DOVR_MULTI, DOVR_ALIGNED_VOLUMES (all volumes on the first's
-// grid and placement: no mapping, shared block geometry), DOVR_GRADIENT, DOVR_CLIP_PLANES, DOVR_CROPPING,
-// DOVR_PERSPECTIVE, DOVR_BRICKS, DOVR_EMPTY_SPACE_SKIPPING, and the per-volume
-// ones of vtkDOVolume.glsl. Positions are in the frame's texture coordinates:
-// those of volume 0, which the others map from.
+// grid and placement: no mapping, shared block geometry), DOVR_GRADIENT,
+// DOVR_CLIP_PLANES, DOVR_CROPPING, DOVR_BRICKS, DOVR_EMPTY_SPACE_SKIPPING, and
+// the per-volume ones of vtkDOVolume.glsl. Lines "//DOVR::Repeat<V> ..." are
+// repeated once per volume (vtkDOShaderSource). Positions are in the frame's
+// texture coordinates: those of volume 0, which the others map from.
 
 uniform vec3 boxMin;           // the frame: texture coordinates of the first and last voxels
 uniform vec3 boxMax;           // (of the volumes' common box, with several)
 uniform float sliceSpacing;    // distance between slices, along the view axis
+uniform bool perspective;      // else parallel projection: rays along -z
 
 #ifdef DOVR_CLIP_PLANES
 uniform vec4 clipPlanes[DOVR_CLIP_PLANES]; // texture space, kept where >= 0
@@ -45,16 +47,8 @@ vec3 finiteGradient(vec3 g)
 bool isOccupied(vec3 p)
 {
 #ifdef DOVR_EMPTY_SPACE_SKIPPING
-  bool occupied = isOccupied0(p);
-#if DOVR_VOLUMES > 1
-  occupied = occupied || isOccupied1(p);
-#endif
-#if DOVR_VOLUMES > 2
-  occupied = occupied || isOccupied2(p);
-#endif
-#if DOVR_VOLUMES > 3
-  occupied = occupied || isOccupied3(p);
-#endif
+  bool occupied = false;
+  //DOVR::Repeat<V> occupied = occupied || isOccupied@V@(p);
   return occupied;
 #else
   return true;
@@ -123,16 +117,8 @@ bool isVisibleSample(vec3 p)
 // The volumes' prefiltered extinctions, added.
 float prefilteredExtinction(vec3 p)
 {
-  float e = prefilteredExtinction0(p);
-#if DOVR_VOLUMES > 1
-  e += prefilteredExtinction1(p);
-#endif
-#if DOVR_VOLUMES > 2
-  e += prefilteredExtinction2(p);
-#endif
-#if DOVR_VOLUMES > 3
-  e += prefilteredExtinction3(p);
-#endif
+  float e = 0.0;
+  //DOVR::Repeat<V> e += prefilteredExtinction@V@(p);
   return e;
 }
 #endif
@@ -146,23 +132,11 @@ vec4 classify(vec3 p, out vec3 g)
 #if DOVR_VOLUMES == 1
   return classify0(p, g);
 #else
-  vec4 total = classify0(p, g);
-  total.rgb *= total.a;
-  g *= total.a;
+  vec4 total = vec4(0.0);
+  g = vec3(0.0);
   vec3 gv;
-  vec4 v = classify1(p, gv);
-  total += vec4(v.rgb * v.a, v.a);
-  g += v.a * gv;
-#if DOVR_VOLUMES > 2
-  v = classify2(p, gv);
-  total += vec4(v.rgb * v.a, v.a);
-  g += v.a * gv;
-#endif
-#if DOVR_VOLUMES > 3
-  v = classify3(p, gv);
-  total += vec4(v.rgb * v.a, v.a);
-  g += v.a * gv;
-#endif
+  vec4 v;
+  //DOVR::Repeat<V> v = classify@V@(p, gv); total += vec4(v.rgb * v.a, v.a); g += v.a * gv;
   if (total.a <= 0.0)
   {
     g = vec3(0.0);

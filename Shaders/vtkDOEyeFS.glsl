@@ -8,9 +8,10 @@
 // with V the visibility the occlusion passes stored for that slice. The
 // samples are where the pixel's ray crosses the slice planes, so they step by
 // a constant vector; box, clipping planes and opaque geometry bound the steps.
-// Extra options: DOVR_OCCLUSION (else V = 1), DOVR_SHADE, DOVR_JITTER (each
-// pixel samples its slabs at a fixed offset of its own, which turns the
-// wood-grain rings of thin layers into fine noise).
+// Extra options: DOVR_OCCLUSION (else V = 1), DOVR_SHADE, DOVR_OPEN_RAY_TEST
+// (the program that only asks whether a ray is still open). With jitterScale
+// 1, each pixel samples its slabs at a fixed offset of its own, which turns
+// the wood-grain rings of thin layers into fine noise.
 
 in vec3 texturePosition; // at the group's first slice
 in vec3 eyePosition;
@@ -25,6 +26,7 @@ uniform float firstSliceDepth;  // eye distance of the group's first slice
 uniform float nearDepth;        // eye distance of the camera's near plane
 uniform int sliceCount;         // slices in this group
 uniform float terminationOpacity;
+uniform float jitterScale;      // 1: jittered slab offsets, 0: none
 
 #ifdef DOVR_OCCLUSION
 uniform sampler3D visibilityStack;
@@ -85,45 +87,14 @@ void keepNonNegative(float f0, float df, inout float lo, inout float hi)
   }
 }
 
-void main()
+// The part [lo, hi] of the pixel's ray (in slices from the group's first)
+// inside the group's slabs, the box, the kept side of every clipping plane
+// and in front of opaque geometry. Sample j stands for the slab t in
+// [j + offset - 1/2, j + offset + 1/2].
+void rayBounds(ivec2 pixel, vec3 texStep, float offset, out float lo, out float hi)
 {
-  ivec2 pixel = ivec2(gl_FragCoord.xy);
-  vec4 eye = texelFetch(previousEye, pixel, 0);
-  if (eye.a >= terminationOpacity)
-  {
-#ifdef DOVR_OPEN_RAY_TEST
-    discard;
-#else
-    gl_FragData[0] = eye;
-    return;
-#endif
-  }
-
-#ifdef DOVR_PERSPECTIVE
-  vec3 eyeStep = eyePosition * (sliceSpacing / firstSliceDepth);
-  vec3 toViewer = -normalize(eyePosition);
-#else
-  vec3 eyeStep = vec3(0.0, 0.0, -sliceSpacing);
-  vec3 toViewer = vec3(0.0, 0.0, 1.0);
-#endif
-  float rayLength = length(eyeStep);
-  vec3 texStep = eyeToTexture * eyeStep;
-
-#ifdef DOVR_JITTER
-  // Interleaved gradient noise: a fixed offset in [-1/2, 1/2) within each slab.
-  float offset = fract(52.9829189 * fract(dot(gl_FragCoord.xy, vec2(0.06711056, 0.00583715)))) - 0.5;
-#else
-  float offset = 0.0;
-#endif
-
-  // Sample j stands for the slab t in [j + offset - 1/2, j + offset + 1/2] (t in
-  // slices from the group's first). [lo, hi]: the part of the ray inside the
-  // group's slabs, the box, the kept side of every clipping plane and in front
-  // of opaque geometry. A slab cut by a bound is sampled in the middle of what
-  // is left, with its opacity over that length, so bounds between slices
-  // cost no accuracy (a homogeneous block is exact with any slice count).
-  float lo = offset - 0.5;
-  float hi = float(sliceCount) + offset - 0.5;
+  lo = offset - 0.5;
+  hi = float(sliceCount) + offset - 0.5;
   for (int a = 0; a < 3; ++a)
   {
     keepNonNegative(texturePosition[a] - boxMin[a], texStep[a], lo, hi);
@@ -143,13 +114,14 @@ void main()
   // The depth is that of the slab's centre ray through the pixel.
   hi = min(hi, (sceneDistance - firstSliceDepth) / sliceSpacing);
   lo = max(lo, (nearDepth - firstSliceDepth) / sliceSpacing);
+}
 
-  int first = max(0, int(floor(lo - offset + 0.5)));
-  int last = min(sliceCount - 1, int(ceil(hi - offset - 0.5)));
 #ifdef DOVR_OPEN_RAY_TEST
-  // Drawn in an occlusion query over the slices still to come: a fragment
-  // passes only if its ray is below the termination opacity and still meets
-  // an occupied block inside the bounds. None passing ends the sweep.
+// Drawn in an occlusion query over the slices still to come: a fragment
+// passes only if its ray is below the termination opacity and still meets
+// an occupied block inside the bounds. None passing ends the sweep.
+bool meetsOccupiedBlock(int first, int last, vec3 texStep, float offset)
+{
   for (int j = first; j <= last; ++j)
   {
     vec3 p = texturePosition + (float(j) + offset) * texStep;
@@ -160,12 +132,19 @@ void main()
     }
     if (insideCropping(p))
     {
-      gl_FragData[0] = vec4(0.0);
-      return;
+      return true;
     }
   }
-  discard;
-#endif
+  return false;
+}
+#else
+// Composites slices first..last of the group over `eye`, front to back. A
+// slab cut by a bound is sampled in the middle of what is left, with its
+// opacity over that length, so bounds between slices cost no accuracy (a
+// homogeneous block is exact with any slice count).
+vec4 compositeSlices(vec4 eye, int first, int last, float lo, float hi, vec3 texStep,
+  float rayLength, float offset, vec3 toViewer)
+{
   for (int j = first; j <= last; ++j)
   {
     float t0 = max(lo, float(j) + offset - 0.5);
@@ -209,5 +188,44 @@ void main()
       }
     }
   }
-  gl_FragData[0] = eye;
+  return eye;
+}
+#endif
+
+void main()
+{
+  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  vec4 eye = texelFetch(previousEye, pixel, 0);
+  if (eye.a >= terminationOpacity)
+  {
+#ifdef DOVR_OPEN_RAY_TEST
+    discard;
+#else
+    gl_FragData[0] = eye;
+    return;
+#endif
+  }
+
+  vec3 eyeStep = perspective ? eyePosition * (sliceSpacing / firstSliceDepth) : vec3(0.0, 0.0, -sliceSpacing);
+  vec3 toViewer = perspective ? -normalize(eyePosition) : vec3(0.0, 0.0, 1.0);
+  float rayLength = length(eyeStep);
+  vec3 texStep = eyeToTexture * eyeStep;
+
+  // Interleaved gradient noise: a fixed offset in [-1/2, 1/2) within each slab.
+  float noise = fract(DOVR_JITTER_NOISE.x * fract(dot(gl_FragCoord.xy, DOVR_JITTER_NOISE.yz)));
+  float offset = jitterScale * (noise - 0.5);
+
+  float lo, hi;
+  rayBounds(pixel, texStep, offset, lo, hi);
+  int first = max(0, int(floor(lo - offset + 0.5)));
+  int last = min(sliceCount - 1, int(ceil(hi - offset - 0.5)));
+#ifdef DOVR_OPEN_RAY_TEST
+  if (!meetsOccupiedBlock(first, last, texStep, offset))
+  {
+    discard;
+  }
+  gl_FragData[0] = vec4(0.0);
+#else
+  gl_FragData[0] = compositeSlices(eye, first, last, lo, hi, texStep, rayLength, offset, toViewer);
+#endif
 }

@@ -38,15 +38,10 @@ uniform mat3 eyeToTexture; // linear part
 uniform int sliceCount;    // slices of this update that exist
 
 #ifdef DOVR_STRAIGHT_LINES
-#define DOVR_STATE_TARGETS (DOVR_LINE_DIRECTIONS / 4)
-uniform sampler2D previousLines0;
-uniform sampler2D previousLines1;
-uniform sampler2D previousLines2;
-uniform sampler2D previousLines3;
+//DOVR::Repeat<L> uniform sampler2D previousLines@L@;
 uniform vec2 lineOffsets[DOVR_LINE_DIRECTIONS]; // texture units, this update
 uniform float lineSecants[DOVR_LINE_DIRECTIONS];
 #else
-#define DOVR_STATE_TARGETS 1
 uniform sampler2D previousOcclusion;
 uniform vec2 kernelTaps[DOVR_KERNEL_TAPS]; // unit disk
 uniform vec2 kernelScale;                  // disk radius in texture units (x, y)
@@ -72,42 +67,15 @@ float slabDepth(vec3 p, int m)
 #endif
 }
 
-void main()
-{
-  vec2 centre = gl_FragCoord.xy * inverseBufferSize;
-#ifdef DOVR_PERSPECTIVE
-  vec3 eyeStep = eyePosition * (sliceSpacing / sliceDepth);
-#else
-  vec3 eyeStep = vec3(0.0, 0.0, -sliceSpacing);
-#endif
-  float rayLength = length(eyeStep);
-  vec3 texStep = eyeToTexture * eyeStep;
-
-  vec4 outputs[8];
 #ifdef DOVR_STRAIGHT_LINES
+// Straight lines: each direction's O_k read where its line crossed the
+// previous update, grown slab by slab; outputs the K/4 state targets, then
+// V_m per slice.
+void updateStraightLines(vec2 centre, vec3 texStep, float rayLength,
+  out vec4 outputs[DOVR_OUTPUTS])
+{
   float t[DOVR_LINE_DIRECTIONS];
-  for (int c = 0; c < 4; ++c)
-  {
-    t[c] = texture(previousLines0, centre + lineOffsets[c])[c];
-  }
-#if DOVR_LINE_DIRECTIONS > 4
-  for (int c = 0; c < 4; ++c)
-  {
-    t[4 + c] = texture(previousLines1, centre + lineOffsets[4 + c])[c];
-  }
-#endif
-#if DOVR_LINE_DIRECTIONS > 8
-  for (int c = 0; c < 4; ++c)
-  {
-    t[8 + c] = texture(previousLines2, centre + lineOffsets[8 + c])[c];
-  }
-#endif
-#if DOVR_LINE_DIRECTIONS > 12
-  for (int c = 0; c < 4; ++c)
-  {
-    t[12 + c] = texture(previousLines3, centre + lineOffsets[12 + c])[c];
-  }
-#endif
+  //DOVR::Repeat<L> for (int c = 0; c < 4; ++c) t[4 * @L@ + c] = texture(previousLines@L@, centre + lineOffsets[4 * @L@ + c])[c];
   for (int m = 0; m < DOVR_OCCLUSION_STRIDE; ++m)
   {
     float sum = 0.0;
@@ -126,7 +94,12 @@ void main()
   {
     outputs[i] = vec4(t[4 * i], t[4 * i + 1], t[4 * i + 2], t[4 * i + 3]);
   }
+}
 #else
+// Disk blur: the previous occlusion averaged over the cone's disk, then
+// grown slab by slab along the pixel's ray; outputs O, then V_m per slice.
+void updateDiskBlur(vec2 centre, vec3 texStep, float rayLength, out vec4 outputs[DOVR_OUTPUTS])
+{
   float sum = 0.0;
   for (int k = 0; k < DOVR_KERNEL_TAPS; ++k)
   {
@@ -140,29 +113,22 @@ void main()
     occlusion += (1.0 - occlusion) * oneMinusExp(x);
   }
   outputs[0] = vec4(occlusion);
+}
 #endif
 
+void main()
+{
+  vec2 centre = gl_FragCoord.xy * inverseBufferSize;
+  vec3 eyeStep = perspective ? eyePosition * (sliceSpacing / sliceDepth) : vec3(0.0, 0.0, -sliceSpacing);
+  float rayLength = length(eyeStep);
+  vec3 texStep = eyeToTexture * eyeStep;
+
+  vec4 outputs[DOVR_OUTPUTS];
+#ifdef DOVR_STRAIGHT_LINES
+  updateStraightLines(centre, texStep, rayLength, outputs);
+#else
+  updateDiskBlur(centre, texStep, rayLength, outputs);
+#endif
   // The output indices must be literal for VTK's shader cache.
-  gl_FragData[0] = outputs[0];
-#if DOVR_STATE_TARGETS + DOVR_OCCLUSION_STRIDE > 1
-  gl_FragData[1] = outputs[1];
-#endif
-#if DOVR_STATE_TARGETS + DOVR_OCCLUSION_STRIDE > 2
-  gl_FragData[2] = outputs[2];
-#endif
-#if DOVR_STATE_TARGETS + DOVR_OCCLUSION_STRIDE > 3
-  gl_FragData[3] = outputs[3];
-#endif
-#if DOVR_STATE_TARGETS + DOVR_OCCLUSION_STRIDE > 4
-  gl_FragData[4] = outputs[4];
-#endif
-#if DOVR_STATE_TARGETS + DOVR_OCCLUSION_STRIDE > 5
-  gl_FragData[5] = outputs[5];
-#endif
-#if DOVR_STATE_TARGETS + DOVR_OCCLUSION_STRIDE > 6
-  gl_FragData[6] = outputs[6];
-#endif
-#if DOVR_STATE_TARGETS + DOVR_OCCLUSION_STRIDE > 7
-  gl_FragData[7] = outputs[7];
-#endif
+  //DOVR::Repeat<O> gl_FragData[@O@] = outputs[@O@];
 }

@@ -1,5 +1,5 @@
 // One volume of the sweep, instantiated once per volume with @V@ replaced by
-// its index (vtkDOShaderPrograms). Options, per volume:
+// its index (vtkDOShaderSource). Options, per volume:
 //   DOVR_COMPONENTS_@V@        1 to 4 components, stored normalised over each
 //                               component's range (direct RGB: over its type's)
 //   DOVR_INDEPENDENT_@V@       components classified apart, each with its own
@@ -9,7 +9,8 @@
 //   DOVR_GRADIENT_OPACITY_@V@  gradient opacity tables
 // and for all volumes DOVR_GRADIENT (gradients computed), DOVR_MULTI (more
 // than one volume: each maps the frame's coordinates to its own and stops at
-// its own box) and, for volume 0 only, DOVR_BRICKS.
+// its own box) and, for volume 0 only, DOVR_BRICKS (the brick ladder's lines
+// are repeated per brick by vtkDOShaderSource).
 
 uniform sampler3D volumeTexture@V@; // the volume, or its first brick
 uniform sampler2D colorOpacityTable@V@; // one row per independent component
@@ -73,27 +74,7 @@ float prefilteredExtinction@V@(vec3 p)
 #if @V@ == 0 && defined(DOVR_BRICKS)
 // A grid of bricks that share their boundary voxels: the brick holding the
 // sample's interpolation cell is chosen per sample.
-#if DOVR_BRICKS > 1
-uniform sampler3D volumeBrick1;
-#endif
-#if DOVR_BRICKS > 2
-uniform sampler3D volumeBrick2;
-#endif
-#if DOVR_BRICKS > 3
-uniform sampler3D volumeBrick3;
-#endif
-#if DOVR_BRICKS > 4
-uniform sampler3D volumeBrick4;
-#endif
-#if DOVR_BRICKS > 5
-uniform sampler3D volumeBrick5;
-#endif
-#if DOVR_BRICKS > 6
-uniform sampler3D volumeBrick6;
-#endif
-#if DOVR_BRICKS > 7
-uniform sampler3D volumeBrick7;
-#endif
+//DOVR::Repeat<B> uniform sampler3D volumeBrick@B@;
 uniform vec3 volumeDimensions;
 uniform vec3 brickStep;               // voxel intervals per brick along each axis
 uniform vec3 brickCounts;             // bricks along each axis
@@ -106,48 +87,7 @@ vec4 sampleVolume@V@(vec3 p)
   int i = int(b.x + brickCounts.x * (b.y + brickCounts.y * b.z) + 0.5);
   vec3 q = p * brickScale[i] + brickShift[i];
   // Samplers cannot be indexed by a varying value in GLSL 1.50.
-#if DOVR_BRICKS > 1
-  if (i == 1)
-  {
-    return textureLod(volumeBrick1, q, 0.0);
-  }
-#endif
-#if DOVR_BRICKS > 2
-  if (i == 2)
-  {
-    return textureLod(volumeBrick2, q, 0.0);
-  }
-#endif
-#if DOVR_BRICKS > 3
-  if (i == 3)
-  {
-    return textureLod(volumeBrick3, q, 0.0);
-  }
-#endif
-#if DOVR_BRICKS > 4
-  if (i == 4)
-  {
-    return textureLod(volumeBrick4, q, 0.0);
-  }
-#endif
-#if DOVR_BRICKS > 5
-  if (i == 5)
-  {
-    return textureLod(volumeBrick5, q, 0.0);
-  }
-#endif
-#if DOVR_BRICKS > 6
-  if (i == 6)
-  {
-    return textureLod(volumeBrick6, q, 0.0);
-  }
-#endif
-#if DOVR_BRICKS > 7
-  if (i == 7)
-  {
-    return textureLod(volumeBrick7, q, 0.0);
-  }
-#endif
+  //DOVR::Repeat<B> if (i == @B@) return textureLod(volumeBrick@B@, q, 0.0);
   return textureLod(volumeTexture@V@, q, 0.0);
 }
 #else

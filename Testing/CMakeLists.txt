@@ -1,2 +1,3 @@
 add_subdirectory(Cxx)
 add_subdirectory(Soak)
+add_subdirectory(Shaders)

@@ -44,6 +44,7 @@ packages=(
   python3-numpy
   # The project's own needs:
   libglm-dev               # GLM maths, find_package(glm)
+  glslang-tools            # glslangValidator: every shader variant checked (Testing/Shaders)
   clang-14                 # libFuzzer targets of the parsers (scripts/run-fuzz.sh)
   libclang-rt-14-dev       # their runtimes: libclang_rt.fuzzer, asan, ubsan
   clang-format-14          # the checked-in .clang-format

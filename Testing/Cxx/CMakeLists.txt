@@ -10,6 +10,15 @@ if (DOVR_BUILD_EXAMPLES)
   set(dovr_viewer_tests TestDOViewerInteraction.cxx)
 endif ()
 
+# The comparison with the CPU reference needs dovrAccuracy (Accuracy/).
+set(dovr_reference_tests)
+if (DOVR_BUILD_ACCURACY)
+  set(dovr_reference_tests TestDOAgainstReference.cxx)
+else ()
+  message(STATUS "DOVR_BUILD_ACCURACY is off: not building TestDOAgainstReference "
+    "and the Accuracy/ tests (they need dovrAccuracy)")
+endif ()
+
 vtk_add_test_cxx(dovrCxxTests tests
   TestDOCTHead.cxx
   TestDOOff.cxx
@@ -38,7 +47,6 @@ vtk_add_test_cxx(dovrCxxTests tests
   TestDOStateRestore.cxx
   TestDOClippedOcclusion.cxx
   TestDOGradientOpacityAndInterpolation.cxx
-  TestDOAgainstReference.cxx
   TestDOOddInput.cxx
   TestDOBricks.cxx
   TestDOStressSlices.cxx
@@ -49,15 +57,19 @@ vtk_add_test_cxx(dovrCxxTests tests
   TestDOComponentsAndVolumes.cxx
   TestDODepthPeeling.cxx
   TestDOMultiVolumeCycle.cxx
+  ${dovr_reference_tests}
   ${dovr_viewer_tests})
 
 vtk_test_cxx_executable(dovrCxxTests tests
   RENDERING_FACTORY
   DISABLE_FLOATING_POINT_EXCEPTIONS)
 target_compile_options(dovrCxxTests PRIVATE ${DOVR_WARNING_FLAGS})
-target_link_libraries(dovrCxxTests PRIVATE glm::glm dovrAccuracy VTK::opengl VTK::glew)
+target_link_libraries(dovrCxxTests PRIVATE glm::glm dovrSyntheticVolumes VTK::opengl VTK::glew)
 # dovrDataDirectory.h (header-only), also without DOVR_BUILD_EXAMPLES.
 target_include_directories(dovrCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Examples")
+if (DOVR_BUILD_ACCURACY)
+  target_link_libraries(dovrCxxTests PRIVATE dovrAccuracy)
+endif ()
 if (DOVR_BUILD_EXAMPLES)
   target_link_libraries(dovrCxxTests PRIVATE dovrExampleSupport VTK::InteractionWidgets)
 endif ()

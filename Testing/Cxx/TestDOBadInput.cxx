@@ -33,7 +33,7 @@ int Expect(const char* what, vtkImageData* image, const char* words,
     std::cerr << "ERROR: " << what << " did not give the expected error '" << words << "'\n";
     return 1;
   }
-  if (scene.Mapper->GetLastNumberOfSlices() != 0)
+  if (scene.Mapper->GetLastRenderStatistics().NumberOfSlices != 0)
   {
     std::cerr << "ERROR: " << what << " still drew slices\n";
     return 1;
@@ -87,7 +87,7 @@ int TestDOBadInput(int, char*[])
     dovrTest::Scene scene(cube, 48, 48);
     multi(0)(scene);
     scene.Window->Render();
-    if (scene.Mapper->GetLastNumberOfSlices() != 0)
+    if (scene.Mapper->GetLastRenderStatistics().NumberOfSlices != 0)
     {
       std::cerr << "ERROR: an empty multi-volume drew slices\n";
       ++failures;
@@ -142,7 +142,7 @@ int TestDOBadInput(int, char*[])
     scene.Window->Render();
     std::cout << "rectilinear grid: " << catcher.Count << " error(s): " << catcher.Last;
     if (catcher.Count != 1 || catcher.Last.find("vtkRectilinearGrid") == std::string::npos ||
-      scene.Mapper->GetLastNumberOfSlices() != 0)
+      scene.Mapper->GetLastRenderStatistics().NumberOfSlices != 0)
     {
       std::cerr << "ERROR: a rectilinear grid did not give one error naming it\n";
       ++failures;

@@ -62,10 +62,10 @@ int TestDOBricks(int, char*[])
       scene.Mapper->SetOcclusionMode(mode);
       scene.Mapper->SetBrickMemoryLimit(512);
       const std::vector<float> whole = scene.RenderFloat();
-      const int wholeBricks = scene.Mapper->GetNumberOfBricks();
+      const int wholeBricks = scene.Mapper->GetLastRenderStatistics().Bricks;
       scene.Mapper->SetBrickMemoryLimit(1);
       const std::vector<float> bricked = scene.RenderFloat();
-      const int bricks = scene.Mapper->GetNumberOfBricks();
+      const int bricks = scene.Mapper->GetLastRenderStatistics().Bricks;
       const double difference = dovrTest::MaxDifference(whole, bricked);
       std::cout << "mode " << mode << ": " << wholeBricks << " brick(s) vs " << bricks
                 << ", largest difference " << difference << ", mean " << dovrTest::Mean(whole)
@@ -112,7 +112,7 @@ int TestDOBricks(int, char*[])
     camera->SetParallelScale(5.0);
     scene.Renderer->ResetCameraClippingRange();
     const std::vector<float> f = scene.RenderFloat();
-    const int bricks = scene.Mapper->GetNumberOfBricks();
+    const int bricks = scene.Mapper->GetLastRenderStatistics().Bricks;
     double worst = 0.0;
     for (int y = 0; y < 40; ++y)
     {
@@ -148,7 +148,7 @@ int TestDOBricks(int, char*[])
     scene.Window->Render();
     std::cout << "160^3 at 1 MiB per brick: " << catcher.Last;
     if (catcher.Count != 1 || catcher.Last.find("bricks") == std::string::npos ||
-      scene.Mapper->GetLastNumberOfSlices() != 0)
+      scene.Mapper->GetLastRenderStatistics().NumberOfSlices != 0)
     {
       std::cerr << "ERROR: expected one error about bricks and nothing drawn\n";
       ++failures;
@@ -156,7 +156,7 @@ int TestDOBricks(int, char*[])
     // Raising the limit renders it.
     scene.Mapper->SetBrickMemoryLimit(512);
     scene.Window->Render();
-    if (scene.Mapper->GetLastNumberOfSlices() == 0 || catcher.Count != 1)
+    if (scene.Mapper->GetLastRenderStatistics().NumberOfSlices == 0 || catcher.Count != 1)
     {
       std::cerr << "ERROR: the volume does not render after raising the limit\n";
       ++failures;

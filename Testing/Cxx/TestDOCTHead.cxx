@@ -15,7 +15,7 @@ int TestDOCTHead(int argc, char* argv[])
   scene.Mapper->SetConeAngle(30.0);
   scene.FrontView();
   scene.Window->Render();
-  if (scene.Mapper->GetLastNumberOfSlices() < 100)
+  if (scene.Mapper->GetLastRenderStatistics().NumberOfSlices < 100)
   {
     return dovrTest::Fail("too few slices drawn");
   }

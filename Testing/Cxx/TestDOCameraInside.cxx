@@ -22,7 +22,7 @@ int TestDOCameraInside(int argc, char* argv[])
   camera->SetViewAngle(70.0);
   scene.Renderer->ResetCameraClippingRange();
   const std::vector<float> rgb = scene.RenderRGB();
-  if (scene.Mapper->GetLastNumberOfSlices() == 0)
+  if (scene.Mapper->GetLastRenderStatistics().NumberOfSlices == 0)
   {
     return dovrTest::Fail("no slices drawn with the camera inside the volume");
   }

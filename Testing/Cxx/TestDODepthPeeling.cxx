@@ -62,9 +62,9 @@ int TestDODepthPeeling(int, char*[])
   errors = dovrTest::CountGLErrors(scene.Window);
   d = dovrTest::MaxDifference(after, sphereOnly);
   dovrTest::Check(failures, "without volume peeling the volume is drawn",
-    d > 0.1 && scene.Mapper->GetLastNumberOfSlices() > 0 && errors == 0,
+    d > 0.1 && scene.Mapper->GetLastRenderStatistics().NumberOfSlices > 0 && errors == 0,
     "max difference to the sphere alone " + std::to_string(d) + ", " +
-      std::to_string(scene.Mapper->GetLastNumberOfSlices()) + " slices, " + std::to_string(errors) +
-      " OpenGL error(s)");
+      std::to_string(scene.Mapper->GetLastRenderStatistics().NumberOfSlices) + " slices, " +
+      std::to_string(errors) + " OpenGL error(s)");
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

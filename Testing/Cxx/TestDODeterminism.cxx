@@ -22,7 +22,7 @@ int TestDODeterminism(int, char*[])
   }
   scene.Mapper->ReleaseGraphicsResources(scene.Window);
   const std::vector<float> third = scene.RenderFloat();
-  if (first != third || scene.Mapper->GetNumberOfVolumeUploads() != 2)
+  if (first != third || scene.Mapper->GetLastRenderStatistics().TotalVolumeUploads != 2)
   {
     return dovrTest::Fail("rendering after ReleaseGraphicsResources differs or did not re-upload");
   }

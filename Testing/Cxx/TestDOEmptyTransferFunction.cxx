@@ -27,7 +27,7 @@ int TestDOEmptyTransferFunction(int, char*[])
   {
     return dovrTest::Fail("a nearly transparent volume changed the background");
   }
-  if (scene.Mapper->GetLastNumberOfSlices() == 0)
+  if (scene.Mapper->GetLastRenderStatistics().NumberOfSlices == 0)
   {
     return dovrTest::Fail("the nearly transparent volume was not swept");
   }

@@ -19,8 +19,8 @@ int TestDOLevelOfDetail(int, char*[])
 
   scene.Window->SetDesiredUpdateRate(0.0001); // VTK's still update rate
   scene.Window->Render();
-  const double full = m->GetLastSampleDistance();
-  const int fullSlices = m->GetLastNumberOfSlices();
+  const double full = m->GetLastRenderStatistics().SampleDistance;
+  const int fullSlices = m->GetLastRenderStatistics().NumberOfSlices;
 
   // 10000 frames per second: no frame is fast enough.
   scene.Window->SetDesiredUpdateRate(10000.0);
@@ -28,9 +28,9 @@ int TestDOLevelOfDetail(int, char*[])
   {
     scene.Window->Render();
   }
-  const double interactive = m->GetLastSampleDistance();
-  const double factor = m->GetLastLODFactor();
-  const int interactiveSlices = m->GetLastNumberOfSlices();
+  const double interactive = m->GetLastRenderStatistics().SampleDistance;
+  const double factor = m->GetLastRenderStatistics().LODFactor;
+  const int interactiveSlices = m->GetLastRenderStatistics().NumberOfSlices;
   std::cout << "still: sample distance " << full << ", " << fullSlices
             << " slices; interactive: " << interactive << " (x" << factor << "), "
             << interactiveSlices << " slices\n";
@@ -43,7 +43,8 @@ int TestDOLevelOfDetail(int, char*[])
 
   m->AutoAdjustSampleDistancesOff();
   scene.Window->Render();
-  if (m->GetLastSampleDistance() != full || m->GetLastLODFactor() != 1.0)
+  if (m->GetLastRenderStatistics().SampleDistance != full ||
+    m->GetLastRenderStatistics().LODFactor != 1.0)
   {
     std::cerr << "ERROR: AutoAdjustSampleDistances off still changed the slices\n";
     ++failures;
@@ -52,8 +53,10 @@ int TestDOLevelOfDetail(int, char*[])
   scene.Window->Render();
   scene.Window->SetDesiredUpdateRate(0.0001);
   scene.Window->Render();
-  std::cout << "back at rest: sample distance " << m->GetLastSampleDistance() << "\n";
-  if (m->GetLastSampleDistance() != full || m->GetLastNumberOfSlices() != fullSlices)
+  std::cout << "back at rest: sample distance " << m->GetLastRenderStatistics().SampleDistance
+            << "\n";
+  if (m->GetLastRenderStatistics().SampleDistance != full ||
+    m->GetLastRenderStatistics().NumberOfSlices != fullSlices)
   {
     std::cerr << "ERROR: full quality did not come back at rest\n";
     ++failures;

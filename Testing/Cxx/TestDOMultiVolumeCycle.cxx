@@ -137,8 +137,8 @@ int TestDOMultiVolumeCycle(int, char*[])
       configure(step);
       scene.Window->Render();
       glErrors += dovrTest::CountGLErrors(scene.Window);
-      drawn += scene.Mapper->GetLastNumberOfSlices() > 0 ? 1 : 0;
-      mostBricks = std::max(mostBricks, scene.Mapper->GetNumberOfBricks());
+      drawn += scene.Mapper->GetLastRenderStatistics().NumberOfSlices > 0 ? 1 : 0;
+      mostBricks = std::max(mostBricks, scene.Mapper->GetLastRenderStatistics().Bricks);
     }
   }
   const Counts end = LiveObjects(scene.Window);

@@ -40,11 +40,12 @@ int TestDOSkipping(int, char*[])
     scene.Property->SetScalarOpacity(none);
     scene.Window->Render();
     Check("transparent transfer function",
-      m->GetLastNumberOfSlices() == 0 &&
-        m->GetLastNumberOfEmptyBlocks() == m->GetNumberOfBlocks() && m->GetNumberOfBlocks() > 0,
-      std::to_string(m->GetLastNumberOfSlices()) + " slices, " +
-        std::to_string(m->GetLastNumberOfEmptyBlocks()) + " of " +
-        std::to_string(m->GetNumberOfBlocks()) + " blocks empty");
+      m->GetLastRenderStatistics().NumberOfSlices == 0 &&
+        m->GetLastRenderStatistics().EmptyBlocks == m->GetLastRenderStatistics().Blocks &&
+        m->GetLastRenderStatistics().Blocks > 0,
+      std::to_string(m->GetLastRenderStatistics().NumberOfSlices) + " slices, " +
+        std::to_string(m->GetLastRenderStatistics().EmptyBlocks) + " of " +
+        std::to_string(m->GetLastRenderStatistics().Blocks) + " blocks empty");
     scene.Property->SetScalarOpacity(kept);
   }
 
@@ -69,17 +70,17 @@ int TestDOSkipping(int, char*[])
     octant->Modified();
     m->SetInputData(octant);
     const std::vector<float> skipping = scene.RenderFloat();
-    const double skippedPixelSlices = m->GetLastNumberOfPixelSlices();
-    const int emptyBlocks = m->GetLastNumberOfEmptyBlocks();
+    const double skippedPixelSlices = m->GetLastRenderStatistics().PixelSlices;
+    const int emptyBlocks = m->GetLastRenderStatistics().EmptyBlocks;
     m->EmptySpaceSkippingOff();
     const std::vector<float> full = scene.RenderFloat();
-    const double fullPixelSlices = m->GetLastNumberOfPixelSlices();
+    const double fullPixelSlices = m->GetLastRenderStatistics().PixelSlices;
     m->EmptySpaceSkippingOn();
     m->SetInputData(ball);
     const double difference = dovrTest::MaxDifference(skipping, full);
     Check("empty-space skipping",
       emptyBlocks > 0 && difference < 1e-5 && skippedPixelSlices < 0.5 * fullPixelSlices,
-      std::to_string(emptyBlocks) + " of " + std::to_string(m->GetNumberOfBlocks()) +
+      std::to_string(emptyBlocks) + " of " + std::to_string(m->GetLastRenderStatistics().Blocks) +
         " blocks empty; pixel-slices " + std::to_string(skippedPixelSlices) + " against " +
         std::to_string(fullPixelSlices) + " without; largest difference " +
         std::to_string(difference));
@@ -89,16 +90,16 @@ int TestDOSkipping(int, char*[])
   // the slices and, seen from the front, the same rectangle.
   {
     scene.Window->Render();
-    const double whole = m->GetLastNumberOfPixelSlices();
+    const double whole = m->GetLastRenderStatistics().PixelSlices;
     vtkNew<vtkPlane> plane;
     plane->SetOrigin(0.0, 0.0, 0.0);
     plane->SetNormal(0.0, 1.0, 0.0); // keeps the half toward the camera (+y)
     m->AddClippingPlane(plane);
     const std::vector<float> tight = scene.RenderFloat();
-    const double halved = m->GetLastNumberOfPixelSlices();
+    const double halved = m->GetLastRenderStatistics().PixelSlices;
     m->TightSlicingOff();
     const std::vector<float> loose = scene.RenderFloat();
-    const double unchanged = m->GetLastNumberOfPixelSlices();
+    const double unchanged = m->GetLastRenderStatistics().PixelSlices;
     m->TightSlicingOn();
     m->RemoveAllClippingPlanes();
     const double ratio = halved / whole;
@@ -129,11 +130,11 @@ int TestDOSkipping(int, char*[])
     camera->SetViewUp(0.0, 1.0, 0.0);
     opaque.Renderer->ResetCamera();
     const std::vector<float> stopped = opaque.RenderFloat();
-    const int skipped = opaque.Mapper->GetLastNumberOfSkippedSlices();
-    const int drawn = opaque.Mapper->GetLastNumberOfSlices();
+    const int skipped = opaque.Mapper->GetLastRenderStatistics().SkippedSlices;
+    const int drawn = opaque.Mapper->GetLastRenderStatistics().NumberOfSlices;
     opaque.Mapper->EarlyRayTerminationOff();
     const std::vector<float> all = opaque.RenderFloat();
-    const int allSlices = opaque.Mapper->GetLastNumberOfSlices();
+    const int allSlices = opaque.Mapper->GetLastRenderStatistics().NumberOfSlices;
     const double difference = dovrTest::MaxDifference(stopped, all);
     Check("opaque volume terminates early",
       skipped > 0 && drawn + skipped == allSlices && difference < 2.1e-3,
@@ -143,14 +144,14 @@ int TestDOSkipping(int, char*[])
 
   // Occlusion passes only where a cone needs them.
   scene.Window->Render();
-  const int wide = m->GetLastNumberOfOcclusionPasses();
+  const int wide = m->GetLastRenderStatistics().OcclusionPasses;
   m->SetConeAngle(0.0);
   scene.Window->Render();
-  const int cone0 = m->GetLastNumberOfOcclusionPasses();
+  const int cone0 = m->GetLastRenderStatistics().OcclusionPasses;
   m->SetConeAngle(30.0);
   m->DirectionalOcclusionOff();
   scene.Window->Render();
-  const int off = m->GetLastNumberOfOcclusionPasses();
+  const int off = m->GetLastRenderStatistics().OcclusionPasses;
   m->DirectionalOcclusionOn();
   Check("occlusion passes", wide > 0 && cone0 == 0 && off == 0,
     std::to_string(wide) + " at 30 degrees, " + std::to_string(cone0) + " at 0, " +

@@ -88,7 +88,7 @@ int TestDOStateRestore(int, char*[])
   scene.Volume->VisibilityOn();
   const std::vector<float> after = afterVolume();
   scene.Window->RemoveRenderer(right);
-  if (scene.Mapper->GetLastNumberOfSlices() == 0)
+  if (scene.Mapper->GetLastRenderStatistics().NumberOfSlices == 0)
   {
     return dovrTest::Fail("the volume was not drawn");
   }

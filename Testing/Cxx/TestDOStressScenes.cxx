@@ -206,7 +206,7 @@ int TestDOStressScenes(int, char*[])
         s.Renderer->ResetCamera();
         camera->SetParallelScale(8.0); // the 15 x 15 cross-section
         s.Window->Render();
-        slices = s.Mapper->GetLastNumberOfSlices();
+        slices = s.Mapper->GetLastRenderStatistics().NumberOfSlices;
       });
     Check("spacing aspect 1:200 along its length", Sane(g) && dovrTest::Mean(g) > 1e-3,
       "mean " + std::to_string(dovrTest::Mean(g)) + ", " + std::to_string(slices) + " slices");
@@ -227,7 +227,8 @@ int TestDOStressScenes(int, char*[])
       std::to_string(dims[2]) + " volume";
     Check(name.c_str(),
       catcher.Count == 1 && catcher.Last.find("at least 2 points") != std::string::npos &&
-        scene.Mapper->GetLastNumberOfSlices() == 0 && dovrTest::CountGLErrors(scene.Window) == 0,
+        scene.Mapper->GetLastRenderStatistics().NumberOfSlices == 0 &&
+        dovrTest::CountGLErrors(scene.Window) == 0,
       "refused: " + catcher.Last.substr(catcher.Last.find(')') + 2));
   }
 

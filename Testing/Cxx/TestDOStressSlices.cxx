@@ -105,7 +105,7 @@ public:
     s.Mapper->SetSampleDistance(12.2 / slices); // the cube's diagonal / slices
     const std::vector<float> f = s.RenderFloat();
     Errors e;
-    e.Slices = s.Mapper->GetLastNumberOfSlices();
+    e.Slices = s.Mapper->GetLastRenderStatistics().NumberOfSlices;
     const double sigma = -std::log1p(-std::min(opacity, 0.999999));
     int counted = 0;
     for (size_t i = 0; i < this->Chords.size(); ++i)

@@ -17,7 +17,8 @@ int TestDOTransferFunctionChange(int argc, char* argv[])
   scene.FrontView();
   const std::vector<float> skin = scene.RenderRGB();
   const std::vector<float> again = scene.RenderRGB();
-  if (scene.Mapper->GetNumberOfVolumeUploads() != 1 || scene.Mapper->GetNumberOfTableBuilds() != 1)
+  if (scene.Mapper->GetLastRenderStatistics().TotalVolumeUploads != 1 ||
+    scene.Mapper->GetLastRenderStatistics().TotalTableBuilds != 1)
   {
     return dovrTest::Fail("an unchanged frame re-uploaded the volume or rebuilt the tables");
   }
@@ -30,11 +31,11 @@ int TestDOTransferFunctionChange(int argc, char* argv[])
   opacity->AddPoint(500, 0.7);
   opacity->AddPoint(3000, 0.95);
   const std::vector<float> bone = scene.RenderRGB();
-  if (scene.Mapper->GetNumberOfTableBuilds() != 2)
+  if (scene.Mapper->GetLastRenderStatistics().TotalTableBuilds != 2)
   {
     return dovrTest::Fail("the opacity change did not rebuild the tables");
   }
-  if (scene.Mapper->GetNumberOfVolumeUploads() != 1)
+  if (scene.Mapper->GetLastRenderStatistics().TotalVolumeUploads != 1)
   {
     return dovrTest::Fail("a transfer-function change re-uploaded the volume");
   }

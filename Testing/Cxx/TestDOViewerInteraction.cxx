@@ -81,7 +81,7 @@ struct RateWatcher
   {
     auto* self = static_cast<RateWatcher*>(clientData);
     self->Rate = self->Window->GetDesiredUpdateRate();
-    self->LOD = std::max(self->LOD, self->Mapper->GetLastLODFactor());
+    self->LOD = std::max(self->LOD, self->Mapper->GetLastRenderStatistics().LODFactor);
   }
 };
 } // namespace
@@ -198,10 +198,10 @@ int TestDOViewerInteraction(int, char*[])
   Check(failures, "interactive rate while dragging, still rate after",
     watcher.Rate == dovr::Viewer::DesiredUpdateRate &&
       scene.Window->GetDesiredUpdateRate() == dovr::Viewer::StillUpdateRate &&
-      mapper->GetLastLODFactor() == 1.0,
+      mapper->GetLastRenderStatistics().LODFactor == 1.0,
     "while dragging " + std::to_string(watcher.Rate) + ", after " +
       std::to_string(scene.Window->GetDesiredUpdateRate()) + ", LOD factor at rest " +
-      std::to_string(mapper->GetLastLODFactor()));
+      std::to_string(mapper->GetLastRenderStatistics().LODFactor));
   // Informative only: whether the slices spread depends on how slow a frame
   // is against its share of 1/10 s.
   std::cout << "level-of-detail factor while dragging: " << watcher.LOD << "\n";
@@ -305,21 +305,25 @@ int TestDOViewerInteraction(int, char*[])
       !mapper->GetDirectionalOcclusion() && Changed(wider, off),
     Describe(wider, off));
   viewer.HandleKey("d");
-  const double fullDistance = mapper->GetLastSampleDistance();
+  const double fullDistance = mapper->GetLastRenderStatistics().SampleDistance;
   viewer.HandleKey("bracketright");
   const std::vector<float> coarser = scene.RenderRGB();
   Check(failures, "] makes the slices 1.25 times coarser",
     mapper->GetDirectionalOcclusion() &&
-      std::abs(mapper->GetLastSampleDistance() - 1.25 * fullDistance) < 1e-9 * fullDistance &&
+      std::abs(mapper->GetLastRenderStatistics().SampleDistance - 1.25 * fullDistance) <
+        1e-9 * fullDistance &&
       Changed(wider, coarser),
-    std::to_string(fullDistance) + " -> " + std::to_string(mapper->GetLastSampleDistance()) + ", " +
+    std::to_string(fullDistance) + " -> " +
+      std::to_string(mapper->GetLastRenderStatistics().SampleDistance) + ", " +
       Describe(wider, coarser));
   viewer.HandleKey("[");
   const std::vector<float> back = scene.RenderRGB();
   Check(failures, "[ brings the sample distance back",
-    std::abs(mapper->GetLastSampleDistance() - fullDistance) < 1e-9 * fullDistance &&
+    std::abs(mapper->GetLastRenderStatistics().SampleDistance - fullDistance) <
+        1e-9 * fullDistance &&
       dovrTest::MaxDifference(wider, back) < 0.01,
-    std::to_string(mapper->GetLastSampleDistance()) + ", " + Describe(wider, back));
+    std::to_string(mapper->GetLastRenderStatistics().SampleDistance) + ", " +
+      Describe(wider, back));
 
   // The overlay: frame time and settings as text in the window.
   viewer.SetTextVisibility(true);

@@ -304,7 +304,7 @@ inline int CompareFrontViewWithBaseline(Scene& scene, int argc, char* argv[])
 {
   scene.FrontView();
   scene.Window->Render();
-  if (scene.Mapper->GetLastNumberOfSlices() == 0)
+  if (scene.Mapper->GetLastRenderStatistics().NumberOfSlices == 0)
   {
     return Fail("nothing was drawn");
   }

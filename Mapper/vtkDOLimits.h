@@ -1,0 +1,61 @@
+/**
+ * @file vtkDOLimits.h
+ * @brief The mapper's limits and named constants, in one place.
+ *
+ * The C++ side checks a frame against these, and the GLSL that depends on
+ * them (samplers per brick, line-state targets, draw buffers, per-volume
+ * calls) is generated from them by vtkDOShaderSource; nothing else spells
+ * these numbers out.
+ */
+
+#ifndef vtkDOLimits_h
+#define vtkDOLimits_h
+
+namespace vtkDOLimits
+{
+/// Most volumes (input ports) one vtkDirectionalOcclusionMultiVolume samples.
+constexpr int MaximumNumberOfVolumes = 4;
+
+/// Most 3D-texture bricks one volume is split into (only volume 0 may be).
+constexpr int MaximumNumberOfBricks = 8;
+
+/// Most straight-line occlusion directions, four to an RGBA state target.
+constexpr int MaximumNumberOfLineDirections = 16;
+constexpr int LineDirectionsPerTarget = 4;
+
+/// Colour attachments one occlusion update writes: its state targets, then
+/// one visibility-stack layer per slice. GL 3.2 guarantees 8.
+constexpr int MaximumNumberOfDrawBuffers = 8;
+
+/// Most lights the shading loop takes from the renderer.
+constexpr int MaximumNumberOfLights = 6;
+
+/// Most clipping planes one render takes.
+constexpr int MaximumNumberOfClippingPlanes = 16;
+
+/// Opacity at which a ray stops when early ray termination is on.
+constexpr double TerminationOpacity = 0.998;
+
+/// Termination threshold no opacity reaches (termination off).
+constexpr double NeverTerminate = 2.0;
+
+/// Largest visibility stack (R32F layers of one eye pass), in bytes.
+constexpr double VisibilityStackBudgetBytes = 64.0 * 1024.0 * 1024.0;
+
+/// Gradients shorter than this (normalised scalar units per voxel) are not
+/// shaded: 1e-4 of the scalar range per voxel.
+constexpr float ShadingGradientThreshold = 1.0e-4f;
+
+/// Interleaved gradient noise (Jimenez, "Next Generation Post Processing in
+/// Call of Duty: Advanced Warfare", SIGGRAPH 2014): the jitter's per-pixel
+/// offset is fract(Scale * fract(dot(pixel, (X, Y)))).
+constexpr double JitterNoiseScale = 52.9829189;
+constexpr double JitterNoiseX = 0.06711056;
+constexpr double JitterNoiseY = 0.00583715;
+
+/// Pass programs kept compiled at once (least recently used dropped first).
+constexpr int ProgramCacheSize = 32;
+}
+
+#endif
+// VTK-HeaderTest-Exclude: vtkDOLimits.h

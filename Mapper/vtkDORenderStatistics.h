@@ -1,0 +1,47 @@
+/**
+ * @struct vtkDORenderStatistics
+ * @brief What the last render of a vtkDirectionalOcclusionVolumeMapper did:
+ * counters for tests, benchmarks and applications that show them.
+ *
+ * Per-frame fields are reset at the start of every Render; the counts of
+ * uploads, table builds and compiled programs accumulate over the mapper's
+ * life.
+ */
+
+#ifndef vtkDORenderStatistics_h
+#define vtkDORenderStatistics_h
+
+struct vtkDORenderStatistics
+{
+  /// Slices drawn (0 when nothing was drawn).
+  int NumberOfSlices = 0;
+  /// Distance between slices, world units (the level of detail included).
+  double SampleDistance = 0.0;
+  /// Spread of the slices under interactive level of detail (1: full quality).
+  double LODFactor = 1.0;
+  /// Eye and occlusion passes drawn.
+  int EyePasses = 0;
+  int OcclusionPasses = 0;
+  /// Screen-rectangle area times slices, summed over the eye passes.
+  double PixelSlices = 0.0;
+  /// Slices not drawn because every ray had stopped.
+  int SkippedSlices = 0;
+  /// Empty-space blocks: fully transparent ones, and all of them.
+  int EmptyBlocks = 0;
+  int Blocks = 0;
+  /// Bricks of the first volume's texture (0 before the first upload).
+  int Bricks = 0;
+  /// Pass programs compiled by this render, and those kept compiled after it.
+  int ProgramsCompiled = 0;
+  int CachedPrograms = 0;
+  /// Wall-clock seconds the render took (also the mapper's TimeToDraw).
+  double Seconds = 0.0;
+  /// Since the mapper was made: volume uploads, transfer-function table
+  /// builds, pass programs compiled.
+  int TotalVolumeUploads = 0;
+  int TotalTableBuilds = 0;
+  int TotalProgramsCompiled = 0;
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkDORenderStatistics.h

@@ -1,0 +1,299 @@
+#include "vtkDOShaderSource.h"
+
+#include "vtkDOLimits.h"
+
+#include "vtkDOCommon.h"
+#include "vtkDOCompositeFS.h"
+#include "vtkDOEyeFS.h"
+#include "vtkDOOcclusionFS.h"
+#include "vtkDOQuadVS.h"
+#include "vtkDOSliceVS.h"
+#include "vtkDOVolume.h"
+
+#include <algorithm>
+#include <iomanip>
+#include <map>
+#include <sstream>
+
+namespace
+{
+// Replaces every `from` in `text` by `to`.
+void ReplaceAll(std::string& text, const std::string& from, const std::string& to)
+{
+  for (size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+  {
+    text.replace(at, from.size(), to);
+  }
+}
+
+// Index ranges of the //DOVR::Repeat<X> lines: [first, last) per placeholder.
+using RepeatRanges = std::map<char, std::pair<int, int>>;
+
+// Expands each "//DOVR::Repeat<X> text" line into one copy of text per index
+// of X's range, @X@ replaced by the index. An unknown X is left as it is
+// (the GLSL compiler then sees a comment).
+std::string ExpandRepeats(const std::string& source, const RepeatRanges& ranges)
+{
+  static const std::string marker = "//DOVR::Repeat<";
+  std::istringstream in(source);
+  std::string out;
+  std::string line;
+  while (std::getline(in, line))
+  {
+    const size_t at = line.find(marker);
+    const size_t close = at == std::string::npos ? at : at + marker.size() + 1;
+    auto range = at == std::string::npos ? ranges.end() : ranges.find(line[at + marker.size()]);
+    if (range == ranges.end() || close >= line.size() || line[close] != '>')
+    {
+      out += line + "\n";
+      continue;
+    }
+    const std::string indent = line.substr(0, at);
+    const std::string body = line.substr(close + 1 + (line[close + 1] == ' ' ? 1 : 0));
+    const std::string placeholder = std::string("@") + range->first + "@";
+    for (int i = range->second.first; i < range->second.second; ++i)
+    {
+      std::string copy = body;
+      ReplaceAll(copy, placeholder, std::to_string(i));
+      out += indent + copy + "\n";
+    }
+  }
+  return out;
+}
+
+// What VTK's shader cache does to a shader before compiling it, for the two
+// markers these shaders use: the version line, and one `out vec4 fragOutputN`
+// per gl_FragData[N] (vtkShaderProgram binds those names to the draw buffers).
+int Finalize(std::string& vertex, std::string& fragment)
+{
+  ReplaceAll(vertex, "//VTK::System::Dec", vtkDOShaderSource::Version());
+  ReplaceAll(fragment, "//VTK::System::Dec", vtkDOShaderSource::Version());
+  int outputs = 0;
+  std::string declarations;
+  for (;; ++outputs)
+  {
+    const std::string from = "gl_FragData[" + std::to_string(outputs) + "]";
+    const std::string to = "fragOutput" + std::to_string(outputs);
+    if (fragment.find(from) == std::string::npos)
+    {
+      break;
+    }
+    ReplaceAll(fragment, from, to);
+    declarations += "out vec4 " + to + ";\n";
+  }
+  ReplaceAll(fragment, "//VTK::Output::Dec", declarations);
+  return outputs;
+}
+}
+
+bool vtkDOShaderSource::SliceFeatures::ClassifiesByGradient() const
+{
+  return std::any_of(this->Volumes.begin(), this->Volumes.end(),
+    [](const VolumeFeatures& f) { return f.GradientOpacity || f.TransferFunction2D; });
+}
+
+int vtkDOShaderSource::SliceFeatures::StateTargets() const
+{
+  return this->LineDirections > 0 ? this->LineDirections / vtkDOLimits::LineDirectionsPerTarget : 1;
+}
+
+std::string vtkDOShaderSource::Check(const SliceFeatures& f)
+{
+  const int volumes = static_cast<int>(f.Volumes.size());
+  if (volumes < 1 || volumes > vtkDOLimits::MaximumNumberOfVolumes)
+  {
+    return "between 1 and " + std::to_string(vtkDOLimits::MaximumNumberOfVolumes) +
+      " volumes are supported, not " + std::to_string(volumes);
+  }
+  for (const VolumeFeatures& v : f.Volumes)
+  {
+    if (v.Components < 1 || v.Components > 4)
+    {
+      return "volumes have 1 to 4 components, not " + std::to_string(v.Components);
+    }
+  }
+  if (f.Bricks < 1 || f.Bricks > vtkDOLimits::MaximumNumberOfBricks)
+  {
+    return "at most " + std::to_string(vtkDOLimits::MaximumNumberOfBricks) + " bricks";
+  }
+  if (f.ClipPlanes < 0 || f.ClipPlanes > vtkDOLimits::MaximumNumberOfClippingPlanes)
+  {
+    return "at most " + std::to_string(vtkDOLimits::MaximumNumberOfClippingPlanes) +
+      " clipping planes";
+  }
+  if (f.LineDirections < 0 || f.LineDirections > vtkDOLimits::MaximumNumberOfLineDirections ||
+    f.LineDirections % vtkDOLimits::LineDirectionsPerTarget != 0)
+  {
+    return "line directions must be a multiple of 4, at most " +
+      std::to_string(vtkDOLimits::MaximumNumberOfLineDirections);
+  }
+  // The occlusion update's own (the eye pass has no kernel taps).
+  const bool update = f.KernelTaps > 0;
+  if (update &&
+    (f.OcclusionStride < 1 ||
+      f.StateTargets() + f.OcclusionStride > vtkDOLimits::MaximumNumberOfDrawBuffers))
+  {
+    return "an occlusion update writes at most " +
+      std::to_string(vtkDOLimits::MaximumNumberOfDrawBuffers) + " draw buffers";
+  }
+  return std::string();
+}
+
+std::string vtkDOShaderSource::Defines(const SliceFeatures& f)
+{
+  std::ostringstream d;
+  d << std::setprecision(9);
+  if (f.Occlusion)
+  {
+    d << "#define DOVR_OCCLUSION\n";
+  }
+  if (f.KernelTaps > 0)
+  {
+    d << "#define DOVR_KERNEL_TAPS " << f.KernelTaps << "\n";
+    d << "#define DOVR_OCCLUSION_STRIDE " << f.OcclusionStride << "\n";
+    d << "#define DOVR_STATE_TARGETS " << f.StateTargets() << "\n";
+    d << "#define DOVR_OUTPUTS " << f.StateTargets() + f.OcclusionStride << "\n";
+    if (f.LineDirections > 0)
+    {
+      d << "#define DOVR_STRAIGHT_LINES\n#define DOVR_LINE_DIRECTIONS " << f.LineDirections << "\n";
+    }
+    if (f.PrefilteredExtinction)
+    {
+      d << "#define DOVR_PREFILTERED_EXTINCTION\n";
+    }
+  }
+  if (f.Shade)
+  {
+    d << "#define DOVR_SHADE\n#define DOVR_MAX_LIGHTS " << vtkDOLimits::MaximumNumberOfLights
+      << "\n";
+  }
+  const int volumes = static_cast<int>(f.Volumes.size());
+  d << "#define DOVR_VOLUMES " << volumes << "\n";
+  if (volumes > 1)
+  {
+    d << "#define DOVR_MULTI\n";
+    if (f.AlignedVolumes)
+    {
+      d << "#define DOVR_ALIGNED_VOLUMES\n";
+    }
+  }
+  for (int v = 0; v < volumes; ++v)
+  {
+    const VolumeFeatures& volume = f.Volumes[v];
+    d << "#define DOVR_COMPONENTS_" << v << " " << volume.Components << "\n";
+    if (volume.Independent && volume.Components > 1)
+    {
+      d << "#define DOVR_INDEPENDENT_" << v << "\n";
+    }
+    if (volume.GradientOpacity)
+    {
+      d << "#define DOVR_GRADIENT_OPACITY_" << v << "\n";
+    }
+    if (volume.TransferFunction2D)
+    {
+      d << "#define DOVR_TF2D_" << v << "\n";
+    }
+  }
+  if (f.Shade || f.ClassifiesByGradient())
+  {
+    d << "#define DOVR_GRADIENT\n";
+  }
+  if (f.ClipPlanes > 0)
+  {
+    d << "#define DOVR_CLIP_PLANES " << f.ClipPlanes << "\n";
+  }
+  if (f.Cropping)
+  {
+    d << "#define DOVR_CROPPING\n";
+  }
+  if (f.ViewOcclusion)
+  {
+    d << "#define DOVR_VIEW_OCCLUSION\n";
+  }
+  if (f.EmptySpaceSkipping)
+  {
+    d << "#define DOVR_EMPTY_SPACE_SKIPPING\n";
+  }
+  if (f.OpenRayTest)
+  {
+    d << "#define DOVR_OPEN_RAY_TEST\n";
+  }
+  if (f.Bricks > 1)
+  {
+    d << "#define DOVR_BRICKS " << f.Bricks << "\n";
+  }
+  d << "#define DOVR_JITTER_NOISE vec3(" << vtkDOLimits::JitterNoiseScale << ", "
+    << vtkDOLimits::JitterNoiseX << ", " << vtkDOLimits::JitterNoiseY << ")\n";
+  return d.str();
+}
+
+vtkDOShaderSource::Program vtkDOShaderSource::Pass(const char* source, const SliceFeatures& f)
+{
+  Program program;
+  program.Error = Check(f);
+  if (!program.Error.empty())
+  {
+    return program;
+  }
+  std::string fs = source;
+  ReplaceAll(fs, "//DOVR::Defines", Defines(f));
+  ReplaceAll(fs, "//DOVR::Common", vtkDOCommon);
+  std::string instances;
+  const int volumes = static_cast<int>(f.Volumes.size());
+  for (int v = 0; v < volumes; ++v)
+  {
+    std::string volume = vtkDOVolume;
+    ReplaceAll(volume, "@V@", std::to_string(v));
+    instances += volume;
+  }
+  ReplaceAll(fs, "//DOVR::Volumes", instances);
+  const RepeatRanges ranges = {
+    { 'V', { 0, volumes } },
+    { 'B', { 1, f.Bricks } },
+    { 'L', { 0, f.LineDirections / vtkDOLimits::LineDirectionsPerTarget } },
+    { 'O', { 0, f.KernelTaps > 0 ? f.StateTargets() + f.OcclusionStride : 1 } },
+  };
+  program.Fragment = ExpandRepeats(fs, ranges);
+  program.Vertex = vtkDOSliceVS;
+  program.Outputs = Finalize(program.Vertex, program.Fragment);
+  return program;
+}
+
+vtkDOShaderSource::Program vtkDOShaderSource::OcclusionPass(const SliceFeatures& features)
+{
+  SliceFeatures f = features;
+  if (f.KernelTaps < 1)
+  {
+    Program refused;
+    refused.Error = "the occlusion update needs at least one kernel tap";
+    return refused;
+  }
+  f.Occlusion = true;
+  f.Shade = false;
+  f.ViewOcclusion = false;
+  f.OpenRayTest = false;
+  return Pass(vtkDOOcclusionFS, f);
+}
+
+vtkDOShaderSource::Program vtkDOShaderSource::EyePass(const SliceFeatures& features)
+{
+  SliceFeatures f = features;
+  f.KernelTaps = 0;
+  f.LineDirections = 0;
+  f.PrefilteredExtinction = false;
+  f.OcclusionStride = 1;
+  if (f.OpenRayTest)
+  {
+    f.Occlusion = f.Shade = f.ViewOcclusion = false;
+  }
+  return Pass(vtkDOEyeFS, f);
+}
+
+vtkDOShaderSource::Program vtkDOShaderSource::Composite()
+{
+  Program program;
+  program.Vertex = vtkDOQuadVS;
+  program.Fragment = vtkDOCompositeFS;
+  program.Outputs = Finalize(program.Vertex, program.Fragment);
+  return program;
+}

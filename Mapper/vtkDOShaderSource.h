@@ -1,0 +1,99 @@
+/**
+ * @class vtkDOShaderSource
+ * @brief The complete GLSL of each program the mapper can ask for, as text:
+ * what a feature set selects, and how the GLSL files of Shaders/ are put together.
+ *
+ * The pass shaders (Shaders/vtkDOOcclusionFS.glsl, vtkDOEyeFS.glsl, both
+ * including vtkDOCommon.glsl, which holds vtkDOVolume.glsl once per volume)
+ * are specialised with #defines, so a frame without shading, clipping or
+ * occlusion runs none of that code. What the GLSL repeats once per volume,
+ * brick, line-state target or draw buffer is written once in the .glsl files
+ * as a line
+ *
+ *     //DOVR::Repeat<X> text with @X@
+ *
+ * which becomes one copy of the text per index, over a range set here from
+ * vtkDOLimits (X is V: volumes, B: bricks after the first, L: line-state
+ * targets, O: draw buffers). The sources come out final, with the version
+ * line and the fragment outputs VTK's shader cache would add, so what a test
+ * hands to a GLSL validator is what the mapper compiles. No OpenGL needed.
+ */
+
+#ifndef vtkDOShaderSource_h
+#define vtkDOShaderSource_h
+
+#include "dovrDirectionalOcclusionModule.h" // for export macro
+
+#include <string> // for std::string
+#include <vector> // for std::vector
+
+class DOVRDIRECTIONALOCCLUSION_EXPORT vtkDOShaderSource
+{
+public:
+  /// How one volume of the sweep is classified (vtkDOVolume.glsl).
+  struct VolumeFeatures
+  {
+    int Components = 1;       // 1 to 4
+    bool Independent = false; // components classified apart
+    bool GradientOpacity = false;
+    bool TransferFunction2D = false;
+  };
+
+  /// What one pass program must do. Projection and jittering are uniforms
+  /// (a branch per pixel, not per sample, costs nothing measurable), so they
+  /// select no variant.
+  struct SliceFeatures
+  {
+    std::vector<VolumeFeatures> Volumes = std::vector<VolumeFeatures>(1);
+    bool Occlusion = true;
+    int KernelTaps = 8;
+    int OcclusionStride = 1;
+    int LineDirections = 0; // > 0: straight-line occlusion with this many directions
+    bool PrefilteredExtinction = false;
+    bool Shade = false;
+    int ClipPlanes = 0;
+    bool Cropping = false;
+    bool ViewOcclusion = false; // ConeAngle 0: V from the eye pass's own opacity
+    bool EmptySpaceSkipping = true;
+    bool OpenRayTest = false;    // the eye pass as the "is any ray still open" query
+    int Bricks = 1;              // > 1: the volume is a grid of this many brick textures
+    bool AlignedVolumes = false; // several volumes on one grid and placement
+
+    /// Whether some volume needs gradients for its classification.
+    bool ClassifiesByGradient() const;
+    /// Line-state targets (straight lines) or 1 (the disk's occlusion).
+    int StateTargets() const;
+  };
+
+  /// The two sources of one program and how many fragment outputs it writes.
+  struct Program
+  {
+    std::string Vertex;
+    std::string Fragment;
+    int Outputs = 1;
+    /// Empty when the sources are good; else why the features were refused.
+    std::string Error;
+  };
+
+  /// The occlusion-update program for `features` (shading and the eye
+  /// pass's options do not matter to it).
+  static Program OcclusionPass(const SliceFeatures& features);
+
+  /// The eye-pass program (or its open-ray test) for `features` (the
+  /// occlusion update's options do not matter to it).
+  static Program EyePass(const SliceFeatures& features);
+
+  /// The program that puts the eye buffer over the framebuffer.
+  static Program Composite();
+
+  /// The version line the sources declare (GLSL 1.50, OpenGL 3.2 core).
+  static const char* Version() { return "#version 150\n"; }
+
+private:
+  static Program Pass(const char* source, const SliceFeatures& features);
+  static std::string Defines(const SliceFeatures& features);
+  static std::string Check(const SliceFeatures& features);
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkDOShaderSource.h

@@ -1,0 +1,497 @@
+#include "vtkDOSweep.h"
+
+#include "vtkCamera.h"
+#include "vtkDOConeKernel.h"
+#include "vtkDOLimits.h"
+#include "vtkDOOcclusionBuffers.h"
+#include "vtkDORenderStatistics.h"
+#include "vtkDOSliceGeometry.h"
+#include "vtkDOUniforms.h"
+#include "vtkDOVolumeInput.h"
+#include "vtkDOVolumeTexture.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkMath.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <string>
+
+vtkStandardNewMacro(vtkDOSweep);
+
+using vtkDOUniforms::SetMat3;
+using vtkDOUniforms::SetVec3;
+
+vtkDOSweep::vtkDOSweep() = default;
+vtkDOSweep::~vtkDOSweep() = default;
+
+bool vtkDOSweep::SelectFeatures(vtkVolumeProperty* property)
+{
+  const Settings& s = this->Frame;
+  vtkDOShaderSource::SliceFeatures& f = this->Features;
+  f = vtkDOShaderSource::SliceFeatures();
+  f.Occlusion = s.Occlusion;
+  f.KernelTaps = s.KernelTaps;
+  f.LineDirections = s.LineDirections;
+  f.OcclusionStride = s.OcclusionStride;
+  f.PrefilteredExtinction = s.PrefilteredExtinction;
+  f.Shade = property->GetShade(0) != 0;
+  f.Volumes.clear();
+  for (const vtkDOVolumeInput* volume : *this->Volumes)
+  {
+    f.Volumes.push_back(volume->GetFeatures());
+  }
+  f.ClipPlanes = static_cast<int>(this->ClipPlanes.size() / 4);
+  f.Cropping = s.Cropping;
+  f.Bricks = this->Volumes->front()->GetTexture()->GetNumberOfBricks();
+  f.ViewOcclusion = s.DirectionalOcclusion && !s.Occlusion;
+  f.AlignedVolumes = s.AlignedVolumes;
+  f.EmptySpaceSkipping = s.EmptySpaceSkipping;
+
+  this->OcclusionQuad =
+    s.Occlusion ? this->Programs->BindOcclusionProgram(this->Context, f) : nullptr;
+  this->EyeQuad = this->Programs->BindEyeProgram(this->Context, f);
+  return this->EyeQuad && (!s.Occlusion || this->OcclusionQuad);
+}
+
+bool vtkDOSweep::BindTextures()
+{
+  vtkDOOcclusionBuffers* buffers = this->Buffers;
+  std::vector<vtkTextureObject*>& textures = this->Textures;
+  textures = { buffers->GetDepthTexture(), buffers->GetEyeTexture(0), buffers->GetEyeTexture(1) };
+  for (const vtkDOVolumeInput* volume : *this->Volumes)
+  {
+    volume->AddTextures(textures, this->Features.PrefilteredExtinction);
+  }
+  if (this->Frame.Occlusion)
+  {
+    for (int k = 0; k < 2; ++k)
+    {
+      for (int i = 0; i < buffers->GetNumberOfStateTargets(); ++i)
+      {
+        textures.push_back(buffers->GetOcclusionTexture(k, i));
+      }
+    }
+    textures.push_back(buffers->GetStackTexture());
+  }
+  if (static_cast<int>(textures.size()) > this->Frame.TextureUnits)
+  {
+    vtkErrorMacro("This frame needs " << textures.size() << " textures (" << this->Features.Bricks
+                                      << " volume bricks) but the context has "
+                                      << this->Frame.TextureUnits
+                                      << " texture units; raise BrickMemoryLimit.");
+    textures.clear();
+    return false;
+  }
+  for (vtkTextureObject* t : textures)
+  {
+    t->Activate();
+  }
+  return true;
+}
+
+void vtkDOSweep::SetCommonUniforms(vtkShaderProgram* program, bool gradient)
+{
+  vtkDOSliceGeometry* geometry = this->Geometry;
+  const vtkDOVolumeInput* frame = this->Volumes->front();
+  const bool multiple = this->Volumes->size() > 1;
+  for (const vtkDOVolumeInput* volume : *this->Volumes)
+  {
+    volume->SetUniforms(
+      program, geometry, frame, multiple, gradient, this->Features.PrefilteredExtinction);
+  }
+  SetVec3(program, "boxMin", geometry->GetTextureBoxMin());
+  SetVec3(program, "boxMax", geometry->GetTextureBoxMax());
+  program->SetUniformf("sliceSpacing", static_cast<float>(geometry->GetSliceSpacing()));
+  program->SetUniformi("perspective", geometry->GetParallelProjection() ? 0 : 1);
+  SetMat3(program, "eyeToTexture", geometry->GetEyeToTextureLinear());
+  if (!this->ClipPlanes.empty())
+  {
+    program->SetUniform4fv(
+      "clipPlanes", static_cast<int>(this->ClipPlanes.size() / 4), this->ClipPlanes.data());
+  }
+  if (this->Frame.Cropping)
+  {
+    const std::array<double, 6> crop =
+      geometry->CroppingPlanesToTexture(this->Frame.CroppingPlanes);
+    float cropping[6];
+    for (int i = 0; i < 6; i += 2)
+    {
+      // A plane pair given in decreasing order still bounds the middle band.
+      cropping[i] = static_cast<float>(std::min(crop[i], crop[i + 1]));
+      cropping[i + 1] = static_cast<float>(std::max(crop[i], crop[i + 1]));
+    }
+    program->SetUniform1fv("croppingPlanes", 6, cropping);
+    program->SetUniformi("croppingFlags", this->Frame.CroppingFlags);
+  }
+}
+
+void vtkDOSweep::SetEyeUniforms(vtkShaderProgram* program, bool gradient)
+{
+  this->SetCommonUniforms(program, gradient);
+  program->SetUniformi("sceneDepth", this->Buffers->GetDepthTexture()->GetTextureUnit());
+  const glm::dvec4& dc = this->Geometry->GetDepthCoefficients();
+  const float depthCoefficients[4] = { static_cast<float>(dc.x), static_cast<float>(dc.y),
+    static_cast<float>(dc.z), static_cast<float>(dc.w) };
+  program->SetUniform4f("depthCoefficients", depthCoefficients);
+  const double termination =
+    this->Frame.EarlyRayTermination ? vtkDOLimits::TerminationOpacity : vtkDOLimits::NeverTerminate;
+  program->SetUniformf("terminationOpacity", static_cast<float>(termination));
+  program->SetUniformf("nearDepth", static_cast<float>(this->Geometry->GetNearDepth()));
+  program->SetUniformf("jitterScale", this->Frame.Jitter ? 1.0f : 0.0f);
+}
+
+void vtkDOSweep::SetShadingUniforms(vtkRenderer* renderer, vtkShaderProgram* program)
+{
+  vtkVolumeProperty* property = this->Volumes->front()->GetVolume()->GetProperty();
+  SetMat3(program, "gradientToEye", this->Geometry->GetIndexGradientToEye());
+  program->SetUniformf("gradientThreshold", vtkDOLimits::ShadingGradientThreshold);
+  program->SetUniformf("ambient", static_cast<float>(property->GetAmbient(0)));
+  program->SetUniformf("diffuse", static_cast<float>(property->GetDiffuse(0)));
+  program->SetUniformf("specular", static_cast<float>(property->GetSpecular(0)));
+  program->SetUniformf("specularPower", static_cast<float>(property->GetSpecularPower(0)));
+
+  // Lights as directions toward them, in eye space.
+  constexpr int most = vtkDOLimits::MaximumNumberOfLights;
+  vtkMatrix4x4* view = renderer->GetActiveCamera()->GetModelViewTransformMatrix();
+  float directions[most][3] = {};
+  float colors[most][3] = {};
+  int count = 0;
+  vtkCollectionSimpleIterator it;
+  renderer->GetLights()->InitTraversal(it);
+  while (vtkLight* light = renderer->GetLights()->GetNextLight(it))
+  {
+    if (!light->GetSwitch() || count == most)
+    {
+      continue;
+    }
+    double p[3], f[3], d[3];
+    light->GetTransformedPosition(p);
+    light->GetTransformedFocalPoint(f);
+    for (int r = 0; r < 3; ++r)
+    {
+      d[r] = 0.0;
+      for (int c = 0; c < 3; ++c)
+      {
+        d[r] += view->GetElement(r, c) * (p[c] - f[c]);
+      }
+    }
+    if (vtkMath::Normalize(d) == 0.0)
+    {
+      continue;
+    }
+    const double* color = light->GetDiffuseColor();
+    for (int c = 0; c < 3; ++c)
+    {
+      directions[count][c] = static_cast<float>(d[c]);
+      colors[count][c] = static_cast<float>(color[c] * light->GetIntensity());
+    }
+    ++count;
+  }
+  program->SetUniformi("numberOfLights", count);
+  program->SetUniform3fv("lightDirection", most, directions);
+  program->SetUniform3fv("lightColor", most, colors);
+}
+
+void vtkDOSweep::SetOcclusionUniforms(vtkShaderProgram* program, bool gradient)
+{
+  const int f = this->Frame.OcclusionFactor;
+  const int width = this->Buffers->GetOcclusionWidth();
+  const int height = this->Buffers->GetOcclusionHeight();
+  this->SetCommonUniforms(program, gradient);
+  const float inverseSize[2] = { 1.0f / width, 1.0f / height };
+  program->SetUniform2f("inverseBufferSize", inverseSize);
+  const double theta = this->Frame.ConeAngle;
+  if (this->Features.LineDirections > 0)
+  {
+    this->Kernel->SetNumberOfDirections(this->Features.LineDirections, theta);
+    program->SetUniform1fv(
+      "lineSecants", this->Features.LineDirections, this->Kernel->GetDirectionSecants().data());
+  }
+  else
+  {
+    this->Kernel->SetNumberOfTaps(this->Features.KernelTaps);
+    program->SetUniform2fv("kernelTaps", this->Features.KernelTaps, this->Kernel->GetTaps().data());
+    program->SetUniformf(
+      "occlusionPathScale", static_cast<float>(vtkDOConeKernel::MeanSecant(theta)));
+  }
+  // The screen rectangle at 1/f resolution, one texel wider on each side so
+  // the eye pass's bilinear reads of the stack stay inside what was written.
+  // (A margin of the cone's whole sideways reach was tried: on the CT head it
+  // changed nothing measurable and made full-resolution lines 2.6x slower.)
+  const std::array<int, 4>& rect = this->Geometry->GetScreenRect();
+  const int margin = 1;
+  const int x0 = std::max(0, rect[0] / f - margin);
+  const int y0 = std::max(0, rect[1] / f - margin);
+  const int x1 = std::min(width, (rect[0] + rect[2] + f - 1) / f + margin);
+  const int y1 = std::min(height, (rect[1] + rect[3] + f - 1) / f + margin);
+  this->CoarseRect = { x0, y0, x1 - x0, y1 - y0 };
+  this->CoarsePixels = { double(x0 * f), double(y0 * f), double(x1 * f), double(y1 * f) };
+}
+
+void vtkDOSweep::SetPatch(vtkShaderProgram* program, int slice, const std::array<double, 4>* pixels)
+{
+  const vtkDOSliceGeometry::AffinePatch eye =
+    pixels ? this->Geometry->GetEyePatch(slice, *pixels) : this->Geometry->GetEyePatch(slice);
+  const vtkDOSliceGeometry::AffinePatch tex = pixels
+    ? this->Geometry->GetTexturePatch(slice, *pixels)
+    : this->Geometry->GetTexturePatch(slice);
+  SetVec3(program, "eyeOrigin", eye.Origin);
+  SetVec3(program, "eyeU", eye.U);
+  SetVec3(program, "eyeV", eye.V);
+  SetVec3(program, "textureOrigin", tex.Origin);
+  SetVec3(program, "textureU", tex.U);
+  SetVec3(program, "textureV", tex.V);
+}
+
+void vtkDOSweep::RunOcclusionUpdates(int first, int count)
+{
+  vtkShaderProgram* program = vtkDOShaderPrograms::GetProgram(this->OcclusionQuad);
+  vtkDOShaderPrograms::Use(this->Context, this->OcclusionQuad);
+  const std::array<int, 4>& coarse = this->CoarseRect;
+  this->Context->GetState()->vtkglViewport(coarse[0], coarse[1], coarse[2], coarse[3]);
+  const int stride = this->Features.OcclusionStride;
+  const int f = this->Frame.OcclusionFactor;
+  const int width = this->Buffers->GetOcclusionWidth();
+  const int height = this->Buffers->GetOcclusionHeight();
+  for (int j = 0; j < count; j += stride)
+  {
+    const int i = first + j;
+    const int write = 1 - this->OcclusionRead;
+    this->Buffers->BindOcclusionTarget(write, j, stride);
+    this->SetPatch(program, i, &this->CoarsePixels);
+    const double depth = this->Geometry->GetSliceDepth(i);
+    program->SetUniformf("sliceDepth", static_cast<float>(depth));
+    program->SetUniformi("sliceCount", count - j);
+    // Lateral reach of the cone over one update, at the depth of the
+    // previous update, in coarse texels.
+    const double span = stride * this->Geometry->GetSliceSpacing();
+    const double nearer = std::max(depth - span, 1e-12);
+    const double pixelsPerUnit = this->Geometry->PixelsPerWorldUnit(nearer) / f;
+    if (this->Features.LineDirections > 0)
+    {
+      const int targets = this->Features.StateTargets();
+      for (int t = 0; t < targets; ++t)
+      {
+        program->SetUniformi(vtkDOUniforms::Indexed("previousLines", t).c_str(),
+          this->Buffers->GetOcclusionTexture(this->OcclusionRead, t)->GetTextureUnit());
+      }
+      // Each direction's line moves span * tan(alpha_k) sideways per update.
+      const std::vector<float>& lateral = this->Kernel->GetDirectionOffsets();
+      std::vector<float> offsets(lateral.size());
+      for (size_t c = 0; c < lateral.size(); c += 2)
+      {
+        offsets[c] = static_cast<float>(lateral[c] * span * pixelsPerUnit / width);
+        offsets[c + 1] = static_cast<float>(lateral[c + 1] * span * pixelsPerUnit / height);
+      }
+      program->SetUniform2fv("lineOffsets", this->Features.LineDirections, offsets.data());
+    }
+    else
+    {
+      program->SetUniformi("previousOcclusion",
+        this->Buffers->GetOcclusionTexture(this->OcclusionRead)->GetTextureUnit());
+      const double radius =
+        vtkDOConeKernel::DiskRadius(this->Frame.ConeAngle, span) * pixelsPerUnit;
+      const float kernelScale[2] = { static_cast<float>(radius / width),
+        static_cast<float>(radius / height) };
+      program->SetUniform2f("kernelScale", kernelScale);
+    }
+    vtkDOShaderPrograms::Draw(this->OcclusionQuad);
+    ++this->Statistics->OcclusionPasses;
+    this->OcclusionRead = write;
+  }
+}
+
+void vtkDOSweep::RunEyePass(int first, int count)
+{
+  vtkShaderProgram* program = vtkDOShaderPrograms::GetProgram(this->EyeQuad);
+  vtkDOShaderPrograms::Use(this->Context, this->EyeQuad);
+  const std::array<int, 4>& rect = this->Geometry->GetScreenRect();
+  this->Context->GetState()->vtkglViewport(rect[0], rect[1], rect[2], rect[3]);
+  const int write = 1 - this->EyeRead;
+  this->Buffers->BindEyeTarget(write);
+  this->SetPatch(program, first, nullptr);
+  program->SetUniformf("firstSliceDepth", static_cast<float>(this->Geometry->GetSliceDepth(first)));
+  program->SetUniformi("sliceCount", count);
+  program->SetUniformi(
+    "previousEye", this->Buffers->GetEyeTexture(this->EyeRead)->GetTextureUnit());
+  vtkDOShaderPrograms::Draw(this->EyeQuad);
+  this->EyeRead = write;
+  ++this->Statistics->EyePasses;
+  this->Statistics->PixelSlices += double(rect[2]) * rect[3] * count;
+  this->Statistics->NumberOfSlices = first + count;
+}
+
+bool vtkDOSweep::AnyRayOpen(int next)
+{
+  // The rays of the screen rectangle still open after the current eye
+  // buffer, over the slices from `next` on: an occlusion query. The other
+  // eye buffer is bound with colour writes off, so nothing changes.
+  vtkShaderProgram* program = vtkDOShaderPrograms::GetProgram(this->OpenRayQuad);
+  vtkDOShaderPrograms::Use(this->Context, this->OpenRayQuad);
+  this->SetPatch(program, next, nullptr);
+  program->SetUniformf("firstSliceDepth", static_cast<float>(this->Geometry->GetSliceDepth(next)));
+  program->SetUniformi("sliceCount", this->Geometry->GetNumberOfSlices() - next);
+  program->SetUniformi(
+    "previousEye", this->Buffers->GetEyeTexture(this->EyeRead)->GetTextureUnit());
+  this->Buffers->BindEyeTarget(1 - this->EyeRead);
+  vtkOpenGLState* state = this->Context->GetState();
+  vtkOpenGLState::ScopedglColorMask colorMask(state);
+  state->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  const std::array<int, 4>& rect = this->Geometry->GetScreenRect();
+  state->vtkglViewport(rect[0], rect[1], rect[2], rect[3]);
+  if (!this->OpenRayQuery)
+  {
+    glGenQueries(1, &this->OpenRayQuery);
+    this->QueryContext = this->Context;
+  }
+  glBeginQuery(GL_SAMPLES_PASSED, this->OpenRayQuery);
+  vtkDOShaderPrograms::Draw(this->OpenRayQuad);
+  glEndQuery(GL_SAMPLES_PASSED);
+  GLuint open = 1;
+  glGetQueryObjectuiv(this->OpenRayQuery, GL_QUERY_RESULT, &open);
+  return open != 0;
+}
+
+int vtkDOSweep::Run(vtkRenderer* renderer, vtkOpenGLRenderWindow* context,
+  vtkDOSliceGeometry* geometry, const std::vector<vtkDOVolumeInput*>& volumes,
+  vtkDOOcclusionBuffers* buffers, vtkDOShaderPrograms* programs, const Settings& settings,
+  vtkDORenderStatistics& statistics)
+{
+  this->Context = context;
+  this->Geometry = geometry;
+  this->Volumes = &volumes;
+  this->Buffers = buffers;
+  this->Programs = programs;
+  this->Statistics = &statistics;
+  this->Frame = settings;
+  this->OcclusionRead = this->EyeRead = 0;
+
+  const std::vector<glm::dvec4> planes = geometry->PlanesToTexture(settings.ClippingPlanes);
+  if (planes.size() > static_cast<size_t>(vtkDOLimits::MaximumNumberOfClippingPlanes))
+  {
+    vtkErrorMacro("At most " << vtkDOLimits::MaximumNumberOfClippingPlanes
+                             << " clipping planes are supported; " << planes.size() << " given.");
+    return -1;
+  }
+  this->ClipPlanes.clear();
+  for (const glm::dvec4& p : planes)
+  {
+    // Normalised, so float precision does not depend on the world's scale.
+    const double n = std::max(glm::length(glm::dvec3(p)), 1e-300);
+    for (int c = 0; c < 4; ++c)
+    {
+      this->ClipPlanes.push_back(static_cast<float>(p[c] / n));
+    }
+  }
+  vtkVolumeProperty* property = volumes.front()->GetVolume()->GetProperty();
+  if (!this->SelectFeatures(property))
+  {
+    return -1;
+  }
+
+  vtkOpenGLState* state = context->GetState();
+  state->vtkglDisable(GL_BLEND);
+  state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglDisable(GL_CULL_FACE);
+  state->vtkglDisable(GL_SCISSOR_TEST);
+  state->vtkglDepthMask(GL_FALSE);
+  state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  if (!this->BindTextures())
+  {
+    return -1;
+  }
+
+  const bool gradient = this->Features.Shade || this->Features.ClassifiesByGradient();
+  vtkShaderProgram* eye = vtkDOShaderPrograms::GetProgram(this->EyeQuad);
+  vtkDOShaderPrograms::Use(context, this->EyeQuad);
+  this->SetEyeUniforms(eye, gradient);
+  if (settings.Occlusion)
+  {
+    const int f = settings.OcclusionFactor;
+    eye->SetUniformi("visibilityStack", buffers->GetStackTexture()->GetTextureUnit());
+    const float stackScale[2] = { 1.0f / (f * buffers->GetOcclusionWidth()),
+      1.0f / (f * buffers->GetOcclusionHeight()) };
+    eye->SetUniform2f("stackScale", stackScale);
+    eye->SetUniformf("stackDepth", static_cast<float>(buffers->GetStackDepth()));
+  }
+  if (this->Features.Shade)
+  {
+    this->SetShadingUniforms(renderer, eye);
+  }
+  if (settings.Occlusion)
+  {
+    vtkDOShaderPrograms::Use(context, this->OcclusionQuad);
+    this->SetOcclusionUniforms(vtkDOShaderPrograms::GetProgram(this->OcclusionQuad), gradient);
+  }
+
+  const int slices = geometry->GetNumberOfSlices();
+  const int group = settings.Occlusion ? buffers->GetStackDepth() : slices;
+  this->OpenRayQuad = nullptr;
+  if (settings.EarlyRayTermination && slices > group)
+  {
+    vtkDOShaderSource::SliceFeatures test = this->Features;
+    test.OpenRayTest = true;
+    this->OpenRayQuad = programs->BindEyeProgram(context, test);
+    if (this->OpenRayQuad)
+    {
+      this->SetEyeUniforms(vtkDOShaderPrograms::GetProgram(this->OpenRayQuad), false);
+    }
+  }
+  for (int first = 0; first < slices; first += group)
+  {
+    const int count = std::min(group, slices - first);
+    if (settings.Occlusion)
+    {
+      this->RunOcclusionUpdates(first, count);
+    }
+    this->RunEyePass(first, count);
+    if (this->OpenRayQuad && first + count < slices && !this->AnyRayOpen(first + count))
+    {
+      statistics.SkippedSlices = slices - (first + count);
+      break; // every ray has stopped
+    }
+  }
+
+  for (vtkTextureObject* t : this->Textures)
+  {
+    t->Deactivate();
+  }
+  this->Textures.clear();
+  this->Volumes = nullptr;
+  return this->EyeRead;
+}
+
+void vtkDOSweep::ReleaseGraphicsResources(vtkWindow* window)
+{
+  if (this->OpenRayQuery)
+  {
+    auto* context = vtkOpenGLRenderWindow::SafeDownCast(window);
+    if (!context)
+    {
+      context = this->QueryContext;
+    }
+    if (context)
+    {
+      context->MakeCurrent();
+      glDeleteQueries(1, &this->OpenRayQuery);
+    }
+    this->OpenRayQuery = 0;
+    this->QueryContext = nullptr;
+  }
+}
+
+void vtkDOSweep::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "OpenRayQuery: " << this->OpenRayQuery << "\n";
+}

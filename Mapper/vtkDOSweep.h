@@ -1,0 +1,126 @@
+/**
+ * @class vtkDOSweep
+ * @brief One frame's pass loop: groups of slices front to back, the
+ * occlusion updates of each group, then its eye pass, until the slices run
+ * out or no ray is left open.
+ *
+ * For each group of slices the occlusion passes (one per update of
+ * Settings::OcclusionStride slices) write each slice's visibility into the
+ * stack, and one eye pass composites the group (docs/algorithm.md). Between
+ * groups, with early ray termination on, an occlusion query over the
+ * open-ray test program counts the rays still open; none ends the sweep.
+ * The sweep picks the programs' features, binds the textures, and sets both
+ * passes' uniforms; each vtkDOVolumeInput sets its own.
+ */
+
+#ifndef vtkDOSweep_h
+#define vtkDOSweep_h
+
+#include "dovrDirectionalOcclusionModule.h" // for export macro
+#include "vtkDOShaderPrograms.h"            // for vtkDOShaderPrograms::Quad
+#include "vtkDOShaderSource.h"              // for SliceFeatures
+#include "vtkNew.h"                         // for vtkNew
+#include "vtkObject.h"
+
+#include <array>  // for std::array
+#include <vector> // for std::vector
+
+class vtkDOConeKernel;
+class vtkDOOcclusionBuffers;
+class vtkDOSliceGeometry;
+class vtkDOVolumeInput;
+class vtkOpenGLRenderWindow;
+class vtkPlaneCollection;
+class vtkRenderer;
+class vtkShaderProgram;
+class vtkTextureObject;
+class vtkVolumeProperty;
+class vtkWindow;
+struct vtkDORenderStatistics;
+
+class DOVRDIRECTIONALOCCLUSION_EXPORT vtkDOSweep : public vtkObject
+{
+public:
+  static vtkDOSweep* New();
+  vtkTypeMacro(vtkDOSweep, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// What the mapper decided for this frame.
+  struct Settings
+  {
+    bool Occlusion = true;            ///< occlusion passes run
+    bool DirectionalOcclusion = true; ///< else V = 1 (no view occlusion either)
+    double ConeAngle = 0.0;           ///< radians
+    int KernelTaps = 8;               ///< disk taps (level of detail applied)
+    int LineDirections = 0;           ///< > 0: straight lines
+    int OcclusionStride = 1;          ///< slices per occlusion update
+    int OcclusionFactor = 1;          ///< pixels per occlusion texel
+    bool PrefilteredExtinction = false;
+    bool EarlyRayTermination = true;
+    bool EmptySpaceSkipping = true; ///< rays jump over empty blocks
+    bool AlignedVolumes = false;
+    bool Jitter = true;
+    vtkPlaneCollection* ClippingPlanes = nullptr;
+    bool Cropping = false;
+    const double* CroppingPlanes = nullptr; ///< world xmin, xmax, ... (Cropping)
+    int CroppingFlags = 0;
+    int TextureUnits = 16; ///< of the context
+  };
+
+  /**
+   * Draws the frame into `buffers`; returns the eye buffer (0 or 1) that
+   * holds the result, -1 (with an error) when the frame cannot be drawn.
+   * Shading follows the first volume's property and the renderer's lights.
+   */
+  int Run(vtkRenderer* renderer, vtkOpenGLRenderWindow* context, vtkDOSliceGeometry* geometry,
+    const std::vector<vtkDOVolumeInput*>& volumes, vtkDOOcclusionBuffers* buffers,
+    vtkDOShaderPrograms* programs, const Settings& settings, vtkDORenderStatistics& statistics);
+
+  void ReleaseGraphicsResources(vtkWindow* window);
+
+protected:
+  vtkDOSweep();
+  ~vtkDOSweep() override;
+
+private:
+  vtkDOSweep(const vtkDOSweep&) = delete;
+  void operator=(const vtkDOSweep&) = delete;
+
+  using Quad = vtkDOShaderPrograms::Quad;
+
+  bool SelectFeatures(vtkVolumeProperty* property);
+  bool BindTextures();
+  void SetCommonUniforms(vtkShaderProgram* program, bool gradient);
+  void SetEyeUniforms(vtkShaderProgram* program, bool gradient);
+  void SetShadingUniforms(vtkRenderer* renderer, vtkShaderProgram* program);
+  void SetOcclusionUniforms(vtkShaderProgram* program, bool gradient);
+  void SetPatch(vtkShaderProgram* program, int slice, const std::array<double, 4>* pixels);
+  void RunOcclusionUpdates(int first, int count);
+  void RunEyePass(int first, int count);
+  bool AnyRayOpen(int next);
+
+  // This frame (valid during Run).
+  vtkOpenGLRenderWindow* Context = nullptr;
+  vtkDOSliceGeometry* Geometry = nullptr;
+  const std::vector<vtkDOVolumeInput*>* Volumes = nullptr;
+  vtkDOOcclusionBuffers* Buffers = nullptr;
+  vtkDOShaderPrograms* Programs = nullptr;
+  vtkDORenderStatistics* Statistics = nullptr;
+  Settings Frame;
+  vtkDOShaderSource::SliceFeatures Features;
+  std::vector<float> ClipPlanes;
+  std::vector<vtkTextureObject*> Textures;
+  Quad* OcclusionQuad = nullptr;
+  Quad* EyeQuad = nullptr;
+  Quad* OpenRayQuad = nullptr;
+  std::array<int, 4> CoarseRect = { { 0, 0, 0, 0 } };
+  std::array<double, 4> CoarsePixels = { { 0, 0, 0, 0 } };
+  int OcclusionRead = 0;
+  int EyeRead = 0;
+
+  vtkNew<vtkDOConeKernel> Kernel;
+  unsigned int OpenRayQuery = 0;
+  vtkOpenGLRenderWindow* QueryContext = nullptr;
+};
+
+#endif

@@ -1,0 +1,127 @@
+/**
+ * @class vtkDOVolumeInput
+ * @brief Everything the mapper keeps for one volume of a frame (one input
+ * port): its 3D texture, transfer-function tables, empty-space grid and
+ * prefiltered extinction, and where it sits relative to the frame volume.
+ *
+ * In the spirit of VTK's vtkVolumeInputHelper: the mapper holds one per
+ * port, each brings its own resources up to date, lists the textures it
+ * needs bound and sets the uniforms of its instance of Shaders/vtkDOVolume.glsl
+ * (name + index). Volume 0 is the frame: the slices are laid out in its
+ * texture coordinates, which the others map from.
+ */
+
+#ifndef vtkDOVolumeInput_h
+#define vtkDOVolumeInput_h
+
+#include "dovrDirectionalOcclusionModule.h" // for export macro
+#include "vtkDOShaderSource.h"              // for VolumeFeatures
+#include "vtkNew.h"                         // for vtkNew
+#include "vtkObject.h"
+
+#include <glm/glm.hpp> // for glm::dmat4
+
+#include <array>  // for std::array
+#include <string> // for std::string
+#include <vector> // for std::vector
+
+class vtkDataArray;
+class vtkDOEmptySpaceGrid;
+class vtkDOExtinctionVolume;
+class vtkDOSliceGeometry;
+class vtkDOTransferFunctionTables;
+class vtkDOVolumeTexture;
+class vtkImageData;
+class vtkOpenGLRenderWindow;
+class vtkShaderProgram;
+class vtkTextureObject;
+class vtkVolume;
+class vtkWindow;
+
+class DOVRDIRECTIONALOCCLUSION_EXPORT vtkDOVolumeInput : public vtkObject
+{
+public:
+  static vtkDOVolumeInput* New();
+  vtkTypeMacro(vtkDOVolumeInput, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// This frame's data (validated by the mapper), its scalars and its prop.
+  void SetInput(int index, vtkImageData* image, vtkDataArray* scalars, vtkVolume* volume);
+  vtkImageData* GetImage() const { return this->Image; }
+  vtkVolume* GetVolume() const { return this->Volume; }
+
+  /**
+   * Uploads the volume and rebuilds the tables and the empty-space grid,
+   * each only when what it depends on changed. False when one fails:
+   * `error` then says why, or is empty when the failing piece reported its
+   * own error. `allowBricks` false refuses a volume that needs more than one
+   * brick.
+   */
+  bool Update(
+    vtkOpenGLRenderWindow* context, double brickLimitBytes, bool allowBricks, std::string& error);
+
+  /// Whether the occlusion passes can read this volume's prefiltered
+  /// extinction: one component, 1D functions, blocks in one texture.
+  bool SupportsPrefilteredExtinction(vtkOpenGLRenderWindow* context, double limitBytes) const;
+  bool UpdateExtinction(vtkOpenGLRenderWindow* context);
+
+  /// How the shaders classify this volume.
+  vtkDOShaderSource::VolumeFeatures GetFeatures() const;
+
+  /// The textures a frame binds for this volume (all bricks for volume 0).
+  void AddTextures(std::vector<vtkTextureObject*>& textures, bool prefiltered) const;
+
+  /**
+   * Uniforms of this volume's instance of vtkDOVolume.glsl (and, for
+   * volume 0, of its bricks). `frame` is volume 0; `multiple` whether the
+   * frame has several volumes.
+   */
+  void SetUniforms(vtkShaderProgram* program, vtkDOSliceGeometry* geometry,
+    const vtkDOVolumeInput* frame, bool multiple, bool gradient, bool prefiltered) const;
+
+  /// This volume's texture coordinates to those of `other`.
+  glm::dmat4 TextureToTextureOf(const vtkDOVolumeInput* other) const;
+
+  /// Whether this volume has `other`'s grid and placement.
+  bool AlignedWith(const vtkDOVolumeInput* other) const;
+
+  /**
+   * Grows `box` (the frame's texture coordinates) by this volume's voxel
+   * box, or by the box of its occupied blocks; false when it has none.
+   */
+  bool GrowFrameBox(const vtkDOVolumeInput* frame, bool occupied, std::array<double, 6>& box) const;
+
+  vtkDOVolumeTexture* GetTexture() { return this->Texture; }
+  vtkDOTransferFunctionTables* GetTables() { return this->Tables; }
+  vtkDOEmptySpaceGrid* GetEmptySpace() { return this->EmptySpace; }
+  int GetNumberOfUploads() const;
+  int GetNumberOfTableBuilds() const;
+
+  void ReleaseGraphicsResources(vtkWindow* window);
+
+protected:
+  vtkDOVolumeInput();
+  ~vtkDOVolumeInput() override;
+
+private:
+  vtkDOVolumeInput(const vtkDOVolumeInput&) = delete;
+  void operator=(const vtkDOVolumeInput&) = delete;
+
+  void SetBrickUniforms(vtkShaderProgram* program) const;
+  void SetPlacementUniforms(
+    vtkShaderProgram* program, const vtkDOVolumeInput* frame, glm::dmat3& gradientToWorld) const;
+  void SetClassificationUniforms(
+    vtkShaderProgram* program, const glm::dmat3& gradientToWorld, bool gradient) const;
+  vtkMTimeType DataTime() const;
+
+  int Index = 0;
+  vtkImageData* Image = nullptr;
+  vtkDataArray* Scalars = nullptr;
+  vtkVolume* Volume = nullptr;
+  vtkNew<vtkDOVolumeTexture> Texture;
+  vtkNew<vtkDOTransferFunctionTables> Tables;
+  vtkNew<vtkDOEmptySpaceGrid> EmptySpace;
+  vtkNew<vtkDOExtinctionVolume> Extinction;
+};
+
+#endif

@@ -1,0 +1,241 @@
+// Writes the GLSL of the mapper's shader variants to a folder, one .vert and
+// one .frag per program, exactly as vtkDOShaderPrograms compiles them, for a
+// validator (TestShaderVariants.sh runs glslangValidator on each). No OpenGL.
+//
+// The variants: every value of every feature on its own (over a base with
+// everything off and one with everything on), every combination of what the
+// generated ladders repeat over (volumes, bricks, line directions, slices
+// per update), every classification of one volume, and a fixed-seed random
+// sample of whole feature sets.
+//
+// Usage: dovr-shader-variants OUTPUT_DIR
+#include "vtkDOLimits.h"
+#include "vtkDOShaderSource.h"
+
+#include <fstream>
+#include <iostream>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace
+{
+using Features = vtkDOShaderSource::SliceFeatures;
+using Volume = vtkDOShaderSource::VolumeFeatures;
+
+struct Writer
+{
+  std::string Folder;
+  std::set<std::string> Seen;
+  int Refused = 0;
+
+  bool Write(const std::string& name, const vtkDOShaderSource::Program& program)
+  {
+    if (!program.Error.empty())
+    {
+      ++this->Refused;
+      return true;
+    }
+    if (!this->Seen.insert(program.Fragment).second)
+    {
+      return true;
+    }
+    const std::string base = this->Folder + "/" + name + "-" + std::to_string(this->Seen.size());
+    std::ofstream vert(base + ".vert"), frag(base + ".frag");
+    vert << program.Vertex;
+    frag << program.Fragment;
+    return vert.good() && frag.good();
+  }
+
+  // The programs a frame with these features can bind.
+  bool Add(const Features& f)
+  {
+    Features test = f;
+    test.OpenRayTest = true;
+    bool ok = this->Write("eye", vtkDOShaderSource::EyePass(f)) &&
+      this->Write("openray", vtkDOShaderSource::EyePass(test));
+    if (f.Occlusion)
+    {
+      ok = ok && this->Write("occlusion", vtkDOShaderSource::OcclusionPass(f));
+    }
+    return ok;
+  }
+};
+
+// Every valid classification of one volume.
+std::vector<Volume> Classifications()
+{
+  std::vector<Volume> all;
+  for (int components = 1; components <= 4; ++components)
+  {
+    for (int bits = 0; bits < 8; ++bits)
+    {
+      Volume v;
+      v.Components = components;
+      v.Independent = (bits & 1) != 0;
+      v.GradientOpacity = (bits & 2) != 0;
+      v.TransferFunction2D = (bits & 4) != 0;
+      // What the mapper refuses or never asks for.
+      if ((v.Independent && components == 1) || (v.TransferFunction2D && components != 1) ||
+        (v.TransferFunction2D && v.GradientOpacity) || (!v.Independent && components == 3))
+      {
+        continue;
+      }
+      all.push_back(v);
+    }
+  }
+  return all;
+}
+
+// Slices per update the draw buffers allow with `directions` lines (0: disk).
+int MostStride(int directions)
+{
+  const int targets = directions > 0 ? directions / vtkDOLimits::LineDirectionsPerTarget : 1;
+  return std::min(7, vtkDOLimits::MaximumNumberOfDrawBuffers - targets);
+}
+
+Features Base(bool on)
+{
+  Features f;
+  f.Occlusion = true;
+  f.KernelTaps = on ? 64 : 1;
+  f.OcclusionStride = on ? 4 : 1;
+  f.LineDirections = 0;
+  f.PrefilteredExtinction = on;
+  f.Shade = on;
+  f.ClipPlanes = on ? vtkDOLimits::MaximumNumberOfClippingPlanes : 0;
+  f.Cropping = on;
+  f.EmptySpaceSkipping = on;
+  f.Bricks = on ? vtkDOLimits::MaximumNumberOfBricks : 1;
+  Volume v;
+  v.Components = on ? 4 : 1;
+  v.Independent = on;
+  v.GradientOpacity = on;
+  f.Volumes = { v };
+  return f;
+}
+}
+
+int main(int argc, char* argv[])
+{
+  if (argc != 2)
+  {
+    std::cerr << "usage: dovr-shader-variants OUTPUT_DIR\n";
+    return 2;
+  }
+  Writer out{ argv[1], {}, 0 };
+  bool ok = true;
+  const std::vector<Volume> classes = Classifications();
+
+  // One feature at a time over both bases.
+  for (bool on : { false, true })
+  {
+    const Features base = Base(on);
+    ok = ok && out.Add(base);
+    for (int taps : { 1, 2, 3, 4, 8, 16, 32, 63, 64 })
+    {
+      Features f = base;
+      f.KernelTaps = taps;
+      ok = ok && out.Add(f);
+    }
+    for (int planes = 0; planes <= vtkDOLimits::MaximumNumberOfClippingPlanes; ++planes)
+    {
+      Features f = base;
+      f.ClipPlanes = planes;
+      ok = ok && out.Add(f);
+    }
+    for (int b = 1; b <= vtkDOLimits::MaximumNumberOfBricks; ++b)
+    {
+      Features f = base;
+      f.Bricks = b;
+      ok = ok && out.Add(f);
+    }
+    for (const Volume& v : classes)
+    {
+      Features f = base;
+      f.Volumes = { v };
+      ok = ok && out.Add(f);
+    }
+    for (int bit = 0; bit < 6; ++bit)
+    {
+      Features f = base;
+      bool* flags[] = { &f.Occlusion, &f.PrefilteredExtinction, &f.Shade, &f.Cropping,
+        &f.EmptySpaceSkipping, &f.ViewOcclusion };
+      *flags[bit] = !*flags[bit];
+      if (!f.Occlusion)
+      {
+        f.ViewOcclusion = true;
+      }
+      ok = ok && out.Add(f);
+    }
+  }
+
+  // The ladders: volumes x bricks x occlusion layout.
+  for (int volumes = 1; volumes <= vtkDOLimits::MaximumNumberOfVolumes; ++volumes)
+  {
+    for (int bricks : { 1, 2, vtkDOLimits::MaximumNumberOfBricks })
+    {
+      for (int directions = 0; directions <= vtkDOLimits::MaximumNumberOfLineDirections;
+           directions += vtkDOLimits::LineDirectionsPerTarget)
+      {
+        for (int stride = 1; stride <= MostStride(directions); ++stride)
+        {
+          for (bool aligned : { false, true })
+          {
+            Features f = Base(volumes % 2 == 0);
+            f.Volumes = std::vector<Volume>(volumes, classes[(volumes * 7) % classes.size()]);
+            f.AlignedVolumes = aligned && volumes > 1;
+            f.Bricks = bricks;
+            f.LineDirections = directions;
+            f.OcclusionStride = stride;
+            ok = ok && out.Add(f);
+          }
+        }
+      }
+    }
+  }
+
+  // A fixed-seed sample of whole feature sets.
+  std::mt19937 random(20261218);
+  auto chance = [&random]() { return std::uniform_int_distribution<int>(0, 1)(random) == 1; };
+  auto pick = [&random](int lo, int hi)
+  { return std::uniform_int_distribution<int>(lo, hi)(random); };
+  for (int i = 0; i < 400; ++i)
+  {
+    Features f;
+    f.Occlusion = chance();
+    f.ViewOcclusion = !f.Occlusion && chance();
+    f.LineDirections = chance() ? vtkDOLimits::LineDirectionsPerTarget * pick(1, 4) : 0;
+    f.KernelTaps = pick(1, 64);
+    f.OcclusionStride = pick(1, MostStride(f.LineDirections));
+    f.PrefilteredExtinction = chance();
+    f.Shade = chance();
+    f.ClipPlanes = pick(0, vtkDOLimits::MaximumNumberOfClippingPlanes);
+    f.Cropping = chance();
+    f.EmptySpaceSkipping = chance();
+    f.Volumes.clear();
+    const int volumes = pick(1, vtkDOLimits::MaximumNumberOfVolumes);
+    for (int v = 0; v < volumes; ++v)
+    {
+      f.Volumes.push_back(classes[pick(0, static_cast<int>(classes.size()) - 1)]);
+    }
+    f.AlignedVolumes = volumes > 1 && chance();
+    f.Bricks = chance() ? 1 : pick(1, vtkDOLimits::MaximumNumberOfBricks);
+    ok = ok && out.Add(f);
+  }
+
+  if (!ok)
+  {
+    std::cerr << "dovr-shader-variants: error: could not write to " << out.Folder << "\n";
+    return 1;
+  }
+  if (out.Refused > 0)
+  {
+    std::cerr << "dovr-shader-variants: error: " << out.Refused
+              << " feature sets the mapper can ask for were refused\n";
+    return 1;
+  }
+  std::cout << out.Seen.size() << " programs written to " << out.Folder << "\n";
+  return 0;
+}

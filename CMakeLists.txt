@@ -20,6 +20,18 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 option(BUILD_SHARED_LIBS "Build the module as a shared library" ON)
 option(DOVR_BUILD_TESTING "Build the regression tests" ON)
 option(DOVR_BUILD_EXAMPLES "Build the dovr-render command-line renderer" ON)
+option(DOVR_BUILD_ACCURACY
+  "Build the CPU reference renderer and image metrics (Accuracy/; needs OpenEXR)" ON)
+# The benchmarks use the examples' readers and presets (dovrExampleSupport) and
+# the accuracy library (dovrAccuracy); without both they are not built.
+include(CMakeDependentOption)
+cmake_dependent_option(DOVR_BUILD_BENCHMARKS "Build the benchmark programs (Benchmarks/)" ON
+  "DOVR_BUILD_EXAMPLES;DOVR_BUILD_ACCURACY" OFF)
+if (NOT (DOVR_BUILD_EXAMPLES AND DOVR_BUILD_ACCURACY) AND
+    (NOT DEFINED CACHE{DOVR_BUILD_BENCHMARKS} OR "$CACHE{DOVR_BUILD_BENCHMARKS}"))
+  message(STATUS "Not building the benchmarks: DOVR_BUILD_BENCHMARKS needs "
+    "DOVR_BUILD_EXAMPLES and DOVR_BUILD_ACCURACY")
+endif ()
 option(DOVR_BUILD_PARAVIEW_PLUGIN
   "Build the ParaView plugin (ParaViewPlugin/) when find_package(ParaView) succeeds" ON)
 
@@ -156,5 +168,7 @@ endif ()
 
 if (DOVR_BUILD_EXAMPLES)
   add_subdirectory(Examples)
+endif ()
+if (DOVR_BUILD_BENCHMARKS)
   add_subdirectory(Benchmarks)
 endif ()

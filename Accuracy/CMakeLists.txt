@@ -1,18 +1,32 @@
 # Accuracy tooling: a CPU reference renderer of the optical model
-# (docs/shading.md, ../shared/docs/model.md eq. 1-4) and error metrics on linear
-# float images. Independent of the OpenGL code path.
+# (docs/model.md equations (1)-(4), conventions of docs/shading.md) and error
+# metrics on linear float images. Independent of the OpenGL code path.
 
+# Volumes made in code (soft ball, plate and backdrop, Marschner-Lobb): plain
+# VTK, built whatever DOVR_BUILD_ACCURACY says, for the tests and the soak.
+add_library(dovrSyntheticVolumes STATIC dovrSyntheticVolumes.cxx)
+target_include_directories(dovrSyntheticVolumes PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(dovrSyntheticVolumes PUBLIC VTK::CommonCore VTK::CommonDataModel)
+target_compile_options(dovrSyntheticVolumes PRIVATE ${DOVR_WARNING_FLAGS})
+set_target_properties(dovrSyntheticVolumes PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+if (NOT DOVR_BUILD_ACCURACY)
+  return ()
+endif ()
+
+# The metrics read and write EXR (dovrImageMetrics.cxx, the reference's cache):
+# the only use of OpenEXR in Accuracy/.
 find_package(OpenEXR REQUIRED)
 find_package(Threads REQUIRED)
 
 add_library(dovrAccuracy STATIC
   dovrImageMetrics.cxx
   dovrReferenceRenderer.cxx
-  dovrSyntheticVolumes.cxx
   vtkDOInputOnlyVolumeMapper.cxx)
 target_include_directories(dovrAccuracy PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(dovrAccuracy
   PUBLIC
+    dovrSyntheticVolumes
     VTK::CommonCore
     VTK::CommonDataModel
     VTK::CommonMath

@@ -1,11 +1,12 @@
 # Soak run: randomized frames, checking OpenGL errors, the heap, VmRSS and live
 # OpenGL objects (docs/soak.md). scripts/soak.sh runs thousands of frames; ctest
-# runs a short one that still passes the warm-up and samples after it.
+# runs a short one: the default 256-frame warm-up, then 344 more frames
+# sampled every 50, on a 32^3 volume (about a minute on 2 llvmpipe cores).
 add_executable(dovr-soak dovr-soak.cxx)
 target_link_libraries(dovr-soak
   PRIVATE
     DOVR::DirectionalOcclusion
-    dovrAccuracy
+    dovrSyntheticVolumes
     VTK::FiltersSources
     VTK::RenderingOpenGL2
     VTK::opengl
@@ -14,5 +15,5 @@ target_compile_options(dovr-soak PRIVATE ${DOVR_WARNING_FLAGS})
 vtk_module_autoinit(TARGETS dovr-soak MODULES VTK::RenderingOpenGL2)
 
 add_test(NAME dovr-soak
-  COMMAND dovr-soak --frames 400 --warmup 128 --every 50 --size 32)
+  COMMAND dovr-soak --frames 600 --warmup 256 --every 50 --size 32)
 set_tests_properties(dovr-soak PROPERTIES TIMEOUT 300 LABELS soak)

@@ -121,10 +121,19 @@ vtk_module_build(
   TEST_OUTPUT_DIRECTORY      "${CMAKE_BINARY_DIR}/Testing/Temporary"
   TEST_OUTPUT_DATA_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Data")
 
+# The project's license where vtk_module_build puts licenses. (VTK 9.2's
+# vtk.module LICENSE_FILES would install it one folder deeper, under the
+# library's name.)
+install(FILES LICENSE
+  DESTINATION "${CMAKE_INSTALL_DATADIR}/licenses/dovr"
+  COMPONENT   licenses)
+
 if (DOVR_BUILD_TESTING)
   ExternalData_Add_Target(dovr-data)
 endif ()
 
+# Always: the synthetic volumes of the tests live there too; DOVR_BUILD_ACCURACY
+# decides on the rest.
 add_subdirectory(Accuracy)
 
 # The ParaView plugin: a "Directional Occlusion" volume representation. It needs

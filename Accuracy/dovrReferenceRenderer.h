@@ -3,8 +3,8 @@
  * @brief CPU reference solution of the directional-occlusion model, double
  * precision, independent of the OpenGL path.
  *
- * Solves ../shared/docs/model.md equations (1)-(4) with the conventions of
- * docs/shading.md: along each pixel's view ray (through the pixel centre),
+ * Solves docs/model.md equations (1)-(4) with the conventions of its section 3
+ * and docs/shading.md: along each pixel's view ray (through the pixel centre),
  *   C = integral T(t) sigma(t) E(t) dt,  A = 1 - T(end),
  *   E = V * c (Shade off) or V * (ka c + sum_l I_l (kd max(n.l,0) c + ks max(n.h,0)^p)),
  *   sigma = -ln(1 - a) / d0,  a = scalar opacity TF (times gradient opacity TF),

@@ -3,12 +3,12 @@
 // and sigma = -ln(1 - a) / u, the opacity is A = 1 - exp(-sigma l); with hard
 // occlusion (ConeAngle 0, full-resolution occlusion, one slice per update) the
 // white emission gives C = (1 - T^2) / 2 with T = 1 - A, whatever the slicing
-// (docs/model.md). Checked: every pixel finite and in [0, 1]; the opacity is
-// exact for any slice count, 1 and 2 included (slabs cut by the box are
-// weighted by what is left of them, so a homogeneous block shows no banding);
-// the occluded colour's error falls as slices grow and is small at 4096; a very
-// faint medium (a = 1e-6) over 4096 slices keeps its relative accuracy (no
-// precision loss in the sums); opacity 1 saturates.
+// (docs/model.md equations (5) and (7)). Checked: every pixel finite and in
+// [0, 1]; the opacity is exact for any slice count, 1 and 2 included (slabs
+// cut by the box are weighted by what is left of them, so a homogeneous block
+// shows no banding); the occluded colour's error falls as slices grow and is
+// small at 4096; a very faint medium (a = 1e-6) over 4096 slices keeps its
+// relative accuracy (no precision loss in the sums); opacity 1 saturates.
 #include "dovrTestScene.h"
 
 #include <limits>

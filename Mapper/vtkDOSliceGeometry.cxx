@@ -56,6 +56,31 @@ void vtkDOSliceGeometry::SetFrameBox(const double box[6])
   this->UseFrameBox = true;
 }
 
+void vtkDOSliceGeometry::ClampToCroppingRegions(Vec3& reachMin, Vec3& reachMax) const
+{
+  // The bounds of the visible cropping regions.
+  const std::array<double, 6> crop = this->CroppingPlanesToTexture(this->CroppingPlanes.data());
+  Vec3 regionMin(std::numeric_limits<double>::max());
+  Vec3 regionMax(-std::numeric_limits<double>::max());
+  for (int r = 0; r < 27; ++r)
+  {
+    if (!((this->CroppingFlags >> r) & 1))
+    {
+      continue;
+    }
+    for (int a = 0, band = r; a < 3; ++a, band /= 3)
+    {
+      const double c0 = std::min(crop[2 * a], crop[2 * a + 1]);
+      const double c1 = std::max(crop[2 * a], crop[2 * a + 1]);
+      const int b = band % 3;
+      regionMin[a] = std::min(regionMin[a], b == 0 ? this->BoxMin[a] : (b == 1 ? c0 : c1));
+      regionMax[a] = std::max(regionMax[a], b == 0 ? c0 : (b == 1 ? c1 : this->BoxMax[a]));
+    }
+  }
+  reachMin = glm::max(reachMin, regionMin);
+  reachMax = glm::min(reachMax, regionMax);
+}
+
 bool vtkDOSliceGeometry::Update(vtkImageData* image, vtkMatrix4x4* volumeMatrix, vtkCamera* camera,
   double aspect, const int viewportSize[2], double sampleDistance, int maximumNumberOfSlices,
   int rectAlignment, const double* contentBox, int sliceAlignment)
@@ -116,26 +141,7 @@ bool vtkDOSliceGeometry::Update(vtkImageData* image, vtkMatrix4x4* volumeMatrix,
   }
   if (this->Cropping)
   {
-    const std::array<double, 6> crop = this->CroppingPlanesToTexture(this->CroppingPlanes.data());
-    Vec3 regionMin(std::numeric_limits<double>::max());
-    Vec3 regionMax(-std::numeric_limits<double>::max());
-    for (int r = 0; r < 27; ++r)
-    {
-      if (!((this->CroppingFlags >> r) & 1))
-      {
-        continue;
-      }
-      for (int a = 0, band = r; a < 3; ++a, band /= 3)
-      {
-        const double c0 = std::min(crop[2 * a], crop[2 * a + 1]);
-        const double c1 = std::max(crop[2 * a], crop[2 * a + 1]);
-        const int b = band % 3;
-        regionMin[a] = std::min(regionMin[a], b == 0 ? this->BoxMin[a] : (b == 1 ? c0 : c1));
-        regionMax[a] = std::max(regionMax[a], b == 0 ? c0 : (b == 1 ? c1 : this->BoxMax[a]));
-      }
-    }
-    reachMin = glm::max(reachMin, regionMin);
-    reachMax = glm::min(reachMax, regionMax);
+    this->ClampToCroppingRegions(reachMin, reachMax);
   }
   for (int a = 0; a < 3; ++a)
   {

@@ -161,6 +161,7 @@ private:
   // Corners of the box [lo, hi] (texture space) cut by the clipping planes;
   // empty when nothing is left.
   std::vector<Vec3> CutCorners(const Vec3& lo, const Vec3& hi) const;
+  void ClampToCroppingRegions(Vec3& reachMin, Vec3& reachMax) const;
 
   vtkPlaneCollection* ClippingPlanes = nullptr; // for the next Update only
   std::array<double, 6> CroppingPlanes{};

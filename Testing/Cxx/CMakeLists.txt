@@ -57,6 +57,7 @@ vtk_add_test_cxx(dovrCxxTests tests
   TestDOComponentsAndVolumes.cxx
   TestDODepthPeeling.cxx
   TestDOMultiVolumeCycle.cxx
+  TestDOContracts.cxx
   ${dovr_reference_tests}
   ${dovr_viewer_tests})
 

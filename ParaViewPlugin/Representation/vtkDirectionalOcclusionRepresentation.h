@@ -89,7 +89,7 @@ public:
   /// Number of clipping planes this representation offers.
   static constexpr int NumberOfClipPlanes = 2;
 
-  /// The mapper, e.g. for its counters (GetLastNumberOfSlices) in tests.
+  /// The mapper, e.g. for its GetLastRenderStatistics() in tests.
   vtkDirectionalOcclusionVolumeMapper* GetDirectionalOcclusionMapper();
 
   ///@{

@@ -4,7 +4,9 @@
 // 1, 2 dependent, 4 independent components; a 2D function; bricks on the
 // first volume), then three more cycles. The live textures, framebuffers and
 // buffers after the last cycle may not exceed those after the warm-up (Mesa
-// never reuses names, so a leak shows as a growing count).
+// never reuses names, so a leak shows as a growing count). Then a second
+// mapper takes over for one cycle and is deleted while the window lives,
+// with no ReleaseGraphicsResources first: its objects must all go.
 #include "dovrTestScene.h"
 #include "vtkDirectionalOcclusionMultiVolume.h"
 
@@ -19,6 +21,7 @@ struct Counts
   int Textures = 0;
   int Framebuffers = 0;
   int Buffers = 0;
+  int Programs = 0;
 };
 
 // Live objects among the names handed out so far.
@@ -46,6 +49,12 @@ Counts LiveObjects(vtkRenderWindow* window)
   for (GLuint n = 1; n < nextBuffer + 64; ++n)
   {
     c.Buffers += glIsBuffer(n) ? 1 : 0;
+  }
+  const GLuint nextProgram = glCreateProgram();
+  glDeleteProgram(nextProgram);
+  for (GLuint n = 1; n < nextProgram + 64; ++n)
+  {
+    c.Programs += glIsProgram(n) ? 1 : 0;
   }
   return c;
 }
@@ -89,6 +98,7 @@ int TestDOMultiVolumeCycle(int, char*[])
   scene.Renderer->ResetCamera();
 
   // One configuration per step: how many members, what the first holds.
+  vtkDirectionalOcclusionVolumeMapper* mapper = scene.Mapper;
   auto configure = [&](int step)
   {
     const int count = 1 + step % 4;
@@ -98,11 +108,11 @@ int TestDOMultiVolumeCycle(int, char*[])
       const bool bricked = v == 0 && step % 7 == 3;
       if (v < count)
       {
-        scene.Mapper->SetInputDataObject(v, bricked ? big.Get() : images[(v + step) % 4]);
+        mapper->SetInputDataObject(v, bricked ? big.Get() : images[(v + step) % 4]);
       }
       else
       {
-        scene.Mapper->SetInputConnection(v, nullptr);
+        mapper->SetInputConnection(v, nullptr);
       }
       vtkVolumeProperty* p = properties[v];
       const bool twoD = !bricked && (step + v) % 5 == 0 && images[(v + step) % 4] == ball;
@@ -112,9 +122,9 @@ int TestDOMultiVolumeCycle(int, char*[])
       p->SetShade(step % 3 == 0);
     }
     // Bricks for the first volume now and then (the others stay whole).
-    scene.Mapper->SetBrickMemoryLimit(step % 7 == 3 ? 1 : 512);
+    mapper->SetBrickMemoryLimit(step % 7 == 3 ? 1 : 512);
 
-    scene.Mapper->SetOcclusionMode(step % 2);
+    mapper->SetOcclusionMode(step % 2);
     scene.Renderer->ResetCameraClippingRange();
   };
 
@@ -145,17 +155,46 @@ int TestDOMultiVolumeCycle(int, char*[])
   std::ostringstream detail;
   detail << "textures " << warm.Textures << " -> " << end.Textures << ", framebuffers "
          << warm.Framebuffers << " -> " << end.Framebuffers << ", buffers " << warm.Buffers
-         << " -> " << end.Buffers;
+         << " -> " << end.Buffers << ", programs " << warm.Programs << " -> " << end.Programs;
   dovrTest::Check(failures, "no OpenGL objects leak over changing multi-volumes",
     end.Textures <= warm.Textures && end.Framebuffers <= warm.Framebuffers &&
-      end.Buffers <= warm.Buffers,
+      end.Buffers <= warm.Buffers && end.Programs <= warm.Programs,
     detail.str());
-  dovrTest::Check(failures, "no OpenGL or VTK error", glErrors == 0 && catcher.Count == 0,
+
+  // A second mapper for one cycle, then deleted with the window alive.
+  int spareErrors = 0;
+  {
+    vtkNew<vtkDirectionalOcclusionVolumeMapper> spare;
+    dovrTest::ErrorCatcher spareCatcher(spare);
+    mapper = spare;
+    multi->SetMapper(spare);
+    for (int step = 0; step < steps; ++step)
+    {
+      configure(step);
+      scene.Window->Render();
+      glErrors += dovrTest::CountGLErrors(scene.Window);
+      drawn += spare->GetLastRenderStatistics().NumberOfSlices > 0 ? 1 : 0;
+    }
+    spareErrors = spareCatcher.Count;
+    mapper = scene.Mapper;
+    multi->SetMapper(scene.Mapper);
+  }
+  const Counts after = LiveObjects(scene.Window);
+  std::ostringstream freed;
+  freed << "textures " << end.Textures << " -> " << after.Textures << ", framebuffers "
+        << end.Framebuffers << " -> " << after.Framebuffers << ", buffers " << end.Buffers << " -> "
+        << after.Buffers << ", programs " << end.Programs << " -> " << after.Programs;
+  dovrTest::Check(failures, "a deleted mapper leaves no OpenGL objects behind",
+    after.Textures <= end.Textures && after.Framebuffers <= end.Framebuffers &&
+      after.Buffers <= end.Buffers && after.Programs <= end.Programs,
+    freed.str());
+  dovrTest::Check(failures, "no OpenGL or VTK error",
+    glErrors == 0 && catcher.Count == 0 && spareErrors == 0,
     std::to_string(glErrors) + " OpenGL error(s), " + std::to_string(catcher.Count) +
       " VTK error(s) " + catcher.Last);
   dovrTest::Check(failures, "every frame drew, the large first volume in bricks",
-    drawn == 3 * steps && mostBricks > 1,
-    std::to_string(drawn) + " of " + std::to_string(3 * steps) + ", most bricks " +
+    drawn == 4 * steps && mostBricks > 1,
+    std::to_string(drawn) + " of " + std::to_string(4 * steps) + ", most bricks " +
       std::to_string(mostBricks));
   scene.Renderer->RemoveVolume(multi);
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;

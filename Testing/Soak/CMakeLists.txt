@@ -15,5 +15,5 @@ target_compile_options(dovr-soak PRIVATE ${DOVR_WARNING_FLAGS})
 vtk_module_autoinit(TARGETS dovr-soak MODULES VTK::RenderingOpenGL2)
 
 add_test(NAME dovr-soak
-  COMMAND dovr-soak --frames 600 --warmup 256 --every 50 --size 32)
+  COMMAND dovr-soak --frames 600 --warmup 128 --every 50 --size 32)
 set_tests_properties(dovr-soak PROPERTIES TIMEOUT 300 LABELS soak)

@@ -525,6 +525,7 @@ private:
   void SetGradientOpacity(bool on);
   void SetOcclusionMode(int mode);
   void TakeSample(int frame);
+  void ReplaceMapper();
   int Report();
   void WriteCsv() const;
 
@@ -543,7 +544,7 @@ private:
   vtkNew<vtkRenderer> Renderer;
   vtkNew<vtkVolume> Volume;
   vtkNew<vtkVolumeProperty> Property;
-  vtkNew<vtkDOSoakMapper> Mapper;
+  vtkSmartPointer<vtkDOSoakMapper> Mapper = vtkSmartPointer<vtkDOSoakMapper>::New();
   vtkNew<vtkActor> Sphere;
   vtkSmartPointer<vtkImageData> Ball;
   vtkSmartPointer<vtkImageData> Image;
@@ -573,7 +574,7 @@ private:
   int HighestName = 0;
   int ProbedNames = 0;
   int NextName = 0;
-  int NewInputs = 0, Releases = 0, Modifies = 0;
+  int NewInputs = 0, Releases = 0, Modifies = 0, Replacements = 0;
   vtkSmartPointer<vtkDOSoakOutputWindow> Output;
 };
 
@@ -1142,7 +1143,34 @@ void Soak::Mutate(int frame)
     this->Mapper->ReleaseGraphicsResources(this->Window);
     this->Note() << "ReleaseGraphicsResources";
   }
+  else if (r.Chance(0.01) && frame >= this->Opts.Warmup)
+  {
+    this->ReplaceMapper();
+  }
   this->MutateCamera();
+}
+
+// A new mapper with the old one's settings; the old one is deleted while the
+// window lives, and nobody released it first: its OpenGL objects must go.
+void Soak::ReplaceMapper()
+{
+  auto next = vtkSmartPointer<vtkDOSoakMapper>::New();
+  vtkDOSoakMapper* old = this->Mapper;
+  next->SetInputData(this->Image);
+  for (const vtkSmartPointer<vtkPlane>& plane : this->Planes)
+  {
+    next->AddClippingPlane(plane);
+  }
+  next->SetOcclusionMode(old->GetOcclusionMode());
+  next->SetDirectionalOcclusion(old->GetDirectionalOcclusion());
+  next->SetConeAngle(old->GetConeAngle());
+  next->SetSampleDistance(old->GetSampleDistance());
+  next->SetSlicesPerPass(old->GetSlicesPerPass());
+  next->Errors = std::move(old->Errors);
+  this->Volume->SetMapper(next);
+  this->Mapper = next; // the old mapper is deleted here
+  ++this->Replacements;
+  this->Note() << "new mapper (the old one deleted)";
 }
 
 void Soak::TakeSample(int frame)
@@ -1239,7 +1267,8 @@ int Soak::Report()
             << "frames            " << this->Opts.Frames << " (warm-up " << this->Opts.Warmup
             << ", samples every " << this->Opts.Every << ")\n"
             << "events            " << this->NewInputs << " new inputs, " << this->Modifies
-            << " input Modified(), " << this->Releases << " ReleaseGraphicsResources\n"
+            << " input Modified(), " << this->Releases << " ReleaseGraphicsResources, "
+            << this->Replacements << " mappers deleted and replaced\n"
             << "GL errors         " << errors.size() << " (in the mapper's Render " << inMapper
             << ", elsewhere " << errors.size() - inMapper << ")\n";
   for (size_t i = 0; i < errors.size() && i < 10; ++i)

@@ -1,14 +1,17 @@
 // Bad input gives one clear error and draws nothing; it never crashes: poly
 // data, a rectilinear grid, components the property cannot classify (five;
 // three dependent ones; a 2D transfer function over two), an empty or flat
-// image, no scalars, a multi-volume member without data (an empty
-// multi-volume draws nothing).
+// image, no scalars, scalars with fewer tuples than the image has points (a
+// header that claims more voxels than its data), a multi-volume member
+// without data (an empty multi-volume draws nothing).
 #include "dovrTestScene.h"
 #include "vtkDirectionalOcclusionMultiVolume.h"
 
 #include <functional>
 
 #include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkRectilinearGrid.h"
 #include "vtkSphereSource.h"
@@ -97,6 +100,16 @@ int TestDOBadInput(int, char*[])
 
   vtkNew<vtkImageData> empty;
   failures += Expect("empty image", empty, "empty");
+
+  // The extent claims 16^3 points, the scalars hold 8^3: reading them would
+  // run past the array.
+  vtkNew<vtkImageData> truncated;
+  truncated->SetDimensions(16, 16, 16);
+  vtkNew<vtkFloatArray> few;
+  few->SetNumberOfTuples(8 * 8 * 8);
+  few->Fill(0.5f);
+  truncated->GetPointData()->SetScalars(few);
+  failures += Expect("fewer scalars than points", truncated, "tuples for 4096 points");
 
   vtkNew<vtkImageData> flat;
   flat->SetDimensions(8, 8, 1);

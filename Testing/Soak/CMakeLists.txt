@@ -1,7 +1,7 @@
 # Soak run: randomized frames, checking OpenGL errors, the heap, VmRSS and live
 # OpenGL objects (docs/soak.md). scripts/soak.sh runs thousands of frames; ctest
-# runs a short one: the default 256-frame warm-up, then 344 more frames
-# sampled every 50, on a 32^3 volume (about a minute on 2 llvmpipe cores).
+# runs a short one: a 128-frame warm-up, then 472 more frames sampled every
+# 50, on a 32^3 volume (40 s to 90 s on 2 llvmpipe cores, docs/soak.md).
 add_executable(dovr-soak dovr-soak.cxx)
 target_link_libraries(dovr-soak
   PRIVATE

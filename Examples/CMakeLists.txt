@@ -7,10 +7,14 @@ find_package(OpenEXR REQUIRED)
 # interactive viewer of dovr-render --interactive (dovrViewer.h), shared with
 # its test (Testing/Cxx/TestDOViewerInteraction.cxx).
 add_library(dovrExampleSupport STATIC
+  dovrApplyTransferFunction.cxx
+  dovrDataDirectory.h
   dovrInput.cxx
   dovrInput.h
   dovrPresets.cxx
   dovrPresets.h
+  dovrVolumeHeaders.cxx
+  dovrVolumeHeaders.h
   dovrViewer.cxx
   dovrViewer.h)
 target_include_directories(dovrExampleSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

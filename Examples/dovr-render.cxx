@@ -2,6 +2,7 @@
 // with VTK's GPU ray caster for comparison, and writes PNG and/or OpenEXR.
 // Run with --help for the options.
 
+#include "dovrDataDirectory.h"
 #include "dovrExrWriter.h"
 #include "dovrInput.h"
 #include "dovrOptions.h"
@@ -59,20 +60,8 @@ using dovr::Options;
 // The default CT head; runs scripts/fetch-data.sh when it is missing.
 std::string DefaultInput()
 {
-  std::string dir;
-  if (const char* d = std::getenv("DOVR_DATA_DIR"); d && *d)
-  {
-    dir = d;
-  }
-  else if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x)
-  {
-    dir = std::string(x) + "/dovr";
-  }
-  else if (const char* h = std::getenv("HOME"); h && *h)
-  {
-    dir = std::string(h) + "/.cache/dovr";
-  }
-  else
+  const std::string dir = dovr::DataDirectory();
+  if (dir.empty())
   {
     Fail("no INPUT given and none of DOVR_DATA_DIR, XDG_CACHE_HOME, HOME is set");
   }
@@ -260,6 +249,42 @@ std::string Format(const char* format, double v)
   return text;
 }
 
+// --print-settings: what the mapper holds (read back, not what was asked for).
+void PrintSettings(vtkVolumeMapper* mapper, vtkDirectionalOcclusionVolumeMapper* m)
+{
+  auto onOff = [](bool on) { return on ? "on" : "off"; };
+  if (!m)
+  {
+    auto* ray = vtkGPUVolumeRayCastMapper::SafeDownCast(mapper);
+    std::cout << "settings: mapper=raycast sample-distance="
+              << Format("%g", ray->GetSampleDistance())
+              << " jittering=" << onOff(ray->GetUseJittering())
+              << " lod=" << onOff(ray->GetAutoAdjustSampleDistances()) << std::endl;
+    return;
+  }
+  std::cout << "settings: mapper=do cone-angle=" << Format("%g", m->GetConeAngle())
+            << " sample-distance=" << Format("%g", m->GetSampleDistance())
+            << " kernel=" << m->GetKernelSamples()
+            << " occlusion=" << onOff(m->GetDirectionalOcclusion()) << " occlusion-mode="
+            << (m->GetOcclusionMode() == vtkDirectionalOcclusionVolumeMapper::STRAIGHT_LINES
+                   ? "straight-lines"
+                   : "disk-blur")
+            << " occlusion-image-sample-distance=" << m->GetOcclusionImageSampleDistance()
+            << " slices-per-occlusion-update=" << m->GetSlicesPerOcclusionUpdate()
+            << " jittering=" << onOff(m->GetUseJittering())
+            << " early-ray-termination=" << onOff(m->GetEarlyRayTermination())
+            << " empty-space-skipping=" << onOff(m->GetEmptySpaceSkipping())
+            << " tight-slicing=" << onOff(m->GetTightSlicing())
+            << " lod=" << onOff(m->GetAutoAdjustSampleDistances()) << std::endl;
+  std::cout << "last-frame: slices=" << m->GetLastRenderStatistics().NumberOfSlices
+            << " eye-passes=" << m->GetLastRenderStatistics().EyePasses
+            << " occlusion-passes=" << m->GetLastRenderStatistics().OcclusionPasses
+            << " pixel-slices=" << Format("%.0f", m->GetLastRenderStatistics().PixelSlices)
+            << " skipped-slices=" << m->GetLastRenderStatistics().SkippedSlices
+            << " empty-blocks=" << m->GetLastRenderStatistics().EmptyBlocks
+            << " lod-factor=" << Format("%g", m->GetLastRenderStatistics().LODFactor) << std::endl;
+}
+
 int Run(const Options& opt)
 {
   // Outputs first: a bad path fails before any rendering.
@@ -308,6 +333,16 @@ int Run(const Options& opt)
     m->SetSampleDistance(opt.SampleDistance); // 0: the mapper's own default
     m->SetKernelSamples(opt.Kernel);
     m->SetDirectionalOcclusion(opt.Occlusion);
+    m->SetOcclusionMode(opt.OcclusionMode == "straight-lines"
+        ? vtkDirectionalOcclusionVolumeMapper::STRAIGHT_LINES
+        : vtkDirectionalOcclusionVolumeMapper::DISK_BLUR);
+    m->SetOcclusionImageSampleDistance(opt.OcclusionImageSampleDistance);
+    m->SetSlicesPerOcclusionUpdate(opt.SlicesPerOcclusionUpdate);
+    m->SetUseJittering(opt.Jittering);
+    m->SetEarlyRayTermination(opt.EarlyRayTermination);
+    m->SetEmptySpaceSkipping(opt.EmptySpaceSkipping);
+    m->SetTightSlicing(opt.TightSlicing);
+    m->SetAutoAdjustSampleDistances(opt.LevelOfDetail);
     // The read-back stalls: on only for the frame the EXR is taken from.
     m->SetCaptureFloatImage(!opt.Exr.empty() && opt.Frames == 0);
     doMapper = m;
@@ -403,6 +438,11 @@ int Run(const Options& opt)
               << ", expected " << sampleDistance << "\n";
   }
 
+  if (opt.PrintSettings)
+  {
+    PrintSettings(mapper, doMapper);
+  }
+
   std::string written;
   if (!pngTemp.empty())
   {
@@ -447,7 +487,23 @@ int main(int argc, char* argv[])
 {
   try
   {
-    return Run(dovr::ParseCommandLine(argc, argv));
+    const Options opt = dovr::ParseCommandLine(argc, argv);
+    if (opt.Help)
+    {
+      std::cout << dovr::HelpText;
+      return 0;
+    }
+    if (opt.PrintDataDir)
+    {
+      const std::string dir = dovr::DataDirectory();
+      if (dir.empty())
+      {
+        Fail("none of DOVR_DATA_DIR, XDG_CACHE_HOME, HOME is set");
+      }
+      std::cout << dir << std::endl;
+      return 0;
+    }
+    return Run(opt);
   }
   catch (const dovr::Failure& f)
   {
@@ -456,7 +512,7 @@ int main(int argc, char* argv[])
   }
   catch (const std::exception& e)
   {
-    std::cerr << "dovr-render: error: " << e.what() << std::endl;
+    std::cerr << "dovr-render: error: " << dovr::OneLine(e.what()) << std::endl;
     return dovr::ExitError;
   }
 }

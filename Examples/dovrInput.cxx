@@ -1,5 +1,7 @@
 #include "dovrInput.h"
 
+#include "dovrVolumeHeaders.h"
+
 #include "vtkAlgorithm.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
@@ -9,6 +11,8 @@
 #include "vtkImageData.h"
 #include "vtkImageShiftScale.h"
 #include "vtkImageWriter.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkLogger.h"
 #include "vtkMetaImageReader.h"
 #include "vtkNIFTIImageReader.h"
@@ -16,17 +20,23 @@
 #include "vtkNrrdReader.h"
 #include "vtkPointData.h"
 #include "vtkSLCReader.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringOutputWindow.h"
 #include "vtkXMLImageDataReader.h"
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
+
+#include <sys/resource.h>
+#include <unistd.h>
 
 namespace dovr
 {
@@ -147,9 +157,155 @@ private:
   std::string ExecutiveError;
 };
 
-// Runs `reader` and returns a copy of its output, or nullptr with `error` set.
-vtkSmartPointer<vtkImageData> RunReader(vtkAlgorithm* reader, std::string& error)
+// Bytes a new allocation may take now: the least of MemAvailable, what the
+// cgroup (v2 or v1) leaves and what RLIMIT_AS leaves; UINT64_MAX if unknown.
+std::uint64_t AvailableMemory()
 {
+  // The first number in `path`, or the one after the word `key`.
+  auto readNumber = [](const char* path, const char* key, std::uint64_t& value)
+  {
+    std::ifstream in(path);
+    for (std::string word; in >> word;)
+    {
+      if (key && word != key)
+      {
+        continue;
+      }
+      if (key && !(in >> word))
+      {
+        return false;
+      }
+      char* end = nullptr;
+      value = std::strtoull(word.c_str(), &end, 10);
+      return end != word.c_str() && *end == '\0'; // cgroup's "max" is no limit
+    }
+    return false;
+  };
+  std::uint64_t available = UINT64_MAX, value = 0, used = 0;
+  if (readNumber("/proc/meminfo", "MemAvailable:", value))
+  {
+    available = std::min(available, value * 1024);
+  }
+  if ((readNumber("/sys/fs/cgroup/memory.max", nullptr, value) &&
+        readNumber("/sys/fs/cgroup/memory.current", nullptr, used)) ||
+    (readNumber("/sys/fs/cgroup/memory/memory.limit_in_bytes", nullptr, value) &&
+      readNumber("/sys/fs/cgroup/memory/memory.usage_in_bytes", nullptr, used)))
+  {
+    available = std::min(available, value > used ? value - used : 0);
+  }
+  struct rlimit limit;
+  if (getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY &&
+    readNumber("/proc/self/statm", nullptr, used))
+  {
+    const std::uint64_t mapped = used * static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE));
+    available =
+      std::min<std::uint64_t>(available, limit.rlim_cur > mapped ? limit.rlim_cur - mapped : 0);
+  }
+  return available;
+}
+
+std::string MiB(std::uint64_t bytes)
+{
+  char text[64];
+  std::snprintf(text, sizeof(text), "%.0f MiB", static_cast<double>(bytes) / (1024.0 * 1024.0));
+  return text;
+}
+
+// What a reader will allocate, from its information after UpdateInformation:
+// the whole extent times each point and cell array's components and type size.
+// Refuses a size that overflows, more than `bound` lets the file hold, or more
+// than half the available memory (the image and one copy, its texture, must fit).
+bool CheckClaimedSize(vtkInformation* info, const DataBound& bound, std::string& error)
+{
+  if (!info || !info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    return true;
+  }
+  int extent[6];
+  info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
+  std::uint64_t points = 1, cells = 1;
+  std::string dims;
+  for (int i = 0; i < 3; ++i)
+  {
+    const long long n = static_cast<long long>(extent[2 * i + 1]) - extent[2 * i] + 1;
+    if (n <= 0)
+    {
+      return true; // empty: ValidateVolume says so
+    }
+    dims += (i ? "x" : "") + std::to_string(n);
+    if (__builtin_mul_overflow(points, static_cast<std::uint64_t>(n), &points))
+    {
+      error = "the header claims " + dims + "... voxels, too many to address";
+      return false;
+    }
+    cells *= static_cast<std::uint64_t>(std::max(1LL, n - 1)); // <= points
+  }
+
+  std::uint64_t values = 0, bytes = 0;
+  bool overflow = false;
+  auto add = [&](std::uint64_t count, int components, int type)
+  {
+    const auto size = static_cast<std::uint64_t>(std::max(1, vtkDataArray::GetDataTypeSize(type)));
+    std::uint64_t v = 0, b = 0;
+    overflow = overflow || components < 0 ||
+      __builtin_mul_overflow(count, static_cast<std::uint64_t>(components), &v) ||
+      __builtin_mul_overflow(v, size, &b) || __builtin_add_overflow(values, v, &values) ||
+      __builtin_add_overflow(bytes, b, &bytes);
+  };
+  int arrays = 0;
+  for (auto* key : { vtkDataObject::POINT_DATA_VECTOR(), vtkDataObject::CELL_DATA_VECTOR() })
+  {
+    vtkInformationVector* fields = info->Get(key);
+    for (int i = 0; fields && i < fields->GetNumberOfInformationObjects(); ++i)
+    {
+      vtkInformation* field = fields->GetInformationObject(i);
+      if (field && field->Has(vtkDataObject::FIELD_ARRAY_TYPE()))
+      {
+        const int components = field->Has(vtkDataObject::FIELD_NUMBER_OF_COMPONENTS())
+          ? field->Get(vtkDataObject::FIELD_NUMBER_OF_COMPONENTS())
+          : 1;
+        add(key == vtkDataObject::POINT_DATA_VECTOR() ? points : cells, components,
+          field->Get(vtkDataObject::FIELD_ARRAY_TYPE()));
+        ++arrays;
+      }
+    }
+  }
+  if (arrays == 0)
+  {
+    add(points, vtkImageData::GetNumberOfScalarComponents(info), vtkImageData::GetScalarType(info));
+  }
+  if (overflow)
+  {
+    error = "the header claims " + dims + " voxels and a data size too large to address";
+    return false;
+  }
+  const std::string claim =
+    "the header claims " + dims + " voxels (" + std::to_string(bytes) + " bytes)";
+  if (bytes > bound.MaxBytes || values > bound.MaxValues)
+  {
+    error = claim + ", more than " + bound.What + " can hold";
+    return false;
+  }
+  const std::uint64_t memory = AvailableMemory();
+  if (bytes > memory / 2)
+  {
+    error = claim + ", more than half of the " + MiB(memory) + " of memory available";
+    return false;
+  }
+  return true;
+}
+
+// Runs `reader` and returns a copy of its output, or nullptr with `error` set.
+// With `bound`, the size its header claims is checked before it allocates.
+vtkSmartPointer<vtkImageData> RunReader(
+  vtkAlgorithm* reader, std::string& error, const DataBound* bound = nullptr)
+{
+  if (bound &&
+    (!UpdateQuietly(reader, error, true) ||
+      !CheckClaimedSize(reader->GetOutputInformation(0), *bound, error)))
+  {
+    return nullptr;
+  }
   if (!UpdateQuietly(reader, error))
   {
     return nullptr;
@@ -164,26 +320,19 @@ vtkSmartPointer<vtkImageData> RunReader(vtkAlgorithm* reader, std::string& error
   copy->ShallowCopy(output);
   return copy;
 }
-// vtkNrrdReader (VTK 9.2) loops forever on a header that neither ends with a
-// blank line nor with a newline (it reads up to 4 MB, to the first NUL).
-bool NrrdHeaderTerminates(const std::string& path)
-{
-  std::ifstream file(path, std::ios::binary);
-  std::string text(0x400000 - 1, '\0');
-  file.read(&text[0], static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<size_t>(file.gcount()));
-  text.resize(std::min(text.size(), text.find('\0')));
-  return text.find("\n\n") != std::string::npos || (!text.empty() && text.back() == '\n');
-}
 } // namespace
 
 //------------------------------------------------------------------------------
-bool UpdateQuietly(vtkAlgorithm* algorithm, std::string& error)
+bool UpdateQuietly(vtkAlgorithm* algorithm, std::string& error, bool informationOnly)
 {
   ErrorTrap trap(algorithm);
   try
   {
-    if (auto* writer = vtkImageWriter::SafeDownCast(algorithm))
+    if (informationOnly)
+    {
+      algorithm->UpdateInformation();
+    }
+    else if (auto* writer = vtkImageWriter::SafeDownCast(algorithm))
     {
       writer->Write(); // Update() alone writes raw data
     }
@@ -234,18 +383,30 @@ vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string& e
   std::transform(name.begin(), name.end(), name.begin(),
     [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
 
+  // Our own look at the header first: VTK's readers trust it (see
+  // dovrVolumeHeaders.h), and allocate what it claims before they read.
+  DataBound bound;
+  const bool known = EndsWith(name, ".mhd") || EndsWith(name, ".mha") || EndsWith(name, ".nii") ||
+    EndsWith(name, ".nii.gz") || EndsWith(name, ".nrrd") || EndsWith(name, ".nhdr") ||
+    EndsWith(name, ".vti") || EndsWith(name, ".slc");
+  if (known && !InspectVolumeFile(path, bound, error))
+  {
+    error = "cannot read the file: " + error;
+    return nullptr;
+  }
+
   vtkSmartPointer<vtkImageData> image;
   if (EndsWith(name, ".mhd") || EndsWith(name, ".mha"))
   {
     vtkNew<vtkMetaImageReader> reader;
     reader->SetFileName(path.c_str());
-    image = RunReader(reader, error);
+    image = RunReader(reader, error, &bound);
   }
   else if (EndsWith(name, ".nii") || EndsWith(name, ".nii.gz"))
   {
     vtkNew<vtkNIFTIImageReader> reader;
     reader->SetFileName(path.c_str());
-    image = RunReader(reader, error);
+    image = RunReader(reader, error, &bound);
     const double slope = reader->GetRescaleSlope();
     const double intercept = reader->GetRescaleIntercept();
     // scl_slope == 0 means "no scaling" in NIfTI.
@@ -262,26 +423,21 @@ vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string& e
   }
   else if (EndsWith(name, ".nrrd") || EndsWith(name, ".nhdr"))
   {
-    if (!NrrdHeaderTerminates(path))
-    {
-      error = "cannot read the file: malformed NRRD header (no blank line or newline ends it)";
-      return nullptr;
-    }
     vtkNew<vtkNrrdReader> reader;
     reader->SetFileName(path.c_str());
-    image = RunReader(reader, error);
+    image = RunReader(reader, error, &bound);
   }
   else if (EndsWith(name, ".vti"))
   {
     vtkNew<vtkXMLImageDataReader> reader;
     reader->SetFileName(path.c_str());
-    image = RunReader(reader, error);
+    image = RunReader(reader, error, &bound);
   }
   else if (EndsWith(name, ".slc"))
   {
     vtkNew<vtkSLCReader> reader;
     reader->SetFileName(path.c_str());
-    image = RunReader(reader, error);
+    image = RunReader(reader, error, &bound);
   }
   else
   {

@@ -22,8 +22,10 @@ const char* SupportedExtensions();
 
 /**
  * Reads `path` (.mhd/.mha, .nii/.nii.gz, .nrrd/.nhdr, .vti, .slc). NIfTI
- * scl_slope/scl_inter are applied (float output). On failure returns nullptr
- * and sets `error` to one line.
+ * scl_slope/scl_inter are applied (float output). The header is checked
+ * first (dovrVolumeHeaders.h), and the size it claims, before any voxel is
+ * allocated, against what the data file can hold and against half the
+ * available memory. On failure returns nullptr and sets `error` to one line.
  */
 vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string& error);
 
@@ -36,11 +38,12 @@ vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string& e
 bool ValidateVolume(vtkImageData* image, std::string& error);
 
 /**
- * Updates `algorithm` (a reader, filter or writer) with VTK's and MetaIO's
- * messages kept off the terminal. Returns false, with the first error
- * message as one line in `error`, when it reported an error.
+ * Updates `algorithm` (a reader, filter or writer; with `informationOnly`,
+ * only its UpdateInformation) with VTK's and MetaIO's messages kept off the
+ * terminal. Returns false, with the first error message as one line in
+ * `error`, when it reported an error.
  */
-bool UpdateQuietly(vtkAlgorithm* algorithm, std::string& error);
+bool UpdateQuietly(vtkAlgorithm* algorithm, std::string& error, bool informationOnly = false);
 
 /** The smallest absolute voxel spacing: the default sample distance. */
 double SmallestSpacing(vtkImageData* image);

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <iostream>
 
 namespace dovr
 {
@@ -49,6 +48,33 @@ Mapper
   --cone-angle DEG    occlusion cone half-angle, 0..89 (default 30; do only)
   --kernel N          cone-kernel taps, 1..64 (default 8; do only)
   --no-occlusion      plain emission-absorption compositing (do only)
+  --occlusion-mode M  disk-blur (default): Schott et al.'s recursive disk
+                      blur. straight-lines: one transmittance per cone
+                      direction, followed along straight lines (converges
+                      to the model); --kernel then counts directions,
+                      rounded up to a multiple of 4, at most 16 (do only)
+  --occlusion-image-sample-distance N
+                      pixels between two occlusion samples, 1..8
+                      (default 4; do only)
+  --slices-per-occlusion-update N
+                      slices one occlusion update spans, 1..7 (default 4;
+                      1 is the paper's update). straight-lines with D
+                      directions allows at most 8 - D/4 (do only)
+  --no-jittering      no per-pixel sample offset (default on; do only)
+  --no-early-ray-termination
+                      rays go on past opacity 0.998 and the sweep does not
+                      stop early (default on; do only)
+  --no-empty-space-skipping
+                      no jumps over transparent 8^3 blocks (default on;
+                      do only)
+  --no-tight-slicing  slices cover the whole volume box rather than the box
+                      cut by the clipping planes (default on; do only)
+  --no-lod            no level of detail while interacting
+                      (AutoAdjustSampleDistances; default on; do only; it
+                      acts in --interactive while a button is down)
+  --print-settings    after rendering, print the mapper's settings as it
+                      holds them ("settings: ...") and, for do, the
+                      counters of the last frame ("last-frame: ...")
 
 Transfer function
   --preset NAME       ct-skin, ct-bone or mri (default: ct-skin when the
@@ -95,6 +121,9 @@ Modes
                         h     list the keys;  r reset the camera;  q quit
                       -o, if given, is written from the first frame (with
                       the widget and the text)
+  --print-data-dir    print the data folder (DOVR_DATA_DIR, else
+                      $XDG_CACHE_HOME/dovr, else $HOME/.cache/dovr, made
+                      absolute) and exit
   -h, --help          show this text
 
 On success prints "wrote FILE (WxH, mapper=M, slices=S, sample-distance=D)"
@@ -104,16 +133,30 @@ or 2 for command-line errors.
 )HELP";
 
 //------------------------------------------------------------------------------
+std::string OneLine(const std::string& text)
+{
+  std::string line = text;
+  for (char& c : line)
+  {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+    {
+      c = '?'; // a newline or escape from a file name or argument
+    }
+  }
+  return line;
+}
+
+//------------------------------------------------------------------------------
 void Fail(const std::string& message)
 {
-  throw Failure{ ExitError, message };
+  throw Failure{ ExitError, OneLine(message) };
 }
 
 namespace
 {
 [[noreturn]] void Usage(const std::string& message)
 {
-  throw Failure{ ExitUsage, message + " (see --help)" };
+  throw Failure{ ExitUsage, OneLine(message) + " (see --help)" };
 }
 
 double ToDouble(const std::string& option, const std::string& text)
@@ -181,7 +224,7 @@ std::vector<double> ToList(const std::string& option, const std::string& text, s
 } // namespace
 
 //------------------------------------------------------------------------------
-Options ParseCommandLine(int argc, char* argv[])
+Options ParseCommandLine(int argc, const char* const argv[])
 {
   Options opt;
   bool sawPositional = false;
@@ -215,8 +258,8 @@ Options ParseCommandLine(int argc, char* argv[])
     }
     else if (arg == "-h" || arg == "--help")
     {
-      std::cout << HelpText;
-      std::exit(0);
+      opt.Help = true;
+      return opt;
     }
     else if (arg == "-o")
     {
@@ -340,12 +383,73 @@ Options ParseCommandLine(int argc, char* argv[])
     {
       opt.Interactive = true;
     }
+    else if (arg == "--occlusion-mode")
+    {
+      opt.OcclusionMode = value();
+      if (opt.OcclusionMode != "disk-blur" && opt.OcclusionMode != "straight-lines")
+      {
+        Usage(
+          "--occlusion-mode: unknown mode '" + opt.OcclusionMode + "' (disk-blur, straight-lines)");
+      }
+      ++i;
+    }
+    else if (arg == "--occlusion-image-sample-distance")
+    {
+      opt.OcclusionImageSampleDistance = ToInt(arg, value(), 1, 8);
+      ++i;
+    }
+    else if (arg == "--slices-per-occlusion-update")
+    {
+      opt.SlicesPerOcclusionUpdate = ToInt(arg, value(), 1, 7);
+      ++i;
+    }
+    else if (arg == "--no-jittering")
+    {
+      opt.Jittering = false;
+    }
+    else if (arg == "--no-early-ray-termination")
+    {
+      opt.EarlyRayTermination = false;
+    }
+    else if (arg == "--no-empty-space-skipping")
+    {
+      opt.EmptySpaceSkipping = false;
+    }
+    else if (arg == "--no-tight-slicing")
+    {
+      opt.TightSlicing = false;
+    }
+    else if (arg == "--no-lod")
+    {
+      opt.LevelOfDetail = false;
+    }
+    else if (arg == "--print-settings")
+    {
+      opt.PrintSettings = true;
+    }
+    else if (arg == "--print-data-dir")
+    {
+      opt.PrintDataDir = true;
+    }
     else
     {
       Usage("unknown option '" + arg + "'");
     }
   }
 
+  if (opt.OcclusionMode == "straight-lines")
+  {
+    // The mapper's limit: eight colour attachments, D/4 of them for state.
+    const int directions = std::min(16, (opt.Kernel + 3) / 4 * 4);
+    const int most = 8 - directions / 4;
+    if (opt.SlicesPerOcclusionUpdate > most)
+    {
+      Usage("--slices-per-occlusion-update: " + std::to_string(opt.SlicesPerOcclusionUpdate) +
+        " is out of range [1, " + std::to_string(most) + "] for --occlusion-mode straight-lines " +
+        "with " + std::to_string(directions) + " directions (--kernel " +
+        std::to_string(opt.Kernel) + ")");
+    }
+  }
   if (opt.Frames > 0 && opt.Interactive)
   {
     Usage("--frames and --interactive cannot be combined");

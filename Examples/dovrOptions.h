@@ -24,7 +24,10 @@ struct Failure
   std::string Message;
 };
 
-/** Throws Failure{ ExitError, message }. */
+/** `text` with control characters (newlines, escapes) replaced by '?'. */
+std::string OneLine(const std::string& text);
+
+/** Throws Failure{ ExitError, OneLine(message) }. */
 [[noreturn]] void Fail(const std::string& message);
 
 /** What the command line asked for; defaults as in --help. */
@@ -52,13 +55,25 @@ struct Options
   std::vector<std::array<double, 6>> Clips;
   int Frames = 0;
   bool Interactive = false;
+  // The do mapper's knobs (vtkDirectionalOcclusionVolumeMapper.h).
+  std::string OcclusionMode = "disk-blur"; // or "straight-lines"
+  int OcclusionImageSampleDistance = 4;
+  int SlicesPerOcclusionUpdate = 4;
+  bool Jittering = true;
+  bool EarlyRayTermination = true;
+  bool EmptySpaceSkipping = true;
+  bool TightSlicing = true;
+  bool LevelOfDetail = true; // AutoAdjustSampleDistances
+  bool PrintSettings = false;
+  bool PrintDataDir = false; // print DataDirectory() and stop
+  bool Help = false;         // -h/--help seen: print HelpText and stop
 };
 
 /**
  * Parses the command line. Throws Failure{ ExitUsage, ... } when it is bad;
- * prints HelpText and exits for -h/--help.
+ * stops at -h/--help with Help set. Never exits the process.
  */
-Options ParseCommandLine(int argc, char* argv[]);
+Options ParseCommandLine(int argc, const char* const argv[]);
 
 /** The --help text. */
 extern const char* const HelpText;

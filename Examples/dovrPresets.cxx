@@ -1,10 +1,5 @@
 #include "dovrPresets.h"
 
-#include "vtkColorTransferFunction.h"
-#include "vtkNew.h"
-#include "vtkPiecewiseFunction.h"
-#include "vtkVolumeProperty.h"
-
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -106,7 +101,13 @@ bool ReadTransferFunctionFile(const std::string& path, TransferFunction& tf, std
     error = path + ": cannot open the transfer-function file";
     return false;
   }
+  return ParseTransferFunction(in, path, tf, error);
+}
 
+//------------------------------------------------------------------------------
+bool ParseTransferFunction(
+  std::istream& in, const std::string& path, TransferFunction& tf, std::string& error)
+{
   TransferFunction parsed;
   std::string line;
   int lineNumber = 0;
@@ -288,40 +289,6 @@ void LayerTransferFunction(TransferFunction& base, const TransferFunction& overr
   layer(base.Diffuse, overrides.Diffuse);
   layer(base.Specular, overrides.Specular);
   layer(base.SpecularPower, overrides.SpecularPower);
-}
-
-//------------------------------------------------------------------------------
-void ApplyTransferFunction(
-  const TransferFunction& tf, double defaultUnitDistance, vtkVolumeProperty* property)
-{
-  vtkNew<vtkColorTransferFunction> color;
-  for (const auto& p : tf.Color)
-  {
-    color->AddRGBPoint(p[0], p[1], p[2], p[3]);
-  }
-  vtkNew<vtkPiecewiseFunction> opacity;
-  for (const auto& p : tf.Opacity)
-  {
-    opacity->AddPoint(p[0], p[1]);
-  }
-  property->SetColor(color);
-  property->SetScalarOpacity(opacity);
-  if (!tf.Gradient.empty())
-  {
-    vtkNew<vtkPiecewiseFunction> gradient;
-    for (const auto& p : tf.Gradient)
-    {
-      gradient->AddPoint(p[0], p[1]);
-    }
-    property->SetGradientOpacity(gradient);
-  }
-  property->SetScalarOpacityUnitDistance(tf.UnitDistance.value_or(defaultUnitDistance));
-  property->SetInterpolationTypeToLinear();
-  property->SetShade(tf.Shade.value_or(false) ? 1 : 0);
-  property->SetAmbient(tf.Ambient.value_or(0.2));
-  property->SetDiffuse(tf.Diffuse.value_or(0.8));
-  property->SetSpecular(tf.Specular.value_or(0.2));
-  property->SetSpecularPower(tf.SpecularPower.value_or(15.0));
 }
 
 } // namespace dovr

@@ -33,6 +33,7 @@
 #define dovrPresets_h
 
 #include <array>
+#include <istream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -73,6 +74,13 @@ TransferFunction MakePreset(const std::string& name, const double scalarRange[2]
  * `error` to one line ("FILE:LINE: message", or "FILE: message").
  */
 bool ReadTransferFunctionFile(const std::string& path, TransferFunction& tf, std::string& error);
+
+/**
+ * Parses transfer-function text from `in`, as ReadTransferFunctionFile does
+ * once it has opened `path` (which only names the text in messages).
+ */
+bool ParseTransferFunction(
+  std::istream& in, const std::string& path, TransferFunction& tf, std::string& error);
 
 /** Each part set in `overrides` replaces the one in `base`. */
 void LayerTransferFunction(TransferFunction& base, const TransferFunction& overrides);

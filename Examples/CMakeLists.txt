@@ -96,4 +96,13 @@ if (DOVR_BUILD_TESTING)
     COMMAND bash "${PROJECT_SOURCE_DIR}/Testing/CLI/TestDovrMultivolume.sh"
       "$<TARGET_FILE:dovr-multivolume>")
   set_tests_properties(dovr-multivolume-cli PROPERTIES TIMEOUT 300)
+  # Headers that claim more than their data holds, truncated data files, the
+  # new mapper options (Testing/CLI/TestDovrInput.sh says what each checks).
+  add_test(NAME dovr-render-input
+    COMMAND bash "${PROJECT_SOURCE_DIR}/Testing/CLI/TestDovrInput.sh" "$<TARGET_FILE:dovr-render>")
+  set_tests_properties(dovr-render-input PROPERTIES TIMEOUT 300)
+  # dovr-render --print-data-dir and scripts/common.sh's dovr_data_dir agree.
+  add_test(NAME dovr-data-dir
+    COMMAND bash "${PROJECT_SOURCE_DIR}/Testing/CLI/TestDataDirectory.sh" "$<TARGET_FILE:dovr-render>"
+      "${PROJECT_SOURCE_DIR}/scripts/common.sh")
 endif ()

@@ -105,4 +105,24 @@ if (DOVR_BUILD_TESTING)
   add_test(NAME dovr-data-dir
     COMMAND bash "${PROJECT_SOURCE_DIR}/Testing/CLI/TestDataDirectory.sh" "$<TARGET_FILE:dovr-render>"
       "${PROJECT_SOURCE_DIR}/scripts/common.sh")
+
+  # The fuzz targets (Testing/Fuzz) without libFuzzer, replayed over their
+  # seeds and the inputs that once crashed them; scripts/run-fuzz.sh fuzzes.
+  foreach (fuzz_target IN ITEMS TransferFunction:tf CommandLine:cli VolumeHeaders:headers)
+    string(REPLACE ":" ";" fuzz_target "${fuzz_target}")
+    list(GET fuzz_target 0 fuzz_name)
+    list(GET fuzz_target 1 fuzz_dir)
+    add_executable(dovr-fuzz-replay-${fuzz_dir}
+      "${PROJECT_SOURCE_DIR}/Testing/Fuzz/Fuzz${fuzz_name}.cxx"
+      "${PROJECT_SOURCE_DIR}/Testing/Fuzz/FuzzReplayMain.cxx"
+      dovrOptions.cxx
+      dovrPresets.cxx
+      dovrVolumeHeaders.cxx)
+    target_include_directories(dovr-fuzz-replay-${fuzz_dir} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+    target_compile_options(dovr-fuzz-replay-${fuzz_dir} PRIVATE ${DOVR_WARNING_FLAGS})
+    add_test(NAME dovr-fuzz-replay-${fuzz_dir}
+      COMMAND dovr-fuzz-replay-${fuzz_dir}
+        "${PROJECT_SOURCE_DIR}/Testing/Fuzz/corpus/${fuzz_dir}"
+        "${PROJECT_SOURCE_DIR}/Testing/Fuzz/regressions/${fuzz_dir}")
+  endforeach ()
 endif ()

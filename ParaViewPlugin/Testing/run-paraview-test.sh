@@ -28,7 +28,7 @@ limit="${DOVR_TEST_TIMEOUT:-240}"
 mkdir -p "${outdir}"
 # A relative DATA is looked up where scripts/fetch-data.sh puts the volumes.
 if [[ "${data}" != /* ]]; then
-  # shellcheck source=../../scripts/common.sh
+  # shellcheck source-path=SCRIPTDIR source=../../scripts/common.sh
   source "${here}/../../scripts/common.sh"
   data="$(dovr_data_dir)/${data}"
 fi

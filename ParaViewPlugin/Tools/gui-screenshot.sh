@@ -6,7 +6,7 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd -P)"
 out="$(realpath -m "$1")" build="$(realpath "${2:-${here}/../../build}")"
 export DOVR_PV_PLUGIN="${build}/lib/paraview-5.11/plugins/DirectionalOcclusionPlugin/DirectionalOcclusionPlugin.so"
-# shellcheck source=../../scripts/common.sh
+# shellcheck source-path=SCRIPTDIR source=../../scripts/common.sh
 source "${here}/../../scripts/common.sh"
 DOVR_PV_DATA="$(dovr_data_dir)/cranium_ct.mhd"
 export DOVR_PV_DATA

@@ -16,6 +16,7 @@ case_() { # expected description env-assignments...
   local cpp sh cpp_rc sh_rc
   cpp="$(cd "${work}" && env -i PATH="${PATH}" "$@" "${bin}" --print-data-dir 2>"${work}/err")"
   cpp_rc=$?
+  # shellcheck disable=SC2016 # $1 is for the inner shell
   sh="$(cd "${work}" && env -i PATH="${PATH}" "$@" bash -c 'source "$1" && dovr_data_dir' _ "${common}" 2>/dev/null)"
   sh_rc=$?
   if [[ "${want}" == FAIL ]]; then

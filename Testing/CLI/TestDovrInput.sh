@@ -225,7 +225,7 @@ more "--no-early-ray-termination draws slices the default skips" skipped-slices 
   "$(settings "${fine[@]}")" "$(settings "${fine[@]}" --no-early-ray-termination)"
 more "--no-empty-space-skipping slices the empty space too" slices \
   "$(settings --tf "${d}/opaque.tf" --no-empty-space-skipping)" "${defaults}"
-clip=(--clip 32,0,0,1,0,0)
+clip=(--clip "32,0,0,1,0,0")
 more "--no-tight-slicing covers more pixels behind a clipping plane" pixel-slices \
   "$(settings --tf "${d}/opaque.tf" "${clip[@]}" --no-tight-slicing --no-empty-space-skipping)" \
   "$(settings --tf "${d}/opaque.tf" "${clip[@]}" --no-empty-space-skipping)"

@@ -23,9 +23,10 @@ build="$(abs_path "${DOVR_FUZZ_BUILD_DIR:-${DOVR_ROOT}/build-fuzz}")"
 fuzz="${DOVR_ROOT}/Testing/Fuzz"
 
 log "building the fuzz targets in ${build}"
+mkdir -p "${build}"
 cmake -S "${fuzz}" -B "${build}" -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 \
-  -DCMAKE_BUILD_TYPE=RelWithDebInfo >"${build}.configure.log" 2>&1 ||
-  die "configuring failed: $(tail -n 5 "${build}.configure.log")"
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo >"${build}/configure.log" 2>&1 ||
+  die "configuring failed: $(tail -n 5 "${build}/configure.log")"
 ninja -C "${build}" >&2
 
 export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:abort_on_error=1"

@@ -53,6 +53,10 @@ constexpr double JitterNoiseScale = 52.9829189;
 constexpr double JitterNoiseX = 0.06711056;
 constexpr double JitterNoiseY = 0.00583715;
 
+/// Rays jump over empty blocks only when more than this fraction of the
+/// blocks is empty: with (nearly) none, the per-sample block test only costs.
+constexpr double EmptySpaceSkippingMinimumFraction = 0.05;
+
 /// Pass programs kept compiled at once (least recently used dropped first).
 constexpr int ProgramCacheSize = 32;
 }

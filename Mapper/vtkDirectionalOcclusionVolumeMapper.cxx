@@ -574,7 +574,8 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(vtkRenderer* ren, vtkDOSliceGeome
   s.AlignedVolumes = this->Inputs.size() > 1 && this->VolumesAligned();
   s.EmptySpaceSkipping = this->EmptySpaceSkipping &&
     (this->Inputs.size() == 1 || s.AlignedVolumes) &&
-    this->Statistics.EmptyBlocks > 0.05 * this->Statistics.Blocks;
+    this->Statistics.EmptyBlocks >
+      vtkDOLimits::EmptySpaceSkippingMinimumFraction * this->Statistics.Blocks;
   s.Jitter = this->UseJittering;
   s.ClippingPlanes = this->ClippingPlanes;
   s.Cropping = this->Cropping != 0;

@@ -2,7 +2,7 @@
 //DOVR::Defines
 //VTK::Output::Dec
 
-// Eye pass over a group of consecutive slices (docs/model.md section 2,
+// Eye pass over a group of consecutive slices (docs/model.md section 2.2,
 // docs/shading.md). For each pixel, front to back over the group's slices:
 //   C' = C + (1 - A) * alpha * colour * V,   A' = A + (1 - A) * alpha
 // with V the visibility the occlusion passes stored for that slice. The

@@ -3,7 +3,7 @@
 //VTK::Output::Dec
 
 // Occlusion update over DOVR_OCCLUSION_STRIDE consecutive slices (docs/model.md
-// section 2, docs/shading.md), at the occlusion buffers' resolution.
+// sections 2.3 and 2.4, docs/shading.md), at the occlusion buffers' resolution.
 //
 // Disk blur (Schott et al.; with a stride of 1 exactly the paper's update):
 //   V      = mean of the previous occlusion buffer over the projected cone disk

@@ -15,59 +15,6 @@
 
 namespace
 {
-struct Counts
-{
-  int Textures = 0;
-  int Framebuffers = 0;
-  int Buffers = 0;
-  int Programs = 0;
-  int VertexArrays = 0;
-  int Queries = 0;
-
-  bool operator==(const Counts& o) const
-  {
-    return this->Textures == o.Textures && this->Framebuffers == o.Framebuffers &&
-      this->Buffers == o.Buffers && this->Programs == o.Programs &&
-      this->VertexArrays == o.VertexArrays && this->Queries == o.Queries;
-  }
-  std::string Text() const
-  {
-    return std::to_string(this->Textures) + " textures, " + std::to_string(this->Framebuffers) +
-      " framebuffers, " + std::to_string(this->Buffers) + " buffers, " +
-      std::to_string(this->Programs) + " programs, " + std::to_string(this->VertexArrays) +
-      " vertex arrays, " + std::to_string(this->Queries) + " queries";
-  }
-};
-
-// Live objects among the names handed out so far (Mesa never reuses names).
-Counts LiveObjects(vtkRenderWindow* window)
-{
-  window->MakeCurrent();
-  GLuint next[4] = { 0, 0, 0, 0 };
-  glGenTextures(1, &next[0]);
-  glDeleteTextures(1, &next[0]);
-  glGenFramebuffers(1, &next[1]);
-  glDeleteFramebuffers(1, &next[1]);
-  glGenBuffers(1, &next[2]);
-  glDeleteBuffers(1, &next[2]);
-  glGenVertexArrays(1, &next[3]);
-  glDeleteVertexArrays(1, &next[3]);
-  const GLuint nextProgram = glCreateProgram();
-  glDeleteProgram(nextProgram);
-  Counts c;
-  const GLuint most = std::max({ next[0], next[1], next[2], next[3], nextProgram }) + 64;
-  for (GLuint n = 1; n < most; ++n)
-  {
-    c.Textures += glIsTexture(n) ? 1 : 0;
-    c.Framebuffers += glIsFramebuffer(n) ? 1 : 0;
-    c.Buffers += glIsBuffer(n) ? 1 : 0;
-    c.Programs += glIsProgram(n) ? 1 : 0;
-    c.VertexArrays += glIsVertexArray(n) ? 1 : 0;
-    c.Queries += glIsQuery(n) ? 1 : 0;
-  }
-  return c;
-}
-
 // A volume with every kind of object: occlusion buffers, shading, a
 // clipping plane, the open-ray query (groups of 16 slices), prefiltered
 // extinction (coarse occlusion).
@@ -111,7 +58,7 @@ int TestDOContracts(int, char*[])
     renderer->RemoveVolume(warmUp.Volume);
   }
   window->Render();
-  const Counts before = LiveObjects(window);
+  const dovrTest::LiveObjects before = dovrTest::CountLiveObjects(window);
 
   auto prop = std::make_unique<Prop>(ball);
   auto catcher = std::make_unique<dovrTest::ErrorCatcher>(prop->Mapper);
@@ -168,7 +115,7 @@ int TestDOContracts(int, char*[])
   dovrTest::ApplyWhite(prop->Property, 1.0, 0.9);
   window->Render();
 
-  const Counts during = LiveObjects(window);
+  const dovrTest::LiveObjects during = dovrTest::CountLiveObjects(window);
   dovrTest::Check(failures, "the mapper holds OpenGL objects while alive",
     during.Textures > before.Textures && during.Framebuffers > before.Framebuffers &&
       during.Programs > before.Programs && during.Queries > before.Queries,
@@ -182,7 +129,7 @@ int TestDOContracts(int, char*[])
   vtkSmartPointer<vtkVolume> volume = prop->Volume.GetPointer();
   volume->SetMapper(nullptr);
   prop.reset();
-  const Counts after = LiveObjects(window);
+  const dovrTest::LiveObjects after = dovrTest::CountLiveObjects(window);
   renderer->RemoveVolume(volume);
   dovrTest::Check(failures, "deleting the mapper frees its OpenGL objects", after == before,
     "before " + before.Text() + "; after " + after.Text());

@@ -14,52 +14,6 @@
 
 #include <sstream>
 
-namespace
-{
-struct Counts
-{
-  int Textures = 0;
-  int Framebuffers = 0;
-  int Buffers = 0;
-  int Programs = 0;
-};
-
-// Live objects among the names handed out so far.
-Counts LiveObjects(vtkRenderWindow* window)
-{
-  window->MakeCurrent();
-  GLuint next = 0;
-  glGenTextures(1, &next);
-  glDeleteTextures(1, &next);
-  GLuint nextFramebuffer = 0;
-  glGenFramebuffers(1, &nextFramebuffer);
-  glDeleteFramebuffers(1, &nextFramebuffer);
-  GLuint nextBuffer = 0;
-  glGenBuffers(1, &nextBuffer);
-  glDeleteBuffers(1, &nextBuffer);
-  Counts c;
-  for (GLuint n = 1; n < next + 64; ++n)
-  {
-    c.Textures += glIsTexture(n) ? 1 : 0;
-  }
-  for (GLuint n = 1; n < nextFramebuffer + 64; ++n)
-  {
-    c.Framebuffers += glIsFramebuffer(n) ? 1 : 0;
-  }
-  for (GLuint n = 1; n < nextBuffer + 64; ++n)
-  {
-    c.Buffers += glIsBuffer(n) ? 1 : 0;
-  }
-  const GLuint nextProgram = glCreateProgram();
-  glDeleteProgram(nextProgram);
-  for (GLuint n = 1; n < nextProgram + 64; ++n)
-  {
-    c.Programs += glIsProgram(n) ? 1 : 0;
-  }
-  return c;
-}
-}
-
 int TestDOMultiVolumeCycle(int, char*[])
 {
   int failures = 0;
@@ -137,7 +91,7 @@ int TestDOMultiVolumeCycle(int, char*[])
     scene.Window->Render();
     glErrors += dovrTest::CountGLErrors(scene.Window);
   }
-  const Counts warm = LiveObjects(scene.Window);
+  const dovrTest::LiveObjects warm = dovrTest::CountLiveObjects(scene.Window);
   int drawn = 0;
   int mostBricks = 0;
   for (int cycle = 0; cycle < 3; ++cycle)
@@ -151,7 +105,7 @@ int TestDOMultiVolumeCycle(int, char*[])
       mostBricks = std::max(mostBricks, scene.Mapper->GetLastRenderStatistics().Bricks);
     }
   }
-  const Counts end = LiveObjects(scene.Window);
+  const dovrTest::LiveObjects end = dovrTest::CountLiveObjects(scene.Window);
   std::ostringstream detail;
   detail << "textures " << warm.Textures << " -> " << end.Textures << ", framebuffers "
          << warm.Framebuffers << " -> " << end.Framebuffers << ", buffers " << warm.Buffers
@@ -179,7 +133,7 @@ int TestDOMultiVolumeCycle(int, char*[])
     mapper = scene.Mapper;
     multi->SetMapper(scene.Mapper);
   }
-  const Counts after = LiveObjects(scene.Window);
+  const dovrTest::LiveObjects after = dovrTest::CountLiveObjects(scene.Window);
   std::ostringstream freed;
   freed << "textures " << end.Textures << " -> " << after.Textures << ", framebuffers "
         << end.Framebuffers << " -> " << after.Framebuffers << ", buffers " << end.Buffers << " -> "

@@ -265,6 +265,61 @@ inline int CountGLErrors(vtkRenderWindow* window)
   return count;
 }
 
+/// Live OpenGL objects of each kind among the names handed out so far.
+struct LiveObjects
+{
+  int Textures = 0;
+  int Framebuffers = 0;
+  int Buffers = 0;
+  int Programs = 0;
+  int VertexArrays = 0;
+  int Queries = 0;
+
+  bool operator==(const LiveObjects& o) const
+  {
+    return this->Textures == o.Textures && this->Framebuffers == o.Framebuffers &&
+      this->Buffers == o.Buffers && this->Programs == o.Programs &&
+      this->VertexArrays == o.VertexArrays && this->Queries == o.Queries;
+  }
+  std::string Text() const
+  {
+    return std::to_string(this->Textures) + " textures, " + std::to_string(this->Framebuffers) +
+      " framebuffers, " + std::to_string(this->Buffers) + " buffers, " +
+      std::to_string(this->Programs) + " programs, " + std::to_string(this->VertexArrays) +
+      " vertex arrays, " + std::to_string(this->Queries) + " queries";
+  }
+};
+
+/// Counts them in the window's context (Mesa never reuses names, so a leak
+/// shows as a growing count).
+inline LiveObjects CountLiveObjects(vtkRenderWindow* window)
+{
+  window->MakeCurrent();
+  GLuint next[4] = { 0, 0, 0, 0 };
+  glGenTextures(1, &next[0]);
+  glDeleteTextures(1, &next[0]);
+  glGenFramebuffers(1, &next[1]);
+  glDeleteFramebuffers(1, &next[1]);
+  glGenBuffers(1, &next[2]);
+  glDeleteBuffers(1, &next[2]);
+  glGenVertexArrays(1, &next[3]);
+  glDeleteVertexArrays(1, &next[3]);
+  const GLuint nextProgram = glCreateProgram();
+  glDeleteProgram(nextProgram);
+  LiveObjects c;
+  const GLuint most = std::max({ next[0], next[1], next[2], next[3], nextProgram }) + 64;
+  for (GLuint n = 1; n < most; ++n)
+  {
+    c.Textures += glIsTexture(n) ? 1 : 0;
+    c.Framebuffers += glIsFramebuffer(n) ? 1 : 0;
+    c.Buffers += glIsBuffer(n) ? 1 : 0;
+    c.Programs += glIsProgram(n) ? 1 : 0;
+    c.VertexArrays += glIsVertexArray(n) ? 1 : 0;
+    c.Queries += glIsQuery(n) ? 1 : 0;
+  }
+  return c;
+}
+
 /// Largest absolute difference of two pictures (1e9 if their sizes differ).
 inline double MaxDifference(const std::vector<float>& a, const std::vector<float>& b)
 {

@@ -1,8 +1,6 @@
 # dovr-render: command-line renderer for the directional-occlusion mapper and
 # VTK's GPU ray caster (see dovr-render --help).
 
-find_package(OpenEXR REQUIRED)
-
 # Readers and transfer-function presets, shared with the benchmarks, and the
 # interactive viewer of dovr-render --interactive (dovrViewer.h), shared with
 # its test (Testing/Cxx/TestDOViewerInteraction.cxx).
@@ -33,6 +31,8 @@ target_link_libraries(dovrExampleSupport
     VTK::RenderingVolume)
 target_compile_options(dovrExampleSupport PRIVATE ${DOVR_WARNING_FLAGS})
 
+# Only dovr-render writes EXR (--exr, dovrExrWriter.cxx).
+find_package(OpenEXR REQUIRED)
 add_executable(dovr-render
   dovr-render.cxx
   dovrExrWriter.cxx

@@ -6,7 +6,7 @@
  * back. Beside the usual eye buffer, an occlusion buffer is carried from slice to
  * slice and blurred by a cone kernel, so every sample is lit by the average
  * transmittance toward the viewer over a cone of half-angle ConeAngle
- * (docs/model.md, docs/shading.md). With DirectionalOcclusion off the mapper
+ * (docs/model.md sections 1-2, docs/shading.md). With DirectionalOcclusion off the mapper
  * performs plain emission-absorption compositing. Render orchestrates: each
  * input port's vtkDOVolumeInput brings its resources up to date,
  * vtkDOSliceGeometry lays out the slices, vtkDOSweep draws the passes into

@@ -22,6 +22,7 @@ constexpr int MaximumNumberOfBricks = 8;
 /// Most straight-line occlusion directions, four to an RGBA state target.
 constexpr int MaximumNumberOfLineDirections = 16;
 constexpr int LineDirectionsPerTarget = 4;
+constexpr int MaximumNumberOfLineTargets = MaximumNumberOfLineDirections / LineDirectionsPerTarget;
 
 /// Colour attachments one occlusion update writes: its state targets, then
 /// one visibility-stack layer per slice. GL 3.2 guarantees 8.

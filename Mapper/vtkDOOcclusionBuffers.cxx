@@ -1,5 +1,7 @@
 #include "vtkDOOcclusionBuffers.h"
 
+#include "vtkDOLimits.h"
+
 #include "vtkDOTextures.h"
 
 #include "vtkObjectFactory.h"
@@ -27,17 +29,19 @@ bool Complete(const char*& status)
 // glDrawBuffers. Setting a different list first forces the wanted one through.
 void DrawBuffers(vtkOpenGLState* state, int count)
 {
-  unsigned int buffers[8] = { GL_COLOR_ATTACHMENT0, GL_NONE, GL_NONE, GL_NONE, GL_NONE, GL_NONE,
-    GL_NONE, GL_NONE };
-  count = std::min(count, 8);
-  state->vtkglDrawBuffers(8, buffers);
+  constexpr int most = vtkDOLimits::MaximumNumberOfDrawBuffers;
+  unsigned int buffers[most];
+  std::fill(buffers, buffers + most, GL_NONE);
+  buffers[0] = GL_COLOR_ATTACHMENT0;
+  count = std::min(count, most);
+  state->vtkglDrawBuffers(most, buffers);
   for (int i = 1; i < count; ++i)
   {
     buffers[i] = GL_COLOR_ATTACHMENT0 + i;
   }
   if (count > 1)
   {
-    state->vtkglDrawBuffers(8, buffers);
+    state->vtkglDrawBuffers(most, buffers);
   }
 }
 }

@@ -23,6 +23,7 @@
 #define vtkDOOcclusionBuffers_h
 
 #include "dovrDirectionalOcclusionModule.h" // for export macro
+#include "vtkDOLimits.h"                    // for the most state targets
 #include "vtkNew.h"                         // for vtkNew
 #include "vtkObject.h"
 
@@ -103,7 +104,7 @@ private:
   vtkNew<vtkOpenGLFramebufferObject> EyeTargets[2];
   vtkNew<vtkTextureObject> Eye[2];
   vtkNew<vtkOpenGLFramebufferObject> OcclusionTargets[2];
-  vtkNew<vtkTextureObject> Occlusion[2][4];
+  vtkNew<vtkTextureObject> Occlusion[2][vtkDOLimits::MaximumNumberOfLineTargets];
   vtkNew<vtkTextureObject> Stack;
   vtkNew<vtkOpenGLFramebufferObject> DepthTarget;
   vtkNew<vtkTextureObject> Depth;

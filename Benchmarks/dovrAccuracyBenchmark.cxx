@@ -8,6 +8,12 @@
 // reference at V = 1, the same integral. The shadowed ray caster is timed only.
 // Writes DIR/accuracy.csv, DIR/accuracy-<scene>.png (error against time) and
 // error maps of the default settings; prints a summary.
+//
+// --budget instead measures where the defaults' error comes from, one knob
+// at a time: each approximation alone turned to its converged value from the
+// defaults, and each alone turned back to its default value from the most
+// converged setting (straight lines, 16 directions, f = 1, one slice per
+// update, h/4). Writes DIR/budget.csv.
 #include "dovrDataDirectory.h"
 #include "dovrImageMetrics.h"
 #include "dovrInput.h"
@@ -62,7 +68,72 @@ struct Options
   int Frames = 5;
   std::vector<std::string> Scenes = { "ct", "mri", "ml" };
   bool Quick = false;
+  bool Budget = false;
 };
+
+// One occlusion configuration of the error budget.
+struct Knobs
+{
+  int Mode = vtkDirectionalOcclusionVolumeMapper::DISK_BLUR;
+  int Samples = 8;
+  int Factor = 4;
+  int Stride = 4;
+  double SpacingOverH = 1.0;
+  bool Jitter = true;
+
+  std::string Text() const
+  {
+    std::ostringstream s;
+    s << (this->Mode == vtkDirectionalOcclusionVolumeMapper::DISK_BLUR ? "disk taps="
+                                                                       : "lines dirs=")
+      << this->Samples << " f=" << this->Factor << " S=" << this->Stride
+      << " ds=" << this->SpacingOverH << "h" << (this->Jitter ? "" : " no-jitter");
+    return s.str();
+  }
+};
+
+// The budget's rows: what changes, from which end, and the knobs.
+std::vector<std::pair<std::string, Knobs>> BudgetRows()
+{
+  const Knobs old; // the defaults
+  Knobs best;
+  best.Mode = vtkDirectionalOcclusionVolumeMapper::STRAIGHT_LINES;
+  best.Samples = 16;
+  best.Factor = 1;
+  best.Stride = 1;
+  best.SpacingOverH = 0.25;
+  std::vector<std::pair<std::string, Knobs>> rows = { { "defaults", old } };
+  auto fromDefaults = [&](const std::string& what, const std::function<void(Knobs&)>& change)
+  {
+    Knobs k = old;
+    change(k);
+    rows.push_back({ "defaults: " + what, k });
+  };
+  fromDefaults("f=1", [](Knobs& k) { k.Factor = 1; });
+  fromDefaults("S=1", [](Knobs& k) { k.Stride = 1; });
+  fromDefaults("ds=h/4", [](Knobs& k) { k.SpacingOverH = 0.25; });
+  fromDefaults("16 taps", [](Knobs& k) { k.Samples = 16; });
+  fromDefaults("lines (8 dirs)",
+    [](Knobs& k) { k.Mode = vtkDirectionalOcclusionVolumeMapper::STRAIGHT_LINES; });
+  fromDefaults("no jitter", [](Knobs& k) { k.Jitter = false; });
+  rows.push_back({ "converged", best });
+  auto fromBest = [&](const std::string& what, const std::function<void(Knobs&)>& change)
+  {
+    Knobs k = best;
+    change(k);
+    rows.push_back({ "converged: " + what, k });
+  };
+  fromBest("f=4", [](Knobs& k) { k.Factor = 4; });
+  fromBest("f=2", [](Knobs& k) { k.Factor = 2; });
+  fromBest("S=4", [](Knobs& k) { k.Stride = 4; });
+  fromBest("ds=h", [](Knobs& k) { k.SpacingOverH = 1.0; });
+  fromBest("ds=h/2", [](Knobs& k) { k.SpacingOverH = 0.5; });
+  fromBest("8 dirs", [](Knobs& k) { k.Samples = 8; });
+  fromBest(
+    "disk (16 taps)", [](Knobs& k) { k.Mode = vtkDirectionalOcclusionVolumeMapper::DISK_BLUR; });
+  fromBest("no jitter", [](Knobs& k) { k.Jitter = false; });
+  return rows;
+}
 
 struct Scene
 {
@@ -282,10 +353,14 @@ int main(int argc, char* argv[])
     {
       opt.Quick = true;
     }
+    else if (a == "--budget")
+    {
+      opt.Budget = true;
+    }
     else
     {
       std::cerr << "usage: dovr-accuracy-bench [--out DIR] [--size N] [--frames F] "
-                   "[--scenes ct,mri,ml] [--quick]\n";
+                   "[--scenes ct,mri,ml] [--quick] [--budget]\n";
       return a == "-h" || a == "--help" ? 0 : 2;
     }
   }
@@ -377,6 +452,20 @@ int main(int argc, char* argv[])
       mapper->SetOcclusionImageSampleDistance(f);
       mapper->SetSlicesPerOcclusionUpdate(stride);
     };
+    if (opt.Budget)
+    {
+      for (const auto& row : BudgetRows())
+      {
+        const Knobs& k = row.second;
+        configure(k.Mode, k.Samples, k.Factor, k.Stride);
+        mapper->SetUseJittering(k.Jitter);
+        measureDO(row.first, k.Text(), k.SpacingOverH * h, false);
+      }
+      mapper->SetUseJittering(true);
+      points.insert(points.end(), scenePoints.begin(), scenePoints.end());
+      renderer->RemoveAllViewProps();
+      continue;
+    }
     auto settings = [](double dsOverH, int samples, int f, int stride, const char* what)
     {
       std::ostringstream s;
@@ -466,7 +555,7 @@ int main(int argc, char* argv[])
     points.insert(points.end(), scenePoints.begin(), scenePoints.end());
   }
 
-  std::ofstream csv(opt.Out + "/accuracy.csv");
+  std::ofstream csv(opt.Out + (opt.Budget ? "/budget.csv" : "/accuracy.csv"));
   csv << "scene,method,settings,sample_distance,ms_per_frame,rmse,max_abs,psnr,ssim\n";
   for (const Point& p : points)
   {
@@ -482,6 +571,7 @@ int main(int argc, char* argv[])
     }
     csv << "\n";
   }
-  std::cout << "wrote " << opt.Out << "/accuracy.csv and the plots\n";
+  std::cout << "wrote " << opt.Out
+            << (opt.Budget ? "/budget.csv\n" : "/accuracy.csv and the plots\n");
   return 0;
 }

@@ -101,31 +101,8 @@ w('solid.tf', 'opacity 0 1\nopacity 255 1\n')
 w('soft.tf', 'opacity 0 0\nopacity 50 0\nopacity 100 0.3\nopacity 255 0.6\ncolor 0 1 0.8 0.6\n')
 PY
 
-report() { # ok? description detail
-  if [[ "$1" == ok ]]; then
-    passed=$((passed + 1))
-    printf 'ok   %s\n' "$2"
-  else
-    failed=$((failed + 1))
-    printf 'FAIL %s: %s\n' "$2" "$3"
-  fi
-}
-
-bad() { # expected-exit description args...
-  local want="$1" what="$2"
-  shift 2
-  rm -rf "${out:?}"/* "${out}"/.[!.]*
-  timeout -k 5 "${limit}" "${bin}" "$@" >"${work}/stdout" 2>"${work}/stderr"
-  local rc=$? lines files
-  lines="$(wc -l <"${work}/stderr")"
-  files="$(find "${out}" -mindepth 1 | wc -l)"
-  if [[ "${rc}" == "${want}" && "${lines}" == 1 && "${files}" == 0 ]] &&
-    grep -q '^dovr-render: error: ' "${work}/stderr"; then
-    report ok "${what} ($(head -c 200 "${work}/stderr"))"
-  else
-    report fail "${what}" "exit ${rc} (want ${want}; 124 is a hang), ${lines} stderr lines, ${files} files left: $(head -c 300 "${work}/stderr")"
-  fi
-}
+# shellcheck source-path=SCRIPTDIR source=cli-checks.sh
+source "$(dirname "${BASH_SOURCE[0]}")/cli-checks.sh"
 
 good() { # description args...
   local what="$1"

@@ -31,32 +31,8 @@ head -c 400 /dev/urandom >"${data}/garbage.nii"
 printf 'opacity 0 0\ncolor 0 1 1\n' >"${data}/short.tf"
 printf 'opacity 0 0.5\nopacity 10 abc\n' >"${data}/nan.tf"
 
-report() { # ok? description detail
-  if [[ "$1" == ok ]]; then
-    passed=$((passed + 1))
-    printf 'ok   %s\n' "$2"
-  else
-    failed=$((failed + 1))
-    printf 'FAIL %s: %s\n' "$2" "$3"
-  fi
-}
-
-bad() { # expected-exit description args...
-  local want="$1" what="$2"
-  shift 2
-  rm -rf "${out:?}"/*
-  "${bin}" "$@" >"${work}/stdout" 2>"${work}/stderr"
-  local rc=$?
-  local lines files
-  lines="$(wc -l <"${work}/stderr")"
-  files="$(find "${out}" -mindepth 1 | wc -l)"
-  if [[ "${rc}" == "${want}" && "${lines}" == 1 && "${files}" == 0 ]] &&
-    grep -q '^dovr-render: error: ' "${work}/stderr"; then
-    report ok "${what} ($(cat "${work}/stderr"))"
-  else
-    report fail "${what}" "exit ${rc} (want ${want}), ${lines} stderr lines, ${files} files left: $(head -c 300 "${work}/stderr")"
-  fi
-}
+# shellcheck source-path=SCRIPTDIR source=cli-checks.sh
+source "$(dirname "${BASH_SOURCE[0]}")/cli-checks.sh"
 
 # Good runs.
 rm -rf "${out:?}"/*

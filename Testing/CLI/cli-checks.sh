@@ -1,4 +1,4 @@
-# shellcheck shell=bash
+# shellcheck shell=bash disable=SC2154 # bin, work, out: set by the sourcing test
 # Checks shared by the dovr-render CLI tests. Source it after setting:
 #   bin     the dovr-render binary
 #   work    a scratch folder (stdout and stderr of each run land there)

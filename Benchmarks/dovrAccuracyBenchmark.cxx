@@ -80,6 +80,7 @@ struct Knobs
   int Stride = 4;
   double SpacingOverH = 1.0;
   bool Jitter = true;
+  bool Prefilter = true;
 
   std::string Text() const
   {
@@ -87,7 +88,8 @@ struct Knobs
     s << (this->Mode == vtkDirectionalOcclusionVolumeMapper::DISK_BLUR ? "disk taps="
                                                                        : "lines dirs=")
       << this->Samples << " f=" << this->Factor << " S=" << this->Stride
-      << " ds=" << this->SpacingOverH << "h" << (this->Jitter ? "" : " no-jitter");
+      << " ds=" << this->SpacingOverH << "h" << (this->Jitter ? "" : " no-jitter")
+      << (this->Prefilter ? "" : " no-prefilter");
     return s.str();
   }
 };
@@ -116,6 +118,7 @@ std::vector<std::pair<std::string, Knobs>> BudgetRows()
   fromDefaults("lines (8 dirs)",
     [](Knobs& k) { k.Mode = vtkDirectionalOcclusionVolumeMapper::STRAIGHT_LINES; });
   fromDefaults("no jitter", [](Knobs& k) { k.Jitter = false; });
+  fromDefaults("no prefilter", [](Knobs& k) { k.Prefilter = false; });
   rows.push_back({ "converged", best });
   auto fromBest = [&](const std::string& what, const std::function<void(Knobs&)>& change)
   {
@@ -125,6 +128,18 @@ std::vector<std::pair<std::string, Knobs>> BudgetRows()
   };
   fromBest("f=4", [](Knobs& k) { k.Factor = 4; });
   fromBest("f=2", [](Knobs& k) { k.Factor = 2; });
+  fromBest("f=4 no prefilter",
+    [](Knobs& k)
+    {
+      k.Factor = 4;
+      k.Prefilter = false;
+    });
+  fromBest("f=2 no prefilter",
+    [](Knobs& k)
+    {
+      k.Factor = 2;
+      k.Prefilter = false;
+    });
   fromBest("S=4", [](Knobs& k) { k.Stride = 4; });
   fromBest("ds=h", [](Knobs& k) { k.SpacingOverH = 1.0; });
   fromBest("ds=h/2", [](Knobs& k) { k.SpacingOverH = 0.5; });
@@ -459,9 +474,11 @@ int main(int argc, char* argv[])
         const Knobs& k = row.second;
         configure(k.Mode, k.Samples, k.Factor, k.Stride);
         mapper->SetUseJittering(k.Jitter);
+        mapper->SetPrefilterOcclusionExtinction(k.Prefilter);
         measureDO(row.first, k.Text(), k.SpacingOverH * h, false);
       }
       mapper->SetUseJittering(true);
+      mapper->PrefilterOcclusionExtinctionOn();
       points.insert(points.end(), scenePoints.begin(), scenePoints.end());
       renderer->RemoveAllViewProps();
       continue;

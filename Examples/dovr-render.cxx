@@ -272,6 +272,7 @@ void PrintSettings(vtkVolumeMapper* mapper, vtkDirectionalOcclusionVolumeMapper*
             << " occlusion-image-sample-distance=" << m->GetOcclusionImageSampleDistance()
             << " slices-per-occlusion-update=" << m->GetSlicesPerOcclusionUpdate()
             << " jittering=" << onOff(m->GetUseJittering())
+            << " occlusion-prefilter=" << onOff(m->GetPrefilterOcclusionExtinction())
             << " early-ray-termination=" << onOff(m->GetEarlyRayTermination())
             << " empty-space-skipping=" << onOff(m->GetEmptySpaceSkipping())
             << " tight-slicing=" << onOff(m->GetTightSlicing())
@@ -339,6 +340,7 @@ int Run(const Options& opt)
     m->SetOcclusionImageSampleDistance(opt.OcclusionImageSampleDistance);
     m->SetSlicesPerOcclusionUpdate(opt.SlicesPerOcclusionUpdate);
     m->SetUseJittering(opt.Jittering);
+    m->SetPrefilterOcclusionExtinction(opt.OcclusionPrefilter);
     m->SetEarlyRayTermination(opt.EarlyRayTermination);
     m->SetEmptySpaceSkipping(opt.EmptySpaceSkipping);
     m->SetTightSlicing(opt.TightSlicing);

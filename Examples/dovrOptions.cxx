@@ -61,6 +61,11 @@ Mapper
                       1 is the paper's update). straight-lines with D
                       directions allows at most 8 - D/4 (do only)
   --no-jittering      no per-pixel sample offset (default on; do only)
+  --no-occlusion-prefilter
+                      with --occlusion-image-sample-distance above 1, the
+                      occlusion point-samples the volume instead of reading
+                      its extinction averaged over 2^3 voxels (default on;
+                      do only)
   --no-early-ray-termination
                       rays go on past opacity 0.998 and the sweep does not
                       stop early (default on; do only)
@@ -406,6 +411,10 @@ Options ParseCommandLine(int argc, const char* const argv[])
     else if (arg == "--no-jittering")
     {
       opt.Jittering = false;
+    }
+    else if (arg == "--no-occlusion-prefilter")
+    {
+      opt.OcclusionPrefilter = false;
     }
     else if (arg == "--no-early-ray-termination")
     {

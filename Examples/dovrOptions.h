@@ -60,6 +60,7 @@ struct Options
   int OcclusionImageSampleDistance = 4;
   int SlicesPerOcclusionUpdate = 4;
   bool Jittering = true;
+  bool OcclusionPrefilter = true;
   bool EarlyRayTermination = true;
   bool EmptySpaceSkipping = true;
   bool TightSlicing = true;

@@ -192,7 +192,8 @@ bool vtkDirectionalOcclusionVolumeMapper::UpdateResources(
 bool vtkDirectionalOcclusionVolumeMapper::UsesPrefilteredExtinction() const
 {
   // Every volume of the frame alike, and only when the occlusion is coarse.
-  if (!this->RunsOcclusionPasses() || this->OcclusionImageSampleDistance < 2)
+  if (!this->PrefilterOcclusionExtinction || !this->RunsOcclusionPasses() ||
+    this->OcclusionImageSampleDistance < 2)
   {
     return false;
   }
@@ -679,6 +680,7 @@ void vtkDirectionalOcclusionVolumeMapper::PrintSelf(ostream& os, vtkIndent inden
   os << indent << "KernelSamples: " << this->KernelSamples << "\n";
   os << indent << "MaximumNumberOfSlices: " << this->MaximumNumberOfSlices << "\n";
   os << indent << "OcclusionImageSampleDistance: " << this->OcclusionImageSampleDistance << "\n";
+  os << indent << "PrefilterOcclusionExtinction: " << this->PrefilterOcclusionExtinction << "\n";
   os << indent << "SlicesPerPass: " << this->SlicesPerPass << "\n";
   os << indent << "SlicesPerOcclusionUpdate: " << this->SlicesPerOcclusionUpdate << "\n";
   os << indent << "OcclusionMode: "

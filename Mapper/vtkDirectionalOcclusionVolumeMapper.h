@@ -129,10 +129,24 @@ public:
    * samples at every pixel with bilinear interpolation of the occlusion. Above
    * 1, the occlusion reads the extinction averaged over 2^3 voxels rather than
    * point samples, which would alias thin layers into stripes (unless
-   * gradient opacity is on, which cannot be averaged that way).
+   * gradient opacity is on, which cannot be averaged that way; see
+   * PrefilterOcclusionExtinction).
    */
   vtkSetClampMacro(OcclusionImageSampleDistance, int, 1, 8);
   vtkGetMacro(OcclusionImageSampleDistance, int);
+  ///@}
+
+  ///@{
+  /**
+   * Whether the occlusion passes read the extinction averaged over 2^3
+   * voxels when OcclusionImageSampleDistance is above 1. On by default. It
+   * keeps thin layers from aliasing into stripes (the CT's skin) but smears
+   * layers about a voxel thick (docs/accuracy.md, error budget); off, the
+   * occlusion passes point-sample the volume as at full resolution.
+   */
+  vtkSetMacro(PrefilterOcclusionExtinction, bool);
+  vtkGetMacro(PrefilterOcclusionExtinction, bool);
+  vtkBooleanMacro(PrefilterOcclusionExtinction, bool);
   ///@}
 
   ///@{
@@ -309,6 +323,7 @@ protected:
   int KernelSamples = 8;
   int MaximumNumberOfSlices = 4096;
   int OcclusionImageSampleDistance = 4;
+  bool PrefilterOcclusionExtinction = true;
   int SlicesPerPass = 128;
   int SlicesPerOcclusionUpdate = 4;
   int OcclusionMode = DISK_BLUR;

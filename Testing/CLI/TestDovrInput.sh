@@ -176,13 +176,13 @@ expect() { # description lines name=value...
 defaults="$(settings --tf "${d}/opaque.tf")"
 expect "defaults as documented" "${defaults}" occlusion-mode=disk-blur \
   occlusion-image-sample-distance=4 slices-per-occlusion-update=4 jittering=on \
-  early-ray-termination=on empty-space-skipping=on tight-slicing=on lod=on
+  occlusion-prefilter=on early-ray-termination=on empty-space-skipping=on tight-slicing=on lod=on
 set_all="$(settings --tf "${d}/opaque.tf" --occlusion-mode straight-lines --kernel 8 \
   --slices-per-occlusion-update 6 --occlusion-image-sample-distance 2 --no-jittering \
-  --no-early-ray-termination --no-empty-space-skipping --no-tight-slicing --no-lod)"
+  --no-occlusion-prefilter --no-early-ray-termination --no-empty-space-skipping --no-tight-slicing --no-lod)"
 expect "every option reaches the mapper" "${set_all}" occlusion-mode=straight-lines kernel=8 \
   occlusion-image-sample-distance=2 slices-per-occlusion-update=6 jittering=off \
-  early-ray-termination=off empty-space-skipping=off tight-slicing=off lod=off
+  occlusion-prefilter=off early-ray-termination=off empty-space-skipping=off tight-slicing=off lod=off
 
 # ... and changes what the mapper does (its counters of the last frame).
 more() { # description name lines-a lines-b: a's value > b's
@@ -217,7 +217,7 @@ picture() { # name args...
 mkdir -p "${out}"
 picture default
 for option in "--occlusion-mode straight-lines" "--occlusion-image-sample-distance 1" \
-  "--no-jittering"; do
+  "--no-jittering" "--no-occlusion-prefilter"; do
   # shellcheck disable=SC2086 # the option and its value are two words
   picture changed ${option}
   if [[ -s "${out}/default.png" && -s "${out}/changed.png" ]] &&

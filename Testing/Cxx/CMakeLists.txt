@@ -58,6 +58,7 @@ vtk_add_test_cxx(dovrCxxTests tests
   TestDODepthPeeling.cxx
   TestDOMultiVolumeCycle.cxx
   TestDOContracts.cxx
+  TestDOPrefilterSwitch.cxx
   ${dovr_reference_tests}
   ${dovr_viewer_tests})
 

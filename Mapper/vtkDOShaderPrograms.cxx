@@ -76,9 +76,9 @@ std::unique_ptr<vtkDOShaderPrograms::Quad> vtkDOShaderPrograms::Compile(
 }
 
 vtkDOShaderPrograms::Quad* vtkDOShaderPrograms::BindPass(
-  vtkOpenGLRenderWindow* context, const vtkDOShaderSource::Program& source)
+  vtkOpenGLRenderWindow* context, const vtkDOShaderSource::Request& request)
 {
-  auto found = this->Index.find(source.Fragment);
+  auto found = this->Index.find(request.Key);
   if (found != this->Index.end())
   {
     this->Passes.splice(this->Passes.begin(), this->Passes, found->second);
@@ -86,7 +86,8 @@ vtkDOShaderPrograms::Quad* vtkDOShaderPrograms::BindPass(
     Use(context, quad);
     return quad;
   }
-  std::unique_ptr<Quad> quad = this->Compile(context, source);
+  // Only a program not in the cache has its source put together.
+  std::unique_ptr<Quad> quad = this->Compile(context, vtkDOShaderSource::Build(request));
   if (!quad)
   {
     return nullptr;
@@ -98,8 +99,8 @@ vtkDOShaderPrograms::Quad* vtkDOShaderPrograms::BindPass(
     this->Index.erase(this->Passes.back().first);
     this->Passes.pop_back();
   }
-  this->Passes.emplace_front(source.Fragment, std::move(quad));
-  this->Index[source.Fragment] = this->Passes.begin();
+  this->Passes.emplace_front(request.Key, std::move(quad));
+  this->Index[request.Key] = this->Passes.begin();
   Quad* bound = this->Passes.front().second.get();
   Use(context, bound); // releasing an evicted program unbinds whatever was bound
   return bound;
@@ -108,13 +109,13 @@ vtkDOShaderPrograms::Quad* vtkDOShaderPrograms::BindPass(
 vtkDOShaderPrograms::Quad* vtkDOShaderPrograms::BindOcclusionProgram(
   vtkOpenGLRenderWindow* context, const SliceFeatures& features)
 {
-  return this->BindPass(context, vtkDOShaderSource::OcclusionPass(features));
+  return this->BindPass(context, vtkDOShaderSource::OcclusionRequest(features));
 }
 
 vtkDOShaderPrograms::Quad* vtkDOShaderPrograms::BindEyeProgram(
   vtkOpenGLRenderWindow* context, const SliceFeatures& features)
 {
-  return this->BindPass(context, vtkDOShaderSource::EyePass(features));
+  return this->BindPass(context, vtkDOShaderSource::EyeRequest(features));
 }
 
 vtkDOShaderPrograms::Quad* vtkDOShaderPrograms::BindCompositeProgram(vtkOpenGLRenderWindow* context)

@@ -87,11 +87,11 @@ private:
   vtkDOShaderPrograms(const vtkDOShaderPrograms&) = delete;
   void operator=(const vtkDOShaderPrograms&) = delete;
 
-  Quad* BindPass(vtkOpenGLRenderWindow* context, const vtkDOShaderSource::Program& source);
+  Quad* BindPass(vtkOpenGLRenderWindow* context, const vtkDOShaderSource::Request& request);
   std::unique_ptr<Quad> Compile(
     vtkOpenGLRenderWindow* context, const vtkDOShaderSource::Program& source);
 
-  // Most recently used first; the map finds a program by its fragment source.
+  // Most recently used first; the map finds a program by its request's key.
   using Entry = std::pair<std::string, std::unique_ptr<Quad>>;
   std::list<Entry> Passes;
   std::map<std::string, std::list<Entry>::iterator> Index;

@@ -227,15 +227,30 @@ std::string vtkDOShaderSource::Defines(const SliceFeatures& f)
   return d.str();
 }
 
-vtkDOShaderSource::Program vtkDOShaderSource::Pass(const char* source, const SliceFeatures& f)
+vtkDOShaderSource::Request vtkDOShaderSource::MakeRequest(
+  const char* name, const char* source, const SliceFeatures& features)
+{
+  Request request;
+  request.Source = source;
+  request.Features = features;
+  request.Error = Check(features);
+  if (request.Error.empty())
+  {
+    request.Key = std::string(name) + "\n" + Defines(features);
+  }
+  return request;
+}
+
+vtkDOShaderSource::Program vtkDOShaderSource::Build(const Request& request)
 {
   Program program;
-  program.Error = Check(f);
-  if (!program.Error.empty())
+  program.Error = request.Error;
+  if (!program.Error.empty() || !request.Source)
   {
     return program;
   }
-  std::string fs = source;
+  const SliceFeatures& f = request.Features;
+  std::string fs = request.Source;
   ReplaceAll(fs, "//DOVR::Defines", Defines(f));
   ReplaceAll(fs, "//DOVR::Common", vtkDOCommon);
   std::string instances;
@@ -259,12 +274,12 @@ vtkDOShaderSource::Program vtkDOShaderSource::Pass(const char* source, const Sli
   return program;
 }
 
-vtkDOShaderSource::Program vtkDOShaderSource::OcclusionPass(const SliceFeatures& features)
+vtkDOShaderSource::Request vtkDOShaderSource::OcclusionRequest(const SliceFeatures& features)
 {
   SliceFeatures f = features;
   if (f.KernelTaps < 1)
   {
-    Program refused;
+    Request refused;
     refused.Error = "the occlusion update needs at least one kernel tap";
     return refused;
   }
@@ -272,10 +287,10 @@ vtkDOShaderSource::Program vtkDOShaderSource::OcclusionPass(const SliceFeatures&
   f.Shade = false;
   f.ViewOcclusion = false;
   f.OpenRayTest = false;
-  return Pass(vtkDOOcclusionFS, f);
+  return MakeRequest("occlusion", vtkDOOcclusionFS, f);
 }
 
-vtkDOShaderSource::Program vtkDOShaderSource::EyePass(const SliceFeatures& features)
+vtkDOShaderSource::Request vtkDOShaderSource::EyeRequest(const SliceFeatures& features)
 {
   SliceFeatures f = features;
   f.KernelTaps = 0;
@@ -286,7 +301,17 @@ vtkDOShaderSource::Program vtkDOShaderSource::EyePass(const SliceFeatures& featu
   {
     f.Occlusion = f.Shade = f.ViewOcclusion = false;
   }
-  return Pass(vtkDOEyeFS, f);
+  return MakeRequest("eye", vtkDOEyeFS, f);
+}
+
+vtkDOShaderSource::Program vtkDOShaderSource::OcclusionPass(const SliceFeatures& features)
+{
+  return Build(OcclusionRequest(features));
+}
+
+vtkDOShaderSource::Program vtkDOShaderSource::EyePass(const SliceFeatures& features)
+{
+  return Build(EyeRequest(features));
 }
 
 vtkDOShaderSource::Program vtkDOShaderSource::Composite()

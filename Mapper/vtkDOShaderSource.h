@@ -75,13 +75,37 @@ public:
     std::string Error;
   };
 
-  /// The occlusion-update program for `features` (shading and the eye
-  /// pass's options do not matter to it).
-  static Program OcclusionPass(const SliceFeatures& features);
+  /**
+   * What one pass program is made from: its template, the features that
+   * matter to it, and a key (the pass and its #defines, which settle every
+   * line of the source), so that a cache can find a compiled program
+   * without putting its source together every frame.
+   */
+  struct Request
+  {
+    const char* Source = nullptr;
+    SliceFeatures Features;
+    std::string Key;
+    /// Empty when the features are good; else why they were refused.
+    std::string Error;
+  };
 
-  /// The eye-pass program (or its open-ray test) for `features` (the
-  /// occlusion update's options do not matter to it).
+  /// The occlusion update for `features` (shading and the eye pass's
+  /// options do not matter to it).
+  static Request OcclusionRequest(const SliceFeatures& features);
+
+  /// The eye pass (or its open-ray test) for `features` (the occlusion
+  /// update's options do not matter to it).
+  static Request EyeRequest(const SliceFeatures& features);
+
+  /// The sources of a request (with its error when it was refused).
+  static Program Build(const Request& request);
+
+  ///@{
+  /// Build(OcclusionRequest(features)) and Build(EyeRequest(features)).
+  static Program OcclusionPass(const SliceFeatures& features);
   static Program EyePass(const SliceFeatures& features);
+  ///@}
 
   /// The program that puts the eye buffer over the framebuffer.
   static Program Composite();
@@ -90,7 +114,7 @@ public:
   static const char* Version() { return "#version 150\n"; }
 
 private:
-  static Program Pass(const char* source, const SliceFeatures& features);
+  static Request MakeRequest(const char* name, const char* source, const SliceFeatures& features);
   static std::string Defines(const SliceFeatures& features);
   static std::string Check(const SliceFeatures& features);
 };

@@ -14,6 +14,7 @@
 
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <random>
 #include <set>
 #include <string>
@@ -28,7 +29,9 @@ struct Writer
 {
   std::string Folder;
   std::set<std::string> Seen;
+  std::map<std::string, std::string> Keys; // the cache's key -> the source
   int Refused = 0;
+  int KeyClashes = 0;
 
   bool Write(const std::string& name, const vtkDOShaderSource::Program& program)
   {
@@ -48,16 +51,29 @@ struct Writer
     return vert.good() && frag.good();
   }
 
+  // The program's source; the program cache finds it by the request's key
+  // alone, so one key must never stand for two sources.
+  vtkDOShaderSource::Program Build(const vtkDOShaderSource::Request& request)
+  {
+    vtkDOShaderSource::Program program = vtkDOShaderSource::Build(request);
+    if (program.Error.empty())
+    {
+      auto known = this->Keys.emplace(request.Key, program.Fragment);
+      this->KeyClashes += known.first->second != program.Fragment ? 1 : 0;
+    }
+    return program;
+  }
+
   // The programs a frame with these features can bind.
   bool Add(const Features& f)
   {
     Features test = f;
     test.OpenRayTest = true;
-    bool ok = this->Write("eye", vtkDOShaderSource::EyePass(f)) &&
-      this->Write("openray", vtkDOShaderSource::EyePass(test));
+    bool ok = this->Write("eye", this->Build(vtkDOShaderSource::EyeRequest(f))) &&
+      this->Write("openray", this->Build(vtkDOShaderSource::EyeRequest(test)));
     if (f.Occlusion)
     {
-      ok = ok && this->Write("occlusion", vtkDOShaderSource::OcclusionPass(f));
+      ok = ok && this->Write("occlusion", this->Build(vtkDOShaderSource::OcclusionRequest(f)));
     }
     return ok;
   }
@@ -124,7 +140,7 @@ int main(int argc, char* argv[])
     std::cerr << "usage: dovr-shader-variants OUTPUT_DIR\n";
     return 2;
   }
-  Writer out{ argv[1], {}, 0 };
+  Writer out{ argv[1], {}, {}, 0, 0 };
   bool ok = true;
   const std::vector<Volume> classes = Classifications();
 
@@ -236,6 +252,14 @@ int main(int argc, char* argv[])
               << " feature sets the mapper can ask for were refused\n";
     return 1;
   }
-  std::cout << out.Seen.size() << " programs written to " << out.Folder << "\n";
+  if (out.KeyClashes > 0 || out.Keys.size() != out.Seen.size())
+  {
+    std::cerr << "dovr-shader-variants: error: " << out.KeyClashes << " cache keys stand for "
+              << "more than one source (" << out.Keys.size() << " keys, " << out.Seen.size()
+              << " sources)\n";
+    return 1;
+  }
+  std::cout << out.Seen.size() << " programs written to " << out.Folder
+            << " (as many cache keys)\n";
   return 0;
 }

@@ -463,11 +463,12 @@ void vtkDirectionalOcclusionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vo
     }
   } stopwatch{ this };
 
-  const double previousLOD = this->Statistics.LODFactor;
-  const vtkDORenderStatistics totals = this->Statistics;
-  this->Statistics = vtkDORenderStatistics();
-  this->Statistics.LODFactor = previousLOD;
-  this->Statistics.TotalProgramsCompiled = totals.TotalProgramsCompiled;
+  // Per-frame fields start over; the level of detail (the next one is
+  // computed from it) and the count of compiles carry on.
+  vtkDORenderStatistics next;
+  next.LODFactor = this->Statistics.LODFactor;
+  next.TotalProgramsCompiled = this->Statistics.TotalProgramsCompiled;
+  this->Statistics = next;
   auto* context = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   if (!context)
   {

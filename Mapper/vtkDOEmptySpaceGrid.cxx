@@ -213,6 +213,33 @@ bool vtkDOEmptySpaceGrid::GetOccupiedBox(double box[6]) const
   return true;
 }
 
+void vtkDOEmptySpaceGrid::GetOccupiedBlockBoxes(std::vector<std::array<double, 6>>& boxes) const
+{
+  size_t b = 0;
+  for (int bk = 0; bk < this->Blocks[2]; ++bk)
+  {
+    for (int bj = 0; bj < this->Blocks[1]; ++bj)
+    {
+      for (int bi = 0; bi < this->Blocks[0]; ++bi, ++b)
+      {
+        if (b >= this->Occupied.size() || !this->Occupied[b])
+        {
+          continue;
+        }
+        const int cell[3] = { bi, bj, bk };
+        std::array<double, 6> box;
+        for (int a = 0; a < 3; ++a)
+        {
+          const double n = this->Dimensions[a];
+          box[a] = std::max(0.0, (cell[a] * BlockSize - 1.0) / n);
+          box[a + 3] = std::min(1.0, ((cell[a] + 1.0) * BlockSize + 1.0) / n);
+        }
+        boxes.push_back(box);
+      }
+    }
+  }
+}
+
 double vtkDOEmptySpaceGrid::GetOccupiedFraction() const
 {
   if (this->Occupied.empty())

@@ -66,6 +66,13 @@ public:
    */
   bool GetOccupiedBox(double box[6]) const;
 
+  /**
+   * Appends the box of every block that holds something visible, in volume
+   * texture coordinates and one voxel wider on each side (the reach of
+   * interpolation), as for GetOccupiedBox.
+   */
+  void GetOccupiedBlockBoxes(std::vector<std::array<double, 6>>& boxes) const;
+
   /// Fraction of blocks that hold something visible (for tests and benchmarks).
   double GetOccupiedFraction() const;
 

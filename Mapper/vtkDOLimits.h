@@ -31,6 +31,19 @@ constexpr int MaximumNumberOfDrawBuffers = 8;
 /// Most lights the shading loop takes from the renderer.
 constexpr int MaximumNumberOfLights = 6;
 
+/// Entries along each axis of the pre-integrated transfer function table
+/// (front and back scalar; 256^2 RGBA float, 1 MiB).
+constexpr int PreintegrationTableSize = 256;
+
+/// Automatic OcclusionImageSampleDistance: an occlusion texel about this
+/// many smallest voxel spacings wide at the volume's centre (measured in
+/// docs/accuracy.md: finer costs without changing the CT or MRI heads'
+/// error, coarser loses their thin layers).
+constexpr double AutomaticOcclusionTexelVoxels = 2.5;
+
+/// Most slabs the eye pass's near field covers (NearFieldSlices).
+constexpr int MaximumNearFieldSlices = 32;
+
 /// Most clipping planes one render takes.
 constexpr int MaximumNumberOfClippingPlanes = 16;
 

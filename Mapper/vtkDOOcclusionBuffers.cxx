@@ -131,8 +131,10 @@ bool vtkDOOcclusionBuffers::AllocateOcclusion()
     this->OcclusionTargets[k]->SetContext(context);
   }
   vtkDOTextures::SetSampling(this->Stack, context, true);
+  // Per slice the visibility, and with a near field the far field at the
+  // update's start (r) and end (g).
   if (!this->Stack->Allocate3D(
-        this->OcclusionWidth, this->OcclusionHeight, this->StackDepth, 1, VTK_FLOAT))
+        this->OcclusionWidth, this->OcclusionHeight, this->StackDepth, 2, VTK_FLOAT))
   {
     return false;
   }

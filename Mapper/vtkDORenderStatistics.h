@@ -19,6 +19,12 @@ struct vtkDORenderStatistics
   double SampleDistance = 0.0;
   /// Spread of the slices under interactive level of detail (1: full quality).
   double LODFactor = 1.0;
+  /// Pixels per occlusion texel and near-field slabs this frame used (what
+  /// the automatic settings chose; 1 and 0 without occlusion passes).
+  int OcclusionImageSampleDistance = 1;
+  int NearFieldSlices = 0;
+  /// Whether the eye pass classified slabs pre-integrated.
+  bool PreIntegrated = false;
   /// Eye and occlusion passes drawn.
   int EyePasses = 0;
   int OcclusionPasses = 0;
@@ -26,6 +32,10 @@ struct vtkDORenderStatistics
   double PixelSlices = 0.0;
   /// Slices not drawn because every ray had stopped.
   int SkippedSlices = 0;
+  /// Straight-line occlusion updates and eye passes skipped because their
+  /// slabs were empty everywhere (EmptySpaceSkipping).
+  int SkippedOcclusionUpdates = 0;
+  int SkippedEyePasses = 0;
   /// Empty-space blocks: fully transparent ones, and all of them.
   int EmptyBlocks = 0;
   int Blocks = 0;

@@ -111,6 +111,12 @@ std::string vtkDOShaderSource::Check(const SliceFeatures& f)
     {
       return "volumes have 1 to 4 components, not " + std::to_string(v.Components);
     }
+    if (v.Preintegrated &&
+      (volumes > 1 || v.Components > 1 || v.GradientOpacity || v.TransferFunction2D))
+    {
+      return "pre-integration needs one volume of one component with a 1D transfer function "
+             "and no gradient opacity";
+    }
   }
   if (f.Bricks < 1 || f.Bricks > vtkDOLimits::MaximumNumberOfBricks)
   {
@@ -126,6 +132,10 @@ std::string vtkDOShaderSource::Check(const SliceFeatures& f)
   {
     return "line directions must be a multiple of 4, at most " +
       std::to_string(vtkDOLimits::MaximumNumberOfLineDirections);
+  }
+  if (f.NearField < 0 || f.NearField > vtkDOLimits::MaximumNearFieldSlices)
+  {
+    return "a near field of 0 to " + std::to_string(vtkDOLimits::MaximumNearFieldSlices) + " slabs";
   }
   // The occlusion update's own (the eye pass has no kernel taps).
   const bool update = f.KernelTaps > 0;
@@ -193,6 +203,10 @@ std::string vtkDOShaderSource::Defines(const SliceFeatures& f)
     {
       d << "#define DOVR_TF2D_" << v << "\n";
     }
+    if (volume.Preintegrated)
+    {
+      d << "#define DOVR_PREINTEGRATED_" << v << "\n";
+    }
   }
   if (f.Shade || f.ClassifiesByGradient())
   {
@@ -205,6 +219,10 @@ std::string vtkDOShaderSource::Defines(const SliceFeatures& f)
   if (f.Cropping)
   {
     d << "#define DOVR_CROPPING\n";
+  }
+  if (f.NearField > 0)
+  {
+    d << "#define DOVR_NEAR_FIELD\n"; // its length is a uniform
   }
   if (f.ViewOcclusion)
   {
@@ -287,6 +305,12 @@ vtkDOShaderSource::Request vtkDOShaderSource::OcclusionRequest(const SliceFeatur
   f.Shade = false;
   f.ViewOcclusion = false;
   f.OpenRayTest = false;
+  f.NearField = 0; // a uniform of the update: how far behind its slabs lag
+  for (VolumeFeatures& v : f.Volumes)
+  {
+    // Pre-integrated slabs, unless the slabs read the prefiltered extinction.
+    v.Preintegrated = v.Preintegrated && !f.PrefilteredExtinction;
+  }
   return MakeRequest("occlusion", vtkDOOcclusionFS, f);
 }
 
@@ -300,6 +324,14 @@ vtkDOShaderSource::Request vtkDOShaderSource::EyeRequest(const SliceFeatures& fe
   if (f.OpenRayTest)
   {
     f.Occlusion = f.Shade = f.ViewOcclusion = false;
+    for (VolumeFeatures& v : f.Volumes)
+    {
+      v.Preintegrated = false;
+    }
+  }
+  if (!f.Occlusion)
+  {
+    f.NearField = 0;
   }
   return MakeRequest("eye", vtkDOEyeFS, f);
 }

@@ -37,6 +37,7 @@ public:
     bool Independent = false; // components classified apart
     bool GradientOpacity = false;
     bool TransferFunction2D = false;
+    bool Preintegrated = false; // slabs classified from the scalars at both ends
   };
 
   /// What one pass program must do. Projection and jittering are uniforms
@@ -58,6 +59,7 @@ public:
     bool OpenRayTest = false;    // the eye pass as the "is any ray still open" query
     int Bricks = 1;              // > 1: the volume is a grid of this many brick textures
     bool AlignedVolumes = false; // several volumes on one grid and placement
+    int NearField = 0;           // eye pass: slabs of full-resolution near field (0: none)
 
     /// Whether some volume needs gradients for its classification.
     bool ClassifiesByGradient() const;

@@ -342,6 +342,39 @@ vtkDOSliceGeometry::AffinePatch vtkDOSliceGeometry::GetTexturePatch(
   return { o, u, v };
 }
 
+std::vector<unsigned char> vtkDOSliceGeometry::SlicesReached(
+  const std::vector<std::array<double, 6>>& boxes) const
+{
+  std::vector<unsigned char> reached(std::max(0, this->NumberOfSlices), 0);
+  const glm::dmat4 textureToEye = glm::inverse(this->EyeToTexture);
+  for (const std::array<double, 6>& box : boxes)
+  {
+    double nearest = VTK_DOUBLE_MAX;
+    double farthest = -VTK_DOUBLE_MAX;
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      glm::dvec4 p(1.0);
+      for (int a = 0; a < 3; ++a)
+      {
+        p[a] = box[a + (((corner >> a) & 1) ? 3 : 0)];
+      }
+      const double depth = -(textureToEye * p).z;
+      nearest = std::min(nearest, depth);
+      farthest = std::max(farthest, depth);
+    }
+    // Slab i spans depths [FirstDepth + i ds, FirstDepth + (i + 1) ds].
+    const double first = std::floor((nearest - this->FirstDepth) / this->SliceSpacing);
+    const double last = std::floor((farthest - this->FirstDepth) / this->SliceSpacing);
+    const int i0 = static_cast<int>(std::max(0.0, first));
+    const int i1 = static_cast<int>(std::min(static_cast<double>(this->NumberOfSlices) - 1, last));
+    for (int i = i0; i <= i1; ++i)
+    {
+      reached[i] = 1;
+    }
+  }
+  return reached;
+}
+
 double vtkDOSliceGeometry::PixelsPerWorldUnit(double depth) const
 {
   const glm::dmat4& p = this->Projection;

@@ -125,6 +125,12 @@ public:
   /// Screen length, in pixels, of a world length L lying in slice plane at eye depth d.
   double PixelsPerWorldUnit(double depth) const;
 
+  /**
+   * For each slice, whether some box (frame texture coordinates) reaches
+   * its slab: 1 where one does, 0 where the slab is empty everywhere.
+   */
+  std::vector<unsigned char> SlicesReached(const std::vector<std::array<double, 6>>& boxes) const;
+
   /// Maps a gradient in index units (scalar per voxel) to eye space.
   const glm::dmat3& GetIndexGradientToEye() const { return this->GradientToEye; }
 

@@ -6,6 +6,7 @@
 #include "vtkDOOcclusionBuffers.h"
 #include "vtkDORenderStatistics.h"
 #include "vtkDOSliceGeometry.h"
+#include "vtkDOTransferFunctionTables.h"
 #include "vtkDOUniforms.h"
 #include "vtkDOVolumeInput.h"
 #include "vtkDOVolumeTexture.h"
@@ -44,12 +45,16 @@ bool vtkDOSweep::SelectFeatures(vtkVolumeProperty* property)
   f.LineDirections = s.LineDirections;
   f.OcclusionStride = s.OcclusionStride;
   f.PrefilteredExtinction = s.PrefilteredExtinction;
+  f.NearField = s.Occlusion ? s.NearField : 0;
   f.Shade = property->GetShade(0) != 0;
   f.Volumes.clear();
   for (const vtkDOVolumeInput* volume : *this->Volumes)
   {
     f.Volumes.push_back(volume->GetFeatures());
   }
+  f.Volumes.front().Preintegrated = s.Preintegration && this->Volumes->size() == 1 &&
+    this->Volumes->front()->GetTables()->SupportsPreintegration();
+  this->Statistics->PreIntegrated = f.Volumes.front().Preintegrated;
   f.ClipPlanes = static_cast<int>(this->ClipPlanes.size() / 4);
   f.Cropping = s.Cropping;
   f.Bricks = this->Volumes->front()->GetTexture()->GetNumberOfBricks();
@@ -70,7 +75,8 @@ bool vtkDOSweep::BindTextures()
   textures = { buffers->GetDepthTexture(), buffers->GetEyeTexture(0), buffers->GetEyeTexture(1) };
   for (const vtkDOVolumeInput* volume : *this->Volumes)
   {
-    volume->AddTextures(textures, this->Features.PrefilteredExtinction);
+    volume->AddTextures(
+      textures, this->Features.PrefilteredExtinction, this->Features.Volumes.front().Preintegrated);
   }
   if (this->Frame.Occlusion)
   {
@@ -106,8 +112,8 @@ void vtkDOSweep::SetCommonUniforms(vtkShaderProgram* program, bool gradient)
   const bool multiple = this->Volumes->size() > 1;
   for (const vtkDOVolumeInput* volume : *this->Volumes)
   {
-    volume->SetUniforms(
-      program, geometry, frame, multiple, gradient, this->Features.PrefilteredExtinction);
+    volume->SetUniforms(program, geometry, frame, multiple, gradient,
+      this->Features.PrefilteredExtinction, this->Features.Volumes.front().Preintegrated);
   }
   SetVec3(program, "boxMin", geometry->GetTextureBoxMin());
   SetVec3(program, "boxMax", geometry->GetTextureBoxMax());
@@ -263,21 +269,47 @@ void vtkDOSweep::RunOcclusionUpdates(int first, int count)
   const int f = this->Frame.OcclusionFactor;
   const int width = this->Buffers->GetOcclusionWidth();
   const int height = this->Buffers->GetOcclusionHeight();
+  const bool lines = this->Features.LineDirections > 0;
   for (int j = 0; j < count; j += stride)
   {
     const int i = first + j;
-    const int write = 1 - this->OcclusionRead;
-    this->Buffers->BindOcclusionTarget(write, j, stride);
-    this->SetPatch(program, i, &this->CoarsePixels);
+    // Straight lines over slabs empty everywhere only move sideways: the
+    // update is skipped and its shift added to the next one's. Its slabs
+    // (lagging by the near field) and the stack layers the eye pass could
+    // interpolate (one slice beyond each end) must all be empty.
+    const int lag = this->Features.NearField;
+    const bool skip = lines && !this->AnyOccupied(i - lag - 1, i + stride);
     const double depth = this->Geometry->GetSliceDepth(i);
-    program->SetUniformf("sliceDepth", static_cast<float>(depth));
-    program->SetUniformi("sliceCount", count - j);
-    // Lateral reach of the cone over one update, at the depth of the
-    // previous update, in coarse texels.
     const double span = stride * this->Geometry->GetSliceSpacing();
     const double nearer = std::max(depth - span, 1e-12);
     const double pixelsPerUnit = this->Geometry->PixelsPerWorldUnit(nearer) / f;
-    if (this->Features.LineDirections > 0)
+    if (lines)
+    {
+      // Each direction's line moves span * tan(alpha_k) sideways per update.
+      const std::vector<float>& lateral = this->Kernel->GetDirectionOffsets();
+      this->SkippedOffsets.resize(lateral.size(), 0.0f);
+      for (size_t c = 0; c < lateral.size(); c += 2)
+      {
+        this->SkippedOffsets[c] += static_cast<float>(lateral[c] * span * pixelsPerUnit / width);
+        this->SkippedOffsets[c + 1] +=
+          static_cast<float>(lateral[c + 1] * span * pixelsPerUnit / height);
+      }
+    }
+    if (skip)
+    {
+      ++this->Statistics->SkippedOcclusionUpdates;
+      continue;
+    }
+    const int write = 1 - this->OcclusionRead;
+    this->Buffers->BindOcclusionTarget(write, j, stride);
+    this->SetPatch(program, i, &this->CoarsePixels);
+    program->SetUniformf("sliceDepth", static_cast<float>(depth));
+    program->SetUniformi("sliceCount", count - j);
+    program->SetUniformi("firstSlice", i);
+    program->SetUniformi("farFieldLag", this->Features.NearField);
+    // Lateral reach of the cone over one update, at the depth of the
+    // previous update, in coarse texels.
+    if (lines)
     {
       const int targets = this->Features.StateTargets();
       for (int t = 0; t < targets; ++t)
@@ -285,15 +317,10 @@ void vtkDOSweep::RunOcclusionUpdates(int first, int count)
         program->SetUniformi(vtkDOUniforms::Indexed("previousLines", t).c_str(),
           this->Buffers->GetOcclusionTexture(this->OcclusionRead, t)->GetTextureUnit());
       }
-      // Each direction's line moves span * tan(alpha_k) sideways per update.
-      const std::vector<float>& lateral = this->Kernel->GetDirectionOffsets();
-      std::vector<float> offsets(lateral.size());
-      for (size_t c = 0; c < lateral.size(); c += 2)
-      {
-        offsets[c] = static_cast<float>(lateral[c] * span * pixelsPerUnit / width);
-        offsets[c + 1] = static_cast<float>(lateral[c + 1] * span * pixelsPerUnit / height);
-      }
-      program->SetUniform2fv("lineOffsets", this->Features.LineDirections, offsets.data());
+      // This update's shift and those of the updates skipped before it.
+      program->SetUniform2fv(
+        "lineOffsets", this->Features.LineDirections, this->SkippedOffsets.data());
+      std::fill(this->SkippedOffsets.begin(), this->SkippedOffsets.end(), 0.0f);
     }
     else
     {
@@ -311,6 +338,24 @@ void vtkDOSweep::RunOcclusionUpdates(int first, int count)
   }
 }
 
+bool vtkDOSweep::AnyOccupied(int first, int last) const
+{
+  const std::vector<unsigned char>* occupied = this->Frame.OccupiedSlices;
+  if (!occupied)
+  {
+    return true;
+  }
+  const int n = static_cast<int>(occupied->size());
+  for (int i = std::max(0, first); i <= std::min(n - 1, last); ++i)
+  {
+    if ((*occupied)[i])
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 void vtkDOSweep::RunEyePass(int first, int count)
 {
   vtkShaderProgram* program = vtkDOShaderPrograms::GetProgram(this->EyeQuad);
@@ -324,11 +369,25 @@ void vtkDOSweep::RunEyePass(int first, int count)
   program->SetUniformi("sliceCount", count);
   program->SetUniformi(
     "previousEye", this->Buffers->GetEyeTexture(this->EyeRead)->GetTextureUnit());
+  if (this->Features.NearField > 0)
+  {
+    const int stride = this->Frame.OcclusionStride;
+    const int lag = this->Features.NearField;
+    program->SetUniformf("slicesBefore", static_cast<float>(std::min(first, lag)));
+    program->SetUniformi("occlusionStride", stride);
+    float blocks[4], blocksEnd[4];
+    for (int b = 0; b < 4; ++b)
+    {
+      blocks[b] = lag >= (b + 1) * stride ? 1.0f : 0.0f;
+      blocksEnd[b] = lag >= (b + 2) * stride ? 1.0f : 0.0f;
+    }
+    program->SetUniform4f("nearBlocks", blocks);
+    program->SetUniform4f("nearBlocksEnd", blocksEnd);
+  }
   vtkDOShaderPrograms::Draw(this->EyeQuad);
   this->EyeRead = write;
   ++this->Statistics->EyePasses;
   this->Statistics->PixelSlices += double(rect[2]) * rect[3] * count;
-  this->Statistics->NumberOfSlices = first + count;
 }
 
 bool vtkDOSweep::AnyRayOpen(int next)
@@ -375,6 +434,7 @@ int vtkDOSweep::Run(vtkRenderer* renderer, vtkOpenGLRenderWindow* context,
   this->Statistics = &statistics;
   this->Frame = settings;
   this->OcclusionRead = this->EyeRead = 0;
+  this->SkippedOffsets.clear();
 
   const std::vector<glm::dvec4> planes = geometry->PlanesToTexture(settings.ClippingPlanes);
   if (planes.size() > static_cast<size_t>(vtkDOLimits::MaximumNumberOfClippingPlanes))
@@ -430,6 +490,19 @@ int vtkDOSweep::Run(vtkRenderer* renderer, vtkOpenGLRenderWindow* context,
   }
   if (settings.Occlusion)
   {
+    // Secants of two directions of equal solid angle: cos at the midpoints
+    // of the two halves of [cos(theta), 1] (a two-point rule for the cone's
+    // mean of exp(-x sec)).
+    const double c = std::cos(settings.ConeAngle);
+    float secants[2];
+    for (int k = 0; k < 2; ++k)
+    {
+      secants[k] = static_cast<float>(1.0 / (1.0 - (k + 0.5) / 2.0 * (1.0 - c)));
+    }
+    eye->SetUniform2f("coneSecants", secants);
+  }
+  if (settings.Occlusion)
+  {
     vtkDOShaderPrograms::Use(context, this->OcclusionQuad);
     this->SetOcclusionUniforms(vtkDOShaderPrograms::GetProgram(this->OcclusionQuad), gradient);
   }
@@ -454,7 +527,16 @@ int vtkDOSweep::Run(vtkRenderer* renderer, vtkOpenGLRenderWindow* context,
     {
       this->RunOcclusionUpdates(first, count);
     }
-    this->RunEyePass(first, count);
+    // A group with nothing to composite leaves the eye buffer as it is.
+    if (this->AnyOccupied(first - 1, first + count))
+    {
+      this->RunEyePass(first, count);
+    }
+    else
+    {
+      ++statistics.SkippedEyePasses;
+    }
+    statistics.NumberOfSlices = first + count;
     if (this->OpenRayQuad && first + count < slices && !this->AnyRayOpen(first + count))
     {
       statistics.SkippedSlices = slices - (first + count);

@@ -56,6 +56,8 @@ public:
     int OcclusionStride = 1;          ///< slices per occlusion update
     int OcclusionFactor = 1;          ///< pixels per occlusion texel
     bool PrefilteredExtinction = false;
+    int NearField = 0; ///< slabs in front of a sample the eye pass adds (whole updates, <= 4)
+    bool Preintegration = false; ///< pre-integrated slabs where the volume allows
     bool EarlyRayTermination = true;
     bool EmptySpaceSkipping = true; ///< rays jump over empty blocks
     bool AlignedVolumes = false;
@@ -65,6 +67,11 @@ public:
     const double* CroppingPlanes = nullptr; ///< world xmin, xmax, ... (Cropping)
     int CroppingFlags = 0;
     int TextureUnits = 16; ///< of the context
+    /// Per slice, whether an occupied block reaches its slab; null: all do.
+    /// Straight-line updates over slabs empty everywhere only shift the
+    /// lines (shifts add up), and groups with nothing to composite need no
+    /// eye pass: both are skipped.
+    const std::vector<unsigned char>* OccupiedSlices = nullptr;
   };
 
   /**
@@ -96,6 +103,8 @@ private:
   void SetOcclusionUniforms(vtkShaderProgram* program, bool gradient);
   void SetPatch(vtkShaderProgram* program, int slice, const std::array<double, 4>* pixels);
   void RunOcclusionUpdates(int first, int count);
+  /// Whether any slice of [first, last] (clamped to the sweep) is occupied.
+  bool AnyOccupied(int first, int last) const;
   void RunEyePass(int first, int count);
   bool AnyRayOpen(int next);
 
@@ -117,6 +126,7 @@ private:
   std::array<double, 4> CoarsePixels = { { 0, 0, 0, 0 } };
   int OcclusionRead = 0;
   int EyeRead = 0;
+  std::vector<float> SkippedOffsets; // line offsets of the updates skipped since the last drawn
 
   vtkNew<vtkDOConeKernel> Kernel;
   unsigned int OpenRayQuery = 0;

@@ -1,5 +1,6 @@
 #include "vtkDOTransferFunctionTables.h"
 
+#include "vtkDOLimits.h"
 #include "vtkDOScalarNormalization.h"
 #include "vtkDOTextures.h"
 #include "vtkDOVolumeTexture.h"
@@ -148,8 +149,21 @@ bool vtkDOTransferFunctionTables::Update(
     const double unit = std::max(property->GetScalarOpacityUnitDistance(k), 1e-12);
     this->ExtinctionScales[c] = static_cast<float>(weight / unit);
   }
-  this->BuiltRanges = ranges;
   this->BuiltComponents = components;
+  if (this->SupportsPreintegration())
+  {
+    const bool built = this->BuildPreintegrated(context, this->ColorOpacityValues);
+    this->ColorOpacityValues.clear();
+    if (!built)
+    {
+      return false;
+    }
+  }
+  else
+  {
+    this->Preintegrated->ReleaseGraphicsResources(context);
+  }
+  this->BuiltRanges = ranges;
   this->BuiltIndependent = independent;
   this->BuiltFor = property;
   this->BuiltTableSize = this->TableSize;
@@ -197,6 +211,91 @@ bool vtkDOTransferFunctionTables::BuildColorOpacity(vtkOpenGLRenderWindow* conte
   if (!vtkDOTextures::CreateTable(this->ColorOpacity, context, n, 4, table.data(), rows))
   {
     vtkErrorMacro("Could not create the colour/opacity table texture.");
+    return false;
+  }
+  this->ColorOpacityValues = std::move(table);
+  return true;
+}
+
+bool vtkDOTransferFunctionTables::SupportsPreintegration() const
+{
+  return this->NumberOfClasses == 1 && this->BuiltComponents == 1 && !this->UsesGradientOpacity &&
+    !this->UsesTransferFunction2D;
+}
+
+void vtkDOTransferFunctionTables::GetNormalizedScalarToPreintegrated(
+  float& scale, float& shift) const
+{
+  const double unitRange[2] = { 0.0, 1.0 };
+  TextureMapping(unitRange, 1.0, vtkDOLimits::PreintegrationTableSize, scale, shift);
+}
+
+bool vtkDOTransferFunctionTables::BuildPreintegrated(
+  vtkOpenGLRenderWindow* context, const std::vector<float>& table)
+{
+  // Extinction k and k * colour of the fine table's entries, and their
+  // integrals over the entry index (trapezoids: the GPU interpolates the
+  // fine table linearly between entries).
+  const int n = this->TableSize;
+  std::vector<std::array<double, 4>> entry(n), integral(n);
+  for (int i = 0; i < n; ++i)
+  {
+    const double a = std::min(std::max(static_cast<double>(table[4 * i + 3]), 0.0), 0.999999);
+    const double k = -std::log1p(-a);
+    entry[i] = { k * table[4 * i], k * table[4 * i + 1], k * table[4 * i + 2], k };
+    for (int c = 0; c < 4; ++c)
+    {
+      integral[i][c] = i == 0 ? 0.0 : integral[i - 1][c] + 0.5 * (entry[i - 1][c] + entry[i][c]);
+    }
+  }
+  // Linear interpolation at fine index x of the entries (integral false)
+  // or of their integrals.
+  auto at = [&](double x, bool integrated)
+  {
+    const std::vector<std::array<double, 4>>& v = integrated ? integral : entry;
+    const int i = std::min(std::max(static_cast<int>(std::floor(x)), 0), n - 2);
+    const double u = x - i;
+    std::array<double, 4> r;
+    for (int c = 0; c < 4; ++c)
+    {
+      r[c] = (1.0 - u) * v[i][c] + u * v[i + 1][c];
+    }
+    return r;
+  };
+  constexpr int m = vtkDOLimits::PreintegrationTableSize;
+  std::vector<float> out(4 * static_cast<size_t>(m) * m);
+  for (int b = 0; b < m; ++b)
+  {
+    for (int a = 0; a < m; ++a)
+    {
+      const double xa = (n - 1.0) * a / (m - 1.0);
+      const double xb = (n - 1.0) * b / (m - 1.0);
+      std::array<double, 4> mean;
+      if (a == b)
+      {
+        mean = at(xa, false);
+      }
+      else
+      {
+        const std::array<double, 4> pa = at(xa, true);
+        const std::array<double, 4> pb = at(xb, true);
+        for (int c = 0; c < 4; ++c)
+        {
+          mean[c] = (pb[c] - pa[c]) / (xb - xa);
+        }
+      }
+      float* o = out.data() + 4 * (static_cast<size_t>(b) * m + a);
+      const double k = std::max(mean[3], 0.0);
+      for (int c = 0; c < 3; ++c)
+      {
+        o[c] = k > 0.0 ? static_cast<float>(mean[c] / k) : 0.0f;
+      }
+      o[3] = static_cast<float>(k);
+    }
+  }
+  if (!vtkDOTextures::CreateTable(this->Preintegrated, context, m, 4, out.data(), m))
+  {
+    vtkErrorMacro("Could not create the pre-integrated transfer function texture.");
     return false;
   }
   return true;
@@ -320,6 +419,7 @@ void vtkDOTransferFunctionTables::ReleaseGraphicsResources(vtkWindow* window)
   this->ColorOpacity->ReleaseGraphicsResources(window);
   this->GradientOpacity->ReleaseGraphicsResources(window);
   this->Transfer2D->ReleaseGraphicsResources(window);
+  this->Preintegrated->ReleaseGraphicsResources(window);
   this->BuiltFor = nullptr;
 }
 

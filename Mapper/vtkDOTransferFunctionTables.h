@@ -10,7 +10,9 @@
  * first component's range, opacity over the second's; 4 components: opacity
  * over the fourth's, the colour given directly). The gradient opacity table
  * has the same rows, each over its function's own range; a 2D transfer
- * function (TF_2D) becomes its own RGBA texture. They are rebuilt only when
+ * function (TF_2D) becomes its own RGBA texture. For one component and a 1D
+ * function without gradient opacity there is also a pre-integrated table
+ * (GetPreintegratedTexture). They are rebuilt only when
  * the property (its transfer functions included) or the volume's scalar
  * ranges changed.
  */
@@ -54,6 +56,24 @@ public:
   vtkTextureObject* GetColorOpacityTexture() { return this->ColorOpacity; }
   vtkTextureObject* GetGradientOpacityTexture() { return this->GradientOpacity; }
   vtkTextureObject* GetTransfer2DTexture() { return this->Transfer2D; }
+
+  /**
+   * Pre-integrated classification (Engel, Kraus and Ertl 2001) of a slab
+   * whose scalar runs linearly from a (front) to b (back), both normalised:
+   * entry (a, b) holds the mean extinction over [a, b] (in the units of
+   * opticalDepth(opacity), before the extinction scale) in alpha and the
+   * extinction-weighted mean colour in RGB, so the slab's opacity is
+   * 1 - exp(-mean extinction * length) whatever its length. Built only when
+   * SupportsPreintegration(); null handle otherwise.
+   */
+  vtkTextureObject* GetPreintegratedTexture() { return this->Preintegrated; }
+
+  /// One class, one component, a 1D function and no gradient opacity.
+  bool SupportsPreintegration() const;
+
+  /// Texture coordinate of a normalised scalar along either axis of the
+  /// pre-integrated table: s * scale + shift.
+  void GetNormalizedScalarToPreintegrated(float& scale, float& shift) const;
 
   /**
    * Texture coordinate in a colour/opacity row of a scalar normalised over
@@ -123,12 +143,14 @@ private:
     const vtkDOVolumeTexture* volume, bool independent, int components);
   bool BuildGradientOpacity(vtkOpenGLRenderWindow* context, vtkVolumeProperty* property);
   bool BuildTransfer2D(vtkOpenGLRenderWindow* context, vtkVolumeProperty* property);
+  bool BuildPreintegrated(vtkOpenGLRenderWindow* context, const std::vector<float>& table);
 
   static constexpr int GradientTableSize = 1024;
 
   vtkNew<vtkTextureObject> ColorOpacity;
   vtkNew<vtkTextureObject> GradientOpacity;
   vtkNew<vtkTextureObject> Transfer2D;
+  vtkNew<vtkTextureObject> Preintegrated;
   vtkTimeStamp BuildTime;
   std::vector<OpacityChannel> Channels;
   vtkVolumeProperty* BuiltFor = nullptr; // identity only, never dereferenced
@@ -138,6 +160,7 @@ private:
   std::array<std::array<double, 2>, 4> GradientRanges{}; // gradient TF range of each class
   std::array<double, 8> BuiltRanges{};
   int BuiltComponents = 0;
+  std::vector<float> ColorOpacityValues; // the colour/opacity rows, kept for the pre-integration
   bool BuiltIndependent = false;
   std::array<float, 4> ExtinctionScales = { { 1.0f, 1.0f, 1.0f, 1.0f } };
   std::array<int, 2> Transfer2DSize = { { 1, 1 } };

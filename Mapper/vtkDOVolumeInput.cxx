@@ -125,7 +125,8 @@ vtkDOShaderSource::VolumeFeatures vtkDOVolumeInput::GetFeatures() const
   return f;
 }
 
-void vtkDOVolumeInput::AddTextures(std::vector<vtkTextureObject*>& textures, bool prefiltered) const
+void vtkDOVolumeInput::AddTextures(
+  std::vector<vtkTextureObject*>& textures, bool prefiltered, bool preintegrated) const
 {
   for (int b = 0; b < this->Texture->GetNumberOfBricks(); ++b)
   {
@@ -141,6 +142,10 @@ void vtkDOVolumeInput::AddTextures(std::vector<vtkTextureObject*>& textures, boo
   if (prefiltered)
   {
     textures.push_back(this->Extinction->GetTexture());
+  }
+  if (preintegrated)
+  {
+    textures.push_back(this->Tables->GetPreintegratedTexture());
   }
 }
 
@@ -173,6 +178,39 @@ bool vtkDOVolumeInput::AlignedWith(const vtkDOVolumeInput* other) const
     }
   }
   return true;
+}
+
+void vtkDOVolumeInput::AddOccupiedBlockBoxes(
+  const vtkDOVolumeInput* frame, std::vector<std::array<double, 6>>& boxes) const
+{
+  std::vector<std::array<double, 6>> local;
+  this->EmptySpace->GetOccupiedBlockBoxes(local);
+  if (frame == this)
+  {
+    boxes.insert(boxes.end(), local.begin(), local.end());
+    return;
+  }
+  const glm::dmat4 toFrame = this->TextureToTextureOf(frame);
+  for (const std::array<double, 6>& box : local)
+  {
+    std::array<double, 6> out = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
+      -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      glm::dvec4 p(1.0);
+      for (int a = 0; a < 3; ++a)
+      {
+        p[a] = box[a + (((corner >> a) & 1) ? 3 : 0)];
+      }
+      const glm::dvec4 q = toFrame * p;
+      for (int a = 0; a < 3; ++a)
+      {
+        out[a] = std::min(out[a], q[a]);
+        out[a + 3] = std::max(out[a + 3], q[a]);
+      }
+    }
+    boxes.push_back(out);
+  }
 }
 
 bool vtkDOVolumeInput::GrowFrameBox(
@@ -301,7 +339,8 @@ void vtkDOVolumeInput::SetClassificationUniforms(
 }
 
 void vtkDOVolumeInput::SetUniforms(vtkShaderProgram* program, vtkDOSliceGeometry* geometry,
-  const vtkDOVolumeInput* frame, bool multiple, bool gradient, bool prefiltered) const
+  const vtkDOVolumeInput* frame, bool multiple, bool gradient, bool prefiltered,
+  bool preintegrated) const
 {
   const int v = this->Index;
   if (v == 0 && this->Texture->GetNumberOfBricks() > 1)
@@ -338,6 +377,14 @@ void vtkDOVolumeInput::SetUniforms(vtkShaderProgram* program, vtkDOSliceGeometry
     float scale3[3];
     this->Extinction->GetTextureScale(scale3);
     program->SetUniform3f(Indexed("extinctionTextureScale", v).c_str(), scale3);
+  }
+  if (preintegrated && v == 0)
+  {
+    program->SetUniformi(Indexed("preintegratedTable", v).c_str(),
+      this->Tables->GetPreintegratedTexture()->GetTextureUnit());
+    this->Tables->GetNormalizedScalarToPreintegrated(scale, shift);
+    const float toTable[2] = { scale, shift };
+    program->SetUniform2f(Indexed("scalarToPreintegrated", v).c_str(), toTable);
   }
 }
 

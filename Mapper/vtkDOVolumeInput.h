@@ -69,7 +69,8 @@ public:
   vtkDOShaderSource::VolumeFeatures GetFeatures() const;
 
   /// The textures a frame binds for this volume (all bricks for volume 0).
-  void AddTextures(std::vector<vtkTextureObject*>& textures, bool prefiltered) const;
+  void AddTextures(
+    std::vector<vtkTextureObject*>& textures, bool prefiltered, bool preintegrated) const;
 
   /**
    * Uniforms of this volume's instance of vtkDOVolume.glsl (and, for
@@ -77,7 +78,8 @@ public:
    * frame has several volumes.
    */
   void SetUniforms(vtkShaderProgram* program, vtkDOSliceGeometry* geometry,
-    const vtkDOVolumeInput* frame, bool multiple, bool gradient, bool prefiltered) const;
+    const vtkDOVolumeInput* frame, bool multiple, bool gradient, bool prefiltered,
+    bool preintegrated) const;
 
   /// This volume's texture coordinates to those of `other`.
   glm::dmat4 TextureToTextureOf(const vtkDOVolumeInput* other) const;
@@ -90,6 +92,11 @@ public:
    * box, or by the box of its occupied blocks; false when it has none.
    */
   bool GrowFrameBox(const vtkDOVolumeInput* frame, bool occupied, std::array<double, 6>& box) const;
+
+  /// Appends the boxes of this volume's occupied blocks, in the frame
+  /// volume's texture coordinates (each block's corners' bounds).
+  void AddOccupiedBlockBoxes(
+    const vtkDOVolumeInput* frame, std::vector<std::array<double, 6>>& boxes) const;
 
   vtkDOVolumeTexture* GetTexture() { return this->Texture; }
   vtkDOTransferFunctionTables* GetTables() { return this->Tables; }

@@ -137,11 +137,11 @@ int vtkDirectionalOcclusionVolumeMapper::OcclusionStride() const
 
 int vtkDirectionalOcclusionVolumeMapper::StackDepth(const int size[2], int factor) const
 {
-  // Layers of the visibility stack: SlicesPerPass, within the R32F budget,
+  // Layers of the visibility stack: SlicesPerPass, within the RG32F budget,
   // a multiple of the occlusion update's slices.
   const int stride = this->OcclusionStride();
   const double layerBytes =
-    4.0 * ((size[0] + factor - 1) / factor) * double((size[1] + factor - 1) / factor);
+    8.0 * ((size[0] + factor - 1) / factor) * double((size[1] + factor - 1) / factor);
   const int budget =
     static_cast<int>(vtkDOLimits::VisibilityStackBudgetBytes / std::max(layerBytes, 1.0));
   const int layers = std::max(stride, std::min(this->SlicesPerPass, budget));
@@ -189,11 +189,17 @@ bool vtkDirectionalOcclusionVolumeMapper::UpdateResources(
     lines > 0 ? vtkDOLimits::LineDirectionsPerTarget : 1);
 }
 
+bool vtkDirectionalOcclusionVolumeMapper::UsesPreIntegration() const
+{
+  return this->PreIntegration && this->Inputs.size() == 1 &&
+    this->Inputs.front()->GetTables()->SupportsPreintegration();
+}
+
 bool vtkDirectionalOcclusionVolumeMapper::UsesPrefilteredExtinction() const
 {
   // Every volume of the frame alike, and only when the occlusion is coarse.
   if (!this->PrefilterOcclusionExtinction || !this->RunsOcclusionPasses() ||
-    this->OcclusionImageSampleDistance < 2)
+    this->FrameOcclusionFactor < 2 || this->UsesPreIntegration())
   {
     return false;
   }
@@ -365,6 +371,69 @@ double vtkDirectionalOcclusionVolumeMapper::ComputeSampleDistance() const
   return smallest > 0.0 && smallest < VTK_DOUBLE_MAX ? smallest : 1.0;
 }
 
+void vtkDirectionalOcclusionVolumeMapper::ChooseOcclusionResolution(
+  vtkRenderer* ren, vtkVolume* vol, const int size[2], double sampleDistance)
+{
+  this->FrameOcclusionFactor = 1;
+  this->FrameNearField = 0;
+  if (!this->RunsOcclusionPasses())
+  {
+    this->Statistics.OcclusionImageSampleDistance = 1;
+    this->Statistics.NearFieldSlices = 0;
+    return;
+  }
+  // Pixels per world unit at the volume's centre.
+  vtkCamera* camera = ren->GetActiveCamera();
+  double pixelsPerUnit = 0.0;
+  const double extent = camera->GetUseHorizontalViewAngle() ? size[0] : size[1];
+  if (camera->GetParallelProjection())
+  {
+    pixelsPerUnit = size[1] / (2.0 * std::max(camera->GetParallelScale(), 1e-300));
+  }
+  else
+  {
+    double centre[3], position[3], direction[3];
+    const double* c = vol->GetCenter();
+    std::copy(c, c + 3, centre);
+    camera->GetPosition(position);
+    camera->GetDirectionOfProjection(direction);
+    double depth = 0.0;
+    for (int a = 0; a < 3; ++a)
+    {
+      depth += (centre[a] - position[a]) * direction[a];
+    }
+    if (!(depth > 0.0))
+    {
+      depth = camera->GetDistance();
+    }
+    const double halfAngle = vtkMath::RadiansFromDegrees(camera->GetViewAngle()) / 2.0;
+    pixelsPerUnit = extent / (2.0 * depth * std::max(std::tan(halfAngle), 1e-12));
+  }
+  int f = this->OcclusionImageSampleDistance;
+  if (f == 0)
+  {
+    const double texel =
+      vtkDOLimits::AutomaticOcclusionTexelVoxels * this->ComputeSampleDistance() * pixelsPerUnit;
+    f = std::isfinite(texel) ? std::min(8, std::max(1, static_cast<int>(std::lround(texel)))) : 4;
+  }
+  int near = this->NearFieldSlices;
+  if (near < 0)
+  {
+    // As many slabs as one occlusion texel is wide; none at full resolution.
+    const double slabs = f / std::max(pixelsPerUnit * sampleDistance, 1e-300);
+    near = f > 1 && std::isfinite(slabs)
+      ? std::min(vtkDOLimits::MaximumNearFieldSlices, static_cast<int>(std::ceil(slabs)))
+      : 0;
+  }
+  // Whole occlusion updates, at most four.
+  const int stride = this->OcclusionStride();
+  near = near > 0 ? std::min(4, (near + stride - 1) / stride) * stride : 0;
+  this->FrameOcclusionFactor = f;
+  this->FrameNearField = near;
+  this->Statistics.OcclusionImageSampleDistance = f;
+  this->Statistics.NearFieldSlices = near;
+}
+
 bool vtkDirectionalOcclusionVolumeMapper::RunsOcclusionPasses() const
 {
   // ConeAngle 0 is the transmittance toward the viewer along the pixel's own
@@ -503,7 +572,8 @@ void vtkDirectionalOcclusionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vo
     lod * (this->SampleDistance > 0.0 ? this->SampleDistance : this->ComputeSampleDistance());
   this->Statistics.SampleDistance = sampleDistance;
 
-  const int occlusionFactor = this->RunsOcclusionPasses() ? this->OcclusionImageSampleDistance : 1;
+  this->ChooseOcclusionResolution(ren, vol, size, sampleDistance);
+  const int occlusionFactor = this->FrameOcclusionFactor;
   if (!this->UpdateResources(context, size, occlusionFactor))
   {
     return;
@@ -564,8 +634,10 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(vtkRenderer* ren, vtkDOSliceGeome
     : this->KernelSamples;
   s.LineDirections = this->LineDirections();
   s.OcclusionStride = this->OcclusionStride();
-  s.OcclusionFactor = s.Occlusion ? this->OcclusionImageSampleDistance : 1;
+  s.OcclusionFactor = this->FrameOcclusionFactor;
   s.PrefilteredExtinction = this->UsesPrefilteredExtinction();
+  s.NearField = this->FrameNearField;
+  s.Preintegration = this->PreIntegration;
   s.EarlyRayTermination = this->EarlyRayTermination;
   // With (nearly) no empty block, the per-sample block test only costs.
   // Several volumes on different grids keep only the slices cut to their
@@ -584,6 +656,19 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(vtkRenderer* ren, vtkDOSliceGeome
   s.CroppingPlanes = this->CroppingRegionPlanes;
   s.CroppingFlags = this->CroppingRegionFlags;
   s.TextureUnits = this->Context->GetTextureUnitManager()->GetNumberOfTextureUnits();
+  // The slices some occupied block reaches: the others need no straight-line
+  // occlusion update and, in groups, no eye pass.
+  std::vector<unsigned char> occupied;
+  if (this->EmptySpaceSkipping)
+  {
+    std::vector<std::array<double, 6>> boxes;
+    for (const vtkDOVolumeInput* input : this->Inputs)
+    {
+      input->AddOccupiedBlockBoxes(this->Inputs.front(), boxes);
+    }
+    occupied = geometry->SlicesReached(boxes);
+    s.OccupiedSlices = &occupied;
+  }
   return this->SweepPasses->Run(
     ren, this->Context, geometry, this->Inputs, this->Buffers, this->Programs, s, this->Statistics);
 }
@@ -682,6 +767,8 @@ void vtkDirectionalOcclusionVolumeMapper::PrintSelf(ostream& os, vtkIndent inden
   os << indent << "MaximumNumberOfSlices: " << this->MaximumNumberOfSlices << "\n";
   os << indent << "OcclusionImageSampleDistance: " << this->OcclusionImageSampleDistance << "\n";
   os << indent << "PrefilterOcclusionExtinction: " << this->PrefilterOcclusionExtinction << "\n";
+  os << indent << "NearFieldSlices: " << this->NearFieldSlices << "\n";
+  os << indent << "PreIntegration: " << this->PreIntegration << "\n";
   os << indent << "SlicesPerPass: " << this->SlicesPerPass << "\n";
   os << indent << "SlicesPerOcclusionUpdate: " << this->SlicesPerOcclusionUpdate << "\n";
   os << indent << "OcclusionMode: "

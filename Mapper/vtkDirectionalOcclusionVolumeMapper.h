@@ -99,8 +99,9 @@ public:
 
   ///@{
   /**
-   * The occlusion mode, DISK_BLUR (default) or STRAIGHT_LINES; see
-   * OcclusionModes and docs/shading.md.
+   * The occlusion mode, STRAIGHT_LINES (default) or DISK_BLUR (the paper's
+   * update, the default before issue 12: faster by a little, biased); see
+   * OcclusionModes, docs/shading.md and docs/accuracy.md.
    */
   vtkSetClampMacro(OcclusionMode, int, DISK_BLUR, STRAIGHT_LINES);
   vtkGetMacro(OcclusionMode, int);
@@ -124,15 +125,17 @@ public:
   /**
    * Distance in pixels between two samples of the occlusion buffers, which
    * hold the cone-blurred transmittance at 1/N of the viewport's resolution
-   * in each direction. Range [1, 8]; default 4. The occlusion is smooth (a cone
-   * average), so it is computed coarser than the image, which the eye pass
-   * samples at every pixel with bilinear interpolation of the occlusion. Above
-   * 1, the occlusion reads the extinction averaged over 2^3 voxels rather than
-   * point samples, which would alias thin layers into stripes (unless
-   * gradient opacity is on, which cannot be averaged that way; see
-   * PrefilterOcclusionExtinction).
+   * in each direction. Range [0, 8]; default 0: automatic, an occlusion
+   * texel about 2.5 voxels wide at the volume's centre (1 to 8 pixels; 4 for
+   * a 256^2 CT head filling a 512^2 window), so the occlusion follows the
+   * data's resolution rather than the window's. The occlusion is smooth
+   * away from the sample (a cone average), so it is computed coarser than
+   * the image, which the eye pass samples at every pixel with bilinear
+   * interpolation of the occlusion; near the sample the near field
+   * (NearFieldSlices) takes over at full resolution. GetLastRenderStatistics()
+   * says what was used.
    */
-  vtkSetClampMacro(OcclusionImageSampleDistance, int, 1, 8);
+  vtkSetClampMacro(OcclusionImageSampleDistance, int, 0, 8);
   vtkGetMacro(OcclusionImageSampleDistance, int);
   ///@}
 
@@ -147,6 +150,38 @@ public:
   vtkSetMacro(PrefilterOcclusionExtinction, bool);
   vtkGetMacro(PrefilterOcclusionExtinction, bool);
   vtkBooleanMacro(PrefilterOcclusionExtinction, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Slabs in front of each sample whose occlusion the eye pass adds itself,
+   * at full resolution along the pixel's own ray; the occlusion buffers
+   * then carry only what lies farther in front (the far field), which is
+   * smooth enough for their coarse resolution. Straight-line transmittance
+   * is a product along the line, so the split is exact but for the near
+   * field's short lines following the ray (docs/model.md section 2.5). It
+   * spans whole occlusion updates (SlicesPerOcclusionUpdate), at most four.
+   * Range [-1, 32]; 0 turns it off; default -1: automatic, as many slabs as
+   * an occlusion texel is wide at the volume's centre, none at full
+   * occlusion resolution. It costs the eye pass a few operations per sample
+   * and, with several eye passes, this many extra samples per pass.
+   */
+  vtkSetClampMacro(NearFieldSlices, int, -1, 32);
+  vtkGetMacro(NearFieldSlices, int);
+  ///@}
+
+  ///@{
+  /**
+   * Pre-integrated classification (Engel, Kraus and Ertl 2001) in the eye
+   * pass: each slab's colour and opacity are the means over the scalars
+   * between its front and back, read from a 2D table, instead of the value
+   * at its middle, so thin layers (a CT's skin) need far fewer slices. Used
+   * for one input of one component with a 1D transfer function and no
+   * gradient opacity; other inputs classify at the slab's middle.
+   */
+  vtkSetMacro(PreIntegration, bool);
+  vtkGetMacro(PreIntegration, bool);
+  vtkBooleanMacro(PreIntegration, bool);
   ///@}
 
   ///@{
@@ -322,11 +357,16 @@ protected:
   double SampleDistance = 0.0;
   int KernelSamples = 8;
   int MaximumNumberOfSlices = 4096;
-  int OcclusionImageSampleDistance = 4;
+  int OcclusionImageSampleDistance = 0;
   bool PrefilterOcclusionExtinction = true;
   int SlicesPerPass = 128;
   int SlicesPerOcclusionUpdate = 4;
-  int OcclusionMode = DISK_BLUR;
+  int NearFieldSlices = -1;
+  bool PreIntegration = true;
+  // This frame's occlusion resolution and near field (the automatic ones resolved).
+  int FrameOcclusionFactor = 1;
+  int FrameNearField = 0;
+  int OcclusionMode = STRAIGHT_LINES;
   bool DirectionalOcclusion = true;
   bool CaptureFloatImage = false;
   bool UseJittering = true;
@@ -356,6 +396,10 @@ private:
   // Whether every volume has the first one's grid and placement.
   bool VolumesAligned() const;
   bool UsesPrefilteredExtinction() const;
+  bool UsesPreIntegration() const;
+  /// Resolves the automatic occlusion resolution and near field for a frame.
+  void ChooseOcclusionResolution(
+    vtkRenderer* ren, vtkVolume* vol, const int size[2], double sampleDistance);
   // Whether occlusion passes run: occlusion on and a cone wider than 0.
   bool RunsOcclusionPasses() const;
   bool UpdateResources(vtkOpenGLRenderWindow* context, const int size[2], int occlusionFactor);

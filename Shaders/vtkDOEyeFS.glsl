@@ -32,6 +32,58 @@ uniform float jitterScale;      // 1: jittered slab offsets, 0: none
 uniform sampler3D visibilityStack;
 uniform vec2 stackScale; // fragment coordinate -> stack texture coordinate
 uniform float stackDepth;
+uniform vec2 coneSecants; // of two directions of equal solid angle in the cone
+#endif
+
+#ifdef DOVR_NEAR_FIELD
+// Near field (docs/model.md section 2.5): for the slices of one occlusion
+// update the stack holds the transmittance of what lies in front of the
+// update's first slab minus nearFieldLag slabs; the pixel's own ray supplies
+// the slabs from there to the sample at full resolution, the directions of
+// the cone differing only by their secants over so short a path. The ray
+// keeps the optical depth of its current update and of the previous four;
+// nearBlocks picks the nearFieldLag / occlusionStride of them in the near field.
+uniform float slicesBefore; // slabs before the group the near field reads
+uniform int occlusionStride;
+uniform vec4 nearBlocks;    // 1 for each previous update in the near field
+uniform vec4 nearBlocksEnd; // the same, one update fewer (from the update's end)
+#endif
+
+#if defined(DOVR_OCCLUSION) || defined(DOVR_VIEW_OCCLUSION)
+vec2 oneMinusExp(vec2 x)
+{
+  return mix(1.0 - exp(-x), x * (1.0 - x * (0.5 - x / 6.0)), lessThan(x, vec2(1.0e-3)));
+}
+
+// The light a slab of optical depth x (along the ray) sends to the eye, per
+// unit colour and per unit visibility in front of what the occlusion
+// buffers hold: within the slab the material in front of each point
+// occludes it too (docs/model.md section 2.2),
+//   integral_0^1 x exp(-x u) exp(-x u s) du = (1 - exp(-x (1 + s))) / (1 + s)
+// for a direction of secant s, averaged over the cone (s = 1 toward the
+// eye).
+vec2 slabEmission(float x)
+{
+#ifdef DOVR_OCCLUSION
+  return oneMinusExp(x * (1.0 + coneSecants)) / (1.0 + coneSecants);
+#else
+  return vec2(0.5 * oneMinusExp(2.0 * x));
+#endif
+}
+
+#ifdef DOVR_NEAR_FIELD
+// With a near field the stack holds the far field at the start and at the
+// end of the sample's update; each is completed by the near field from
+// there (one update longer from the start) and the two are blended by the
+// sample's place in the update, so nothing jumps where updates meet.
+float nearFieldEmission(float x, vec2 far, float nearFromStart, float nearFromEnd, float w)
+{
+  vec2 e = slabEmission(x);
+  vec2 start = e * exp(-nearFromStart * coneSecants);
+  vec2 end = e * exp(-nearFromEnd * coneSecants);
+  return 0.5 * mix(far.r * (start.x + start.y), far.g * (end.x + end.y), w);
+}
+#endif
 #endif
 
 #ifdef DOVR_SHADE
@@ -88,12 +140,12 @@ void keepNonNegative(float f0, float df, inout float lo, inout float hi)
 }
 
 // The part [lo, hi] of the pixel's ray (in slices from the group's first)
-// inside the group's slabs, the box, the kept side of every clipping plane
-// and in front of opaque geometry. Sample j stands for the slab t in
-// [j + offset - 1/2, j + offset + 1/2].
-void rayBounds(ivec2 pixel, vec3 texStep, float offset, out float lo, out float hi)
+// inside the group's slabs (and `before` slabs ahead of them), the box, the
+// kept side of every clipping plane and in front of opaque geometry. Sample
+// j stands for the slab t in [j + offset - 1/2, j + offset + 1/2].
+void rayBounds(ivec2 pixel, vec3 texStep, float offset, float before, out float lo, out float hi)
 {
-  lo = offset - 0.5;
+  lo = offset - 0.5 - before;
   hi = float(sliceCount) + offset - 0.5;
   for (int a = 0; a < 3; ++a)
   {
@@ -141,52 +193,112 @@ bool meetsOccupiedBlock(int first, int last, vec3 texStep, float offset)
 // Composites slices first..last of the group over `eye`, front to back. A
 // slab cut by a bound is sampled in the middle of what is left, with its
 // opacity over that length, so bounds between slices cost no accuracy (a
-// homogeneous block is exact with any slice count).
+// homogeneous block is exact with any slice count). With a near field,
+// slabs from first < 0 (the previous group's last ones) only add to the
+// optical depths of the updates in front of the sample.
 vec4 compositeSlices(vec4 eye, int first, int last, float lo, float hi, vec3 texStep,
   float rayLength, float offset, vec3 toViewer)
 {
+#ifdef DOVR_NEAR_FIELD
+  float current = 0.0;       // optical depth of this update's slabs so far
+  vec4 previous = vec4(0.0); // of the four updates before, latest first
+  // Slab j's place in its update (first >= -4 occlusionStride).
+  int phase = (first + 8 * occlusionStride) % occlusionStride - 1;
+#endif
+#ifdef DOVR_PREINTEGRATED_0
+  // The scalar at the front of the next slab: the back of the one before,
+  // or, after a jump, sampled where the jump lands.
+  float backScalar = scalar0(texturePosition + max(lo, float(first) + offset - 0.5) * texStep);
+#endif
   for (int j = first; j <= last; ++j)
   {
+#ifdef DOVR_NEAR_FIELD
+    if (++phase == occlusionStride)
+    {
+      phase = 0;
+      previous = vec4(current, previous.xyz); // a new update begins
+      current = 0.0;
+    }
+#endif
+    float depth = 0.0; // this slab's optical depth along the ray
     float t0 = max(lo, float(j) + offset - 0.5);
     float t1 = min(hi, float(j) + offset + 0.5);
-    if (t1 <= t0)
-    {
-      continue;
-    }
     vec3 p = texturePosition + 0.5 * (t0 + t1) * texStep;
-    if (!isOccupied(p))
+    if (t1 > t0 && !isOccupied(p))
     {
-      j += stepsInBlock(p, texStep); // empty block: jump to its exit
+      int skip = stepsInBlock(p, texStep); // empty block: jump to its exit
+#ifdef DOVR_NEAR_FIELD
+      // The empty slabs skipped may start new updates.
+      for (phase += skip; phase >= occlusionStride; phase -= occlusionStride)
+      {
+        previous = vec4(current, previous.xyz);
+        current = 0.0;
+      }
+#endif
+#ifdef DOVR_PREINTEGRATED_0
+      backScalar =
+        scalar0(texturePosition + max(lo, float(j + skip + 1) + offset - 0.5) * texStep);
+#endif
+      j += skip;
       continue;
     }
-#ifdef DOVR_CROPPING
-    if (!insideCropping(p))
+#ifdef DOVR_PREINTEGRATED_0
+    float front = backScalar;
+    if (t1 > t0)
     {
-      continue;
+      backScalar = scalar0(texturePosition + t1 * texStep);
     }
 #endif
-    vec3 g;
-    vec4 tf = classify(p, g);
-    if (tf.a > 0.0)
+    if (t1 > t0 && insideCropping(p))
     {
-      float alpha = oneMinusExp(tf.a * rayLength * (t1 - t0));
-      vec3 color = tf.rgb;
+      vec3 g = vec3(0.0);
+#ifdef DOVR_PREINTEGRATED_0
+      vec4 tf = classifySlab0(front, backScalar); // the slab from its two end scalars
 #ifdef DOVR_SHADE
-      color = shade(color, g, toViewer);
+      if (tf.a > 0.0)
+      {
+        g = shadingGradient0(p);
+      }
+#endif
+#else
+      vec4 tf = classify(p, g);
+#endif
+      depth = tf.a * rayLength * (t1 - t0);
+      if (tf.a > 0.0 && j >= 0)
+      {
+        float alpha = oneMinusExp(depth);
+        float emission = alpha; // without occlusion, the slab's own alpha
+        vec3 color = tf.rgb;
+#ifdef DOVR_SHADE
+        color = shade(color, g, toViewer);
 #endif
 #ifdef DOVR_OCCLUSION
-      color *= texture(visibilityStack,
-        vec3(gl_FragCoord.xy * stackScale, (float(j) + 0.5 + offset) / stackDepth)).r;
+        vec2 far = texture(visibilityStack,
+          vec3(gl_FragCoord.xy * stackScale, (float(j) + 0.5 + offset) / stackDepth)).rg;
+#ifndef DOVR_NEAR_FIELD
+        color *= far.r;
+#endif
 #endif
 #ifdef DOVR_VIEW_OCCLUSION
-      color *= 1.0 - eye.a; // ConeAngle 0: V is the transmittance toward the eye
+        color *= 1.0 - eye.a; // ConeAngle 0: V is the transmittance toward the eye
 #endif
-      eye += (1.0 - eye.a) * vec4(color * alpha, alpha);
-      if (eye.a >= terminationOpacity)
-      {
-        break;
+#ifdef DOVR_NEAR_FIELD
+        emission = nearFieldEmission(depth, far, current + dot(previous, nearBlocks),
+          current + dot(previous, nearBlocksEnd), (float(phase) + 0.5) / float(occlusionStride));
+#elif defined(DOVR_OCCLUSION) || defined(DOVR_VIEW_OCCLUSION)
+        vec2 e = slabEmission(depth);
+        emission = 0.5 * (e.x + e.y);
+#endif
+        eye += (1.0 - eye.a) * vec4(color * emission, alpha);
+        if (eye.a >= terminationOpacity)
+        {
+          break;
+        }
       }
     }
+#ifdef DOVR_NEAR_FIELD
+    current += depth;
+#endif
   }
   return eye;
 }
@@ -215,9 +327,14 @@ void main()
   float noise = fract(DOVR_JITTER_NOISE.x * fract(dot(gl_FragCoord.xy, DOVR_JITTER_NOISE.yz)));
   float offset = jitterScale * (noise - 0.5);
 
+#ifdef DOVR_NEAR_FIELD
+  float before = slicesBefore;
+#else
+  float before = 0.0;
+#endif
   float lo, hi;
-  rayBounds(pixel, texStep, offset, lo, hi);
-  int first = max(0, int(floor(lo - offset + 0.5)));
+  rayBounds(pixel, texStep, offset, before, lo, hi);
+  int first = max(-int(before), int(floor(lo - offset + 0.5)));
   int last = min(sliceCount - 1, int(ceil(hi - offset - 0.5)));
 #ifdef DOVR_OPEN_RAY_TEST
   if (!meetsOccupiedBlock(first, last, texStep, offset))

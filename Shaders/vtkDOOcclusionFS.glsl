@@ -25,7 +25,9 @@
 // an RGBA target.
 //
 // Outputs: the state targets first (1 for the disk, K/4 for the lines), then
-// one stack layer per slice of the update, where the eye pass reads V_m.
+// one stack layer per slice of the update, where the eye pass reads V_m; with
+// a near field (farFieldLag > 0) every layer gets the far field at the
+// update's start (r) and end (g) instead, which the eye pass blends.
 
 in vec3 texturePosition; // at the update's first slice
 in vec3 eyePosition;
@@ -36,6 +38,8 @@ uniform vec2 inverseBufferSize;
 uniform float sliceDepth;  // eye distance of the first slice
 uniform mat3 eyeToTexture; // linear part
 uniform int sliceCount;    // slices of this update that exist
+uniform int firstSlice;    // index of the update's first slice in the sweep
+uniform int farFieldLag;   // slabs the eye pass's near field adds (0: none)
 
 #ifdef DOVR_STRAIGHT_LINES
 //DOVR::Repeat<L> uniform sampler2D previousLines@L@;
@@ -48,14 +52,27 @@ uniform vec2 kernelScale;                  // disk radius in texture units (x, y
 uniform float occlusionPathScale;          // mean secant over the cone
 #endif
 
-// Optical depth of slice m's slab per unit path length.
-float slabDepth(vec3 p, int m)
+// Optical depth per unit path length of the slab slice m of the update
+// adds: with a near field, that of farFieldLag slices before it, so the
+// stack holds the far field alone (the eye pass adds the rest at full
+// resolution).
+// With pre-integration, `front` is the scalar at the slab's front and
+// becomes the one at its back.
+float slabDepth(vec3 start, vec3 texStep, int m, inout float front)
 {
-  if (m >= sliceCount || !isVisibleSample(p))
+  int slab = m - farFieldLag;
+  vec3 p = start + float(slab) * texStep;
+#ifdef DOVR_PREINTEGRATED_0
+  float sf = front;
+  front = scalar0(p + 0.5 * texStep);
+#endif
+  if (m >= sliceCount || firstSlice + slab < 0 || !isVisibleSample(p))
   {
     return 0.0;
   }
-#ifdef DOVR_PREFILTERED_EXTINCTION
+#if defined(DOVR_PREINTEGRATED_0)
+  return isOccupied(p) ? classifySlab0(sf, front).a : 0.0;
+#elif defined(DOVR_PREFILTERED_EXTINCTION)
   return prefilteredExtinction(p); // averaged over 2^3 voxels, against aliasing
 #else
   if (!isOccupied(p))
@@ -67,7 +84,28 @@ float slabDepth(vec3 p, int m)
 #endif
 }
 
+// The scalar at the front of the update's first slab (pre-integration).
+float firstFrontScalar(vec3 texStep)
+{
+#ifdef DOVR_PREINTEGRATED_0
+  return scalar0(texturePosition + (-float(farFieldLag) - 0.5) * texStep);
+#else
+  return 0.0;
+#endif
+}
+
 #ifdef DOVR_STRAIGHT_LINES
+// The mean over the directions of O_k = 1 - T_k.
+float meanOcclusion(float t[DOVR_LINE_DIRECTIONS])
+{
+  float sum = 0.0;
+  for (int k = 0; k < DOVR_LINE_DIRECTIONS; ++k)
+  {
+    sum += t[k];
+  }
+  return sum / float(DOVR_LINE_DIRECTIONS);
+}
+
 // Straight lines: each direction's O_k read where its line crossed the
 // previous update, grown slab by slab; outputs the K/4 state targets, then
 // V_m per slice.
@@ -75,19 +113,42 @@ void updateStraightLines(vec2 centre, vec3 texStep, float rayLength,
   out vec4 outputs[DOVR_OUTPUTS])
 {
   float t[DOVR_LINE_DIRECTIONS];
+  vec4 stored;
+  float front = firstFrontScalar(texStep);
+  float depth = 0.0; // the update's optical depth along the ray, with a near field
   //DOVR::Repeat<L> for (int c = 0; c < 4; ++c) t[4 * @L@ + c] = texture(previousLines@L@, centre + lineOffsets[4 * @L@ + c])[c];
   for (int m = 0; m < DOVR_OCCLUSION_STRIDE; ++m)
   {
-    float sum = 0.0;
-    for (int k = 0; k < DOVR_LINE_DIRECTIONS; ++k)
+    // With a near field, every slice of the update gets the far field at
+    // its start and its end (below); else its own visibility.
+    if (m == 0 || farFieldLag == 0)
     {
-      sum += t[k];
+      stored = vec4(1.0 - meanOcclusion(t));
     }
-    outputs[DOVR_STATE_TARGETS + m] = vec4(1.0 - sum / float(DOVR_LINE_DIRECTIONS));
-    float x = slabDepth(texturePosition + float(m) * texStep, m) * rayLength;
+    outputs[DOVR_STATE_TARGETS + m] = stored;
+    float x = slabDepth(texturePosition, texStep, m, front) * rayLength;
+    if (farFieldLag == 0)
+    {
+      for (int k = 0; k < DOVR_LINE_DIRECTIONS; ++k)
+      {
+        t[k] += (1.0 - t[k]) * oneMinusExp(x * lineSecants[k]);
+      }
+    }
+    else
+    {
+      depth += x; // only the update's end is stored: one factor per direction
+    }
+  }
+  if (farFieldLag > 0)
+  {
     for (int k = 0; k < DOVR_LINE_DIRECTIONS; ++k)
     {
-      t[k] += (1.0 - t[k]) * oneMinusExp(x * lineSecants[k]);
+      t[k] += (1.0 - t[k]) * oneMinusExp(depth * lineSecants[k]);
+    }
+    stored.g = 1.0 - meanOcclusion(t);
+    for (int m = 0; m < DOVR_OCCLUSION_STRIDE; ++m)
+    {
+      outputs[DOVR_STATE_TARGETS + m] = stored;
     }
   }
   for (int i = 0; i < DOVR_STATE_TARGETS; ++i)
@@ -106,13 +167,27 @@ void updateDiskBlur(vec2 centre, vec3 texStep, float rayLength, out vec4 outputs
     sum += texture(previousOcclusion, centre + kernelTaps[k] * kernelScale).r;
   }
   float occlusion = sum / float(DOVR_KERNEL_TAPS);
+  vec4 stored;
+  float front = firstFrontScalar(texStep);
   for (int m = 0; m < DOVR_OCCLUSION_STRIDE; ++m)
   {
-    outputs[1 + m] = vec4(1.0 - occlusion);
-    float x = slabDepth(texturePosition + float(m) * texStep, m) * rayLength * occlusionPathScale;
+    if (m == 0 || farFieldLag == 0)
+    {
+      stored = vec4(1.0 - occlusion);
+    }
+    outputs[1 + m] = stored;
+    float x = slabDepth(texturePosition, texStep, m, front) * rayLength * occlusionPathScale;
     occlusion += (1.0 - occlusion) * oneMinusExp(x);
   }
   outputs[0] = vec4(occlusion);
+  if (farFieldLag > 0)
+  {
+    stored.g = 1.0 - occlusion;
+    for (int m = 0; m < DOVR_OCCLUSION_STRIDE; ++m)
+    {
+      outputs[1 + m] = stored;
+    }
+  }
 }
 #endif
 

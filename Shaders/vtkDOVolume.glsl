@@ -7,6 +7,8 @@
 //                               2 components colour + opacity, 4 RGB + opacity)
 //   DOVR_TF2D_@V@              2D transfer function, scalar x gradient magnitude
 //   DOVR_GRADIENT_OPACITY_@V@  gradient opacity tables
+//   DOVR_PREINTEGRATED_@V@     slabs classified by their two end scalars
+//                               (one volume of one component, 1D function)
 // and for all volumes DOVR_GRADIENT (gradients computed), DOVR_MULTI (more
 // than one volume: each maps the frame's coordinates to its own and stops at
 // its own box) and, for volume 0 only, DOVR_BRICKS (the brick ladder's lines
@@ -212,3 +214,38 @@ vec4 classify@V@(vec3 p, out vec3 g)
 #endif
   return vec4(color, extinction);
 }
+
+#ifdef DOVR_PREINTEGRATED_@V@
+uniform sampler2D preintegratedTable@V@; // (front, back scalar): mean colour, mean extinction
+uniform vec2 scalarToPreintegrated@V@;   // either axis: s * x + y
+
+// The normalised scalar at frame position p (NaN where the voxels are).
+float scalar@V@(vec3 p)
+{
+  return sampleVolume@V@(p).r;
+}
+
+// Colour and extinction of a slab whose scalar runs linearly from sf at its
+// front to sb at its back (Engel, Kraus and Ertl 2001): the means over the
+// scalars it crosses, so a thin layer between two samples is not missed.
+vec4 classifySlab@V@(float sf, float sb)
+{
+  if (isnan(sf) || isnan(sb))
+  {
+    return vec4(0.0);
+  }
+  vec4 tf = texture(preintegratedTable@V@,
+    vec2(sf, sb) * scalarToPreintegrated@V@.x + scalarToPreintegrated@V@.y);
+  return vec4(tf.rgb, tf.a * extinctionScale@V@.x);
+}
+
+#ifdef DOVR_GRADIENT
+// The shading gradient at p, in index units.
+vec3 shadingGradient@V@(vec3 p)
+{
+  vec4 gx, gy, gz;
+  indexGradients@V@(p, gx, gy, gz);
+  return finiteGradient(vec3(gx.x, gy.x, gz.x));
+}
+#endif
+#endif

@@ -271,6 +271,8 @@ void PrintSettings(vtkVolumeMapper* mapper, vtkDirectionalOcclusionVolumeMapper*
                    : "disk-blur")
             << " occlusion-image-sample-distance=" << m->GetOcclusionImageSampleDistance()
             << " slices-per-occlusion-update=" << m->GetSlicesPerOcclusionUpdate()
+            << " near-field=" << m->GetNearFieldSlices()
+            << " preintegration=" << onOff(m->GetPreIntegration())
             << " jittering=" << onOff(m->GetUseJittering())
             << " occlusion-prefilter=" << onOff(m->GetPrefilterOcclusionExtinction())
             << " early-ray-termination=" << onOff(m->GetEarlyRayTermination())
@@ -283,7 +285,10 @@ void PrintSettings(vtkVolumeMapper* mapper, vtkDirectionalOcclusionVolumeMapper*
             << " pixel-slices=" << Format("%.0f", m->GetLastRenderStatistics().PixelSlices)
             << " skipped-slices=" << m->GetLastRenderStatistics().SkippedSlices
             << " empty-blocks=" << m->GetLastRenderStatistics().EmptyBlocks
-            << " lod-factor=" << Format("%g", m->GetLastRenderStatistics().LODFactor) << std::endl;
+            << " lod-factor=" << Format("%g", m->GetLastRenderStatistics().LODFactor)
+            << " occlusion-texel=" << m->GetLastRenderStatistics().OcclusionImageSampleDistance
+            << " near-field-slabs=" << m->GetLastRenderStatistics().NearFieldSlices
+            << " pre-integrated=" << onOff(m->GetLastRenderStatistics().PreIntegrated) << std::endl;
 }
 
 int Run(const Options& opt)
@@ -339,6 +344,8 @@ int Run(const Options& opt)
         : vtkDirectionalOcclusionVolumeMapper::DISK_BLUR);
     m->SetOcclusionImageSampleDistance(opt.OcclusionImageSampleDistance);
     m->SetSlicesPerOcclusionUpdate(opt.SlicesPerOcclusionUpdate);
+    m->SetNearFieldSlices(opt.NearFieldSlices);
+    m->SetPreIntegration(opt.PreIntegration);
     m->SetUseJittering(opt.Jittering);
     m->SetPrefilterOcclusionExtinction(opt.OcclusionPrefilter);
     m->SetEarlyRayTermination(opt.EarlyRayTermination);

@@ -46,20 +46,31 @@ Mapper
   --sample-distance D slice/sample spacing in world units, >= 0; 0 or absent:
                       the smallest voxel spacing
   --cone-angle DEG    occlusion cone half-angle, 0..89 (default 30; do only)
-  --kernel N          cone-kernel taps, 1..64 (default 8; do only)
+  --kernel N          cone directions (straight-lines: rounded up to a
+                      multiple of 4, at most 16) or disk taps (disk-blur),
+                      1..64 (default 8; do only)
   --no-occlusion      plain emission-absorption compositing (do only)
-  --occlusion-mode M  disk-blur (default): Schott et al.'s recursive disk
-                      blur. straight-lines: one transmittance per cone
+  --occlusion-mode M  straight-lines (default): one transmittance per cone
                       direction, followed along straight lines (converges
-                      to the model); --kernel then counts directions,
-                      rounded up to a multiple of 4, at most 16 (do only)
+                      to the model). disk-blur: Schott et al.'s recursive
+                      disk blur, the default before (do only)
+  --no-preintegration classify each slab at its middle instead of from the
+                      scalars at its two ends (default on; do only)
+  --old-defaults      the mapper's defaults before issue 12 (disk-blur,
+                      --occlusion-image-sample-distance 4, --near-field 0,
+                      --no-preintegration), to compare; later options
+                      still apply (do only)
   --occlusion-image-sample-distance N
-                      pixels between two occlusion samples, 1..8
-                      (default 4; do only)
+                      pixels between two occlusion samples, 0..8 (default
+                      0: automatic, an occlusion texel about 2.5 voxels
+                      wide; do only)
   --slices-per-occlusion-update N
                       slices one occlusion update spans, 1..7 (default 4;
                       1 is the paper's update). straight-lines with D
                       directions allows at most 8 - D/4 (do only)
+  --near-field N      slabs in front of each sample whose occlusion the eye
+                      pass adds at full resolution, -1..32 (0: none; default
+                      -1: automatic, an occlusion texel's width; do only)
   --no-jittering      no per-pixel sample offset (default on; do only)
   --no-occlusion-prefilter
                       with --occlusion-image-sample-distance above 1, the
@@ -400,12 +411,28 @@ Options ParseCommandLine(int argc, const char* const argv[])
     }
     else if (arg == "--occlusion-image-sample-distance")
     {
-      opt.OcclusionImageSampleDistance = ToInt(arg, value(), 1, 8);
+      opt.OcclusionImageSampleDistance = ToInt(arg, value(), 0, 8);
       ++i;
     }
     else if (arg == "--slices-per-occlusion-update")
     {
       opt.SlicesPerOcclusionUpdate = ToInt(arg, value(), 1, 7);
+      ++i;
+    }
+    else if (arg == "--no-preintegration")
+    {
+      opt.PreIntegration = false;
+    }
+    else if (arg == "--old-defaults")
+    {
+      opt.OcclusionMode = "disk-blur";
+      opt.OcclusionImageSampleDistance = 4;
+      opt.NearFieldSlices = 0;
+      opt.PreIntegration = false;
+    }
+    else if (arg == "--near-field")
+    {
+      opt.NearFieldSlices = ToInt(arg, value(), -1, 32);
       ++i;
     }
     else if (arg == "--no-jittering")

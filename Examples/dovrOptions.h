@@ -56,9 +56,11 @@ struct Options
   int Frames = 0;
   bool Interactive = false;
   // The do mapper's knobs (vtkDirectionalOcclusionVolumeMapper.h).
-  std::string OcclusionMode = "disk-blur"; // or "straight-lines"
-  int OcclusionImageSampleDistance = 4;
+  std::string OcclusionMode = "straight-lines"; // or "disk-blur"
+  int OcclusionImageSampleDistance = 0;
   int SlicesPerOcclusionUpdate = 4;
+  int NearFieldSlices = -1;
+  bool PreIntegration = true;
   bool Jittering = true;
   bool OcclusionPrefilter = true;
   bool EarlyRayTermination = true;

@@ -174,15 +174,24 @@ expect() { # description lines name=value...
   if [[ -z "${bad}" && -n "${lines}" ]]; then report ok "${what}"; else report fail "${what}" "${bad:-no settings printed}"; fi
 }
 defaults="$(settings --tf "${d}/opaque.tf")"
-expect "defaults as documented" "${defaults}" occlusion-mode=disk-blur \
-  occlusion-image-sample-distance=4 slices-per-occlusion-update=4 jittering=on \
-  occlusion-prefilter=on early-ray-termination=on empty-space-skipping=on tight-slicing=on lod=on
-set_all="$(settings --tf "${d}/opaque.tf" --occlusion-mode straight-lines --kernel 8 \
-  --slices-per-occlusion-update 6 --occlusion-image-sample-distance 2 --no-jittering \
-  --no-occlusion-prefilter --no-early-ray-termination --no-empty-space-skipping --no-tight-slicing --no-lod)"
-expect "every option reaches the mapper" "${set_all}" occlusion-mode=straight-lines kernel=8 \
-  occlusion-image-sample-distance=2 slices-per-occlusion-update=6 jittering=off \
-  occlusion-prefilter=off early-ray-termination=off empty-space-skipping=off tight-slicing=off lod=off
+expect "defaults as documented" "${defaults}" occlusion-mode=straight-lines \
+  occlusion-image-sample-distance=0 slices-per-occlusion-update=4 near-field=-1 \
+  preintegration=on jittering=on occlusion-prefilter=on early-ray-termination=on \
+  empty-space-skipping=on tight-slicing=on lod=on
+set_all="$(settings --tf "${d}/opaque.tf" --occlusion-mode disk-blur --kernel 8 \
+  --slices-per-occlusion-update 6 --occlusion-image-sample-distance 2 --near-field 8 \
+  --no-preintegration --no-jittering --no-occlusion-prefilter --no-early-ray-termination \
+  --no-empty-space-skipping --no-tight-slicing --no-lod)"
+expect "every option reaches the mapper" "${set_all}" occlusion-mode=disk-blur kernel=8 \
+  occlusion-image-sample-distance=2 slices-per-occlusion-update=6 near-field=8 \
+  preintegration=off jittering=off occlusion-prefilter=off early-ray-termination=off \
+  empty-space-skipping=off tight-slicing=off lod=off
+expect "--old-defaults: the defaults before issue 12" \
+  "$(settings --tf "${d}/opaque.tf" --old-defaults)" occlusion-mode=disk-blur \
+  occlusion-image-sample-distance=4 near-field=0 preintegration=off
+# (the near field spans whole updates: 8 slabs are two of 6)
+expect "the frame uses what was set" "${set_all}" occlusion-texel=2 near-field-slabs=12 \
+  pre-integrated=off
 
 # ... and changes what the mapper does (its counters of the last frame).
 more() { # description name lines-a lines-b: a's value > b's
@@ -215,21 +224,32 @@ picture() { # name args...
     -o "${out}/${name}.png" "$@" >/dev/null 2>&1
 }
 mkdir -p "${out}"
-picture default
-for option in "--occlusion-mode straight-lines" "--occlusion-image-sample-distance 1" \
-  "--no-jittering" "--no-occlusion-prefilter"; do
-  # shellcheck disable=SC2086 # the option and its value are two words
-  picture changed ${option}
-  if [[ -s "${out}/default.png" && -s "${out}/changed.png" ]] &&
-    ! cmp -s "${out}/default.png" "${out}/changed.png"; then
-    report ok "${option} changes the picture"
+differs() { # description "options a" "options b": the two pictures differ
+  # shellcheck disable=SC2086 # each string is several words
+  picture a $2
+  # shellcheck disable=SC2086
+  picture b $3
+  if [[ -s "${out}/a.png" && -s "${out}/b.png" ]] && ! cmp -s "${out}/a.png" "${out}/b.png"; then
+    report ok "$1 changes the picture"
   else
-    report fail "${option} changes the picture" "same picture as the default (or none)"
+    report fail "$1 changes the picture" "same picture either way (or none)"
   fi
+}
+for option in "--occlusion-mode disk-blur" "--occlusion-image-sample-distance 4" \
+  "--no-jittering" "--no-preintegration" "--old-defaults"; do
+  differs "${option}" "" "${option}"
 done
+# The near field and the prefilter matter where the occlusion is coarse;
+# the prefilter only for slabs classified at their middle.
+differs "--near-field 0" "--occlusion-image-sample-distance 4" \
+  "--occlusion-image-sample-distance 4 --near-field 0"
+far=(--occlusion-image-sample-distance 4 --near-field 0 --no-preintegration)
+differs "--no-occlusion-prefilter" "${far[*]}" "${far[*]} --no-occlusion-prefilter"
 
 # Out of range: command-line errors, not clamped.
-bad 2 "--occlusion-image-sample-distance 0" "${d}/block.mhd" --occlusion-image-sample-distance 0 "${o[@]}"
+bad 2 "--occlusion-image-sample-distance -1" "${d}/block.mhd" --occlusion-image-sample-distance -1 "${o[@]}"
+bad 2 "--near-field -2" "${d}/block.mhd" --near-field -2 "${o[@]}"
+bad 2 "--near-field 33" "${d}/block.mhd" --near-field 33 "${o[@]}"
 bad 2 "--occlusion-image-sample-distance 9" "${d}/block.mhd" --occlusion-image-sample-distance 9 "${o[@]}"
 bad 2 "--slices-per-occlusion-update 0" "${d}/block.mhd" --slices-per-occlusion-update 0 "${o[@]}"
 bad 2 "--slices-per-occlusion-update 8" "${d}/block.mhd" --slices-per-occlusion-update 8 "${o[@]}"

@@ -62,7 +62,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   bool good = in(opt.Width, 1, 16384) && in(opt.Height, 1, 16384) && in(opt.ConeAngle, 0, 89) &&
     in(opt.SampleDistance, 0, 1e30) && in(opt.Kernel, 1, 64) && in(opt.Zoom, 1e-3, 1e3) &&
     std::isfinite(opt.Azimuth) && std::isfinite(opt.Elevation) &&
-    in(opt.OcclusionImageSampleDistance, 1, 8) && in(opt.SlicesPerOcclusionUpdate, 1, 7) &&
+    in(opt.OcclusionImageSampleDistance, 0, 8) && in(opt.SlicesPerOcclusionUpdate, 1, 7) &&
+    in(opt.NearFieldSlices, -1, 32) &&
     (opt.OcclusionMode == "disk-blur" || opt.OcclusionMode == "straight-lines") &&
     (opt.Mapper == "do" || opt.Mapper == "raycast" || opt.Mapper == "raycast-shadows") &&
     !(opt.Frames > 0 && opt.Interactive) && in(opt.Frames, 0, 100000) &&

@@ -69,6 +69,7 @@ struct Options
   std::vector<std::string> Scenes = { "ct", "mri", "ml" };
   bool Quick = false;
   bool Budget = false;
+  std::string Configs; // --configs: these knob sets only
 };
 
 // One occlusion configuration of the error budget.
@@ -81,6 +82,8 @@ struct Knobs
   double SpacingOverH = 1.0;
   bool Jitter = true;
   bool Prefilter = true;
+  int NearField = 0;
+  bool Preintegration = false;
 
   std::string Text() const
   {
@@ -90,9 +93,64 @@ struct Knobs
       << this->Samples << " f=" << this->Factor << " S=" << this->Stride
       << " ds=" << this->SpacingOverH << "h" << (this->Jitter ? "" : " no-jitter")
       << (this->Prefilter ? "" : " no-prefilter");
+    if (this->NearField > 0)
+    {
+      s << " near=" << this->NearField;
+    }
+    if (this->Preintegration)
+    {
+      s << " preintegrated";
+    }
     return s.str();
   }
 };
+
+// Knob sets from "lines|disk,N,fF,SS,dsR[,nfK][,nopre][,nojit]" separated by
+// ';' (unnamed items keep the defaults); false on a bad item.
+bool ParseConfigs(const std::string& text, std::vector<std::pair<std::string, Knobs>>& rows)
+{
+  std::istringstream entries(text);
+  std::string entry;
+  while (std::getline(entries, entry, ';'))
+  {
+    Knobs k;
+    std::istringstream items(entry);
+    std::string item;
+    while (std::getline(items, item, ','))
+    {
+      try
+      {
+        if (item == "lines")
+          k.Mode = vtkDirectionalOcclusionVolumeMapper::STRAIGHT_LINES;
+        else if (item == "disk")
+          k.Mode = vtkDirectionalOcclusionVolumeMapper::DISK_BLUR;
+        else if (item == "nopre")
+          k.Prefilter = false;
+        else if (item == "nojit")
+          k.Jitter = false;
+        else if (item == "pi")
+          k.Preintegration = true;
+        else if (item.rfind("nf", 0) == 0)
+          k.NearField = std::stoi(item.substr(2));
+        else if (item.rfind("ds", 0) == 0)
+          k.SpacingOverH = std::stod(item.substr(2));
+        else if (item[0] == 'f')
+          k.Factor = std::stoi(item.substr(1));
+        else if (item[0] == 'S')
+          k.Stride = std::stoi(item.substr(1));
+        else
+          k.Samples = std::stoi(item);
+      }
+      catch (const std::exception&)
+      {
+        std::cerr << "dovr-accuracy-bench: error: bad --configs item '" << item << "'\n";
+        return false;
+      }
+    }
+    rows.push_back({ entry, k });
+  }
+  return !rows.empty();
+}
 
 // The budget's rows: what changes, from which end, and the knobs.
 std::vector<std::pair<std::string, Knobs>> BudgetRows()
@@ -152,7 +210,10 @@ std::vector<std::pair<std::string, Knobs>> BudgetRows()
 
 struct Scene
 {
-  std::string Name;
+  std::string Name;   // as given: base, then "-below" and/or "-45"
+  std::string Base;   // ct, mri, brain or ml
+  bool Below = false; // the heads seen from below (the chin, the teeth)
+  double ConeAngle = 30.0;
   vtkSmartPointer<vtkImageData> Image;
   vtkNew<vtkVolumeProperty> Property;
   double Spacing = 1.0; // smallest voxel spacing: the default slice spacing h
@@ -172,9 +233,39 @@ std::string DataDirectory()
   return dovr::DataDirectory();
 }
 
-bool MakeScene(const std::string& name, Scene& scene, std::string& error)
+bool MakeScene(const std::string& sceneName, Scene& scene, std::string& error)
 {
-  scene.Name = name;
+  scene.Name = sceneName;
+  std::string name = sceneName;
+  for (;;)
+  {
+    const size_t dash = name.rfind('-');
+    if (dash == std::string::npos)
+    {
+      break;
+    }
+    const std::string modifier = name.substr(dash + 1);
+    if (modifier == "below")
+    {
+      scene.Below = true;
+    }
+    else if (modifier == "45")
+    {
+      scene.ConeAngle = 45.0;
+    }
+    else
+    {
+      error = "unknown scene modifier '" + modifier + "' in '" + sceneName + "' (below, 45)";
+      return false;
+    }
+    name = name.substr(0, dash);
+  }
+  scene.Base = name;
+  if (name != "ml" && name != "ct" && name != "mri" && name != "brain")
+  {
+    error = "unknown scene '" + name + "' (ct, mri, brain, ml)";
+    return false;
+  }
   if (name == "ml")
   {
     scene.Image = dovr::MakeMarschnerLobb(41); // docs/model.md section 5
@@ -194,8 +285,9 @@ bool MakeScene(const std::string& name, Scene& scene, std::string& error)
     scene.Property->SetScalarOpacityUnitDistance(scene.Spacing);
     return true;
   }
-  const std::string path =
-    DataDirectory() + (name == "ct" ? "/cranium_ct.mhd" : "/mri_head_t1.nii.gz");
+  const std::string path = DataDirectory() +
+    (name == "ct" ? "/cranium_ct.mhd"
+                  : (name == "brain" ? "/brainsmall.mhd" : "/mri_head_t1.nii.gz"));
   scene.Image = dovr::ReadVolume(path, error);
   if (!scene.Image)
   {
@@ -212,19 +304,24 @@ bool MakeScene(const std::string& name, Scene& scene, std::string& error)
 }
 
 // The view every method and the reference share.
-void SetCamera(vtkRenderer* renderer, const std::string& scene)
+void SetCamera(vtkRenderer* renderer, const Scene& scene)
 {
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->SetFocalPoint(0, 0, 0);
-  if (scene == "ml")
+  camera->SetViewUp(0, 0, 1);
+  if (scene.Base == "ml")
   {
     camera->SetPosition(0.6, -1.0, 0.8);
   }
+  else if (scene.Below)
+  {
+    camera->SetPosition(0, 0.3, -1); // from under the chin, the face up
+    camera->SetViewUp(0, 1, 0);
+  }
   else
   {
-    camera->SetPosition(0, 1, 0); // CT and MRI heads: the face looks toward +y
+    camera->SetPosition(0, 1, 0); // the heads: the face looks toward +y
   }
-  camera->SetViewUp(0, 0, 1);
   camera->SetViewAngle(30);
   renderer->ResetCamera();
   camera->Zoom(1.3);
@@ -368,6 +465,11 @@ int main(int argc, char* argv[])
     {
       opt.Quick = true;
     }
+    else if (a == "--configs")
+    {
+      opt.Configs = next();
+      opt.Budget = true;
+    }
     else if (a == "--budget")
     {
       opt.Budget = true;
@@ -402,18 +504,18 @@ int main(int argc, char* argv[])
     const double h = scene.Spacing;
     vtkNew<vtkDirectionalOcclusionVolumeMapper> mapper;
     mapper->SetInputData(scene.Image);
-    mapper->SetConeAngle(30.0);
+    mapper->SetConeAngle(scene.ConeAngle);
     vtkNew<vtkVolume> volume;
     volume->SetMapper(mapper);
     volume->SetProperty(scene.Property);
     renderer->RemoveAllViewProps();
     renderer->AddVolume(volume);
-    SetCamera(renderer, name);
+    SetCamera(renderer, scene);
     window->Render(); // positions the headlight for the reference
 
     // References: DO (cone 30) and plain compositing (V = 1).
     dovr::ReferenceSettings ref;
-    ref.ConeAngle = 30.0;
+    ref.ConeAngle = scene.ConeAngle;
     ref.ViewStep = h / 4;
     ref.ShadowStep = h / 2;
     ref.Directions = opt.Quick ? 16 : 128;
@@ -469,13 +571,28 @@ int main(int argc, char* argv[])
     };
     if (opt.Budget)
     {
-      for (const auto& row : BudgetRows())
+      std::vector<std::pair<std::string, Knobs>> rows;
+      if (opt.Configs.empty())
+      {
+        rows = BudgetRows();
+      }
+      else if (!ParseConfigs(opt.Configs, rows))
+      {
+        return 2;
+      }
+      for (const auto& row : rows)
       {
         const Knobs& k = row.second;
         configure(k.Mode, k.Samples, k.Factor, k.Stride);
         mapper->SetUseJittering(k.Jitter);
         mapper->SetPrefilterOcclusionExtinction(k.Prefilter);
-        measureDO(row.first, k.Text(), k.SpacingOverH * h, false);
+        mapper->SetNearFieldSlices(k.NearField);
+        mapper->SetPreIntegration(k.Preintegration);
+        // --configs: an error map (and the image) of every row.
+        const std::string map = opt.Configs.empty()
+          ? std::string()
+          : "errormap-" + name + "-" + std::to_string(&row - rows.data()) + ".png";
+        measureDO(row.first, k.Text(), k.SpacingOverH * h, false, map);
       }
       mapper->SetUseJittering(true);
       mapper->PrefilterOcclusionExtinctionOn();

@@ -48,15 +48,16 @@
                          label="Occlusion Mode"
                          command="SetOcclusionMode"
                          number_of_elements="1"
-                         default_values="0">
+                         default_values="1">
         <EnumerationDomain name="enum">
           <Entry text="Disk Blur" value="0" />
           <Entry text="Straight Lines" value="1" />
         </EnumerationDomain>
         <Documentation>
-          Disk Blur: Schott's recursive blur of the occlusion buffer by a disk
-          kernel from slice to slice. Straight Lines: one transmittance per cone
-          direction along straight lines, which converges to the model.
+          Straight Lines (default): one transmittance per cone direction along
+          straight lines, which converges to the model. Disk Blur: Schott's
+          recursive blur of the occlusion buffer by a disk kernel from slice
+          to slice (faster by a little, biased).
         </Documentation>
       </IntVectorProperty>
 

@@ -4,8 +4,8 @@
 //   integral (V = 1) within RMSE 0.01, and halving the slice spacing halves
 //   the error at least roughly;
 // - the straight-line occlusion mode (full resolution, every slice, 16
-//   directions) converges toward the reference DO solution as the slices get
-//   finer, ending under RMSE 0.01;
+//   directions) is within RMSE 0.004 of the reference DO solution at h, h/2
+//   and h/4;
 // - on a plate in front of a glowing backdrop (where the cone's halo is the
 //   whole signal), the straight lines still converge, while Schott's disk blur
 //   does not: its spread shrinks like sqrt(ds), so finer slices lose the halo
@@ -75,9 +75,13 @@ int TestDOAgainstReference(int, char*[])
   std::cout << "disk blur (16 taps, full resolution) vs reference: RMSE " << disk[0] << ", "
             << disk[1] << " at h/2, h/4\n";
 
-  if (!(lines[2] < lines[0]) || !(lines[2] < 0.01))
+  // With each slab's own occlusion of its emission (docs/model.md (8a)) the
+  // slab error of this smooth ball is gone already at h: what is left
+  // (about 2e-3) is 16 directions against the reference's 64 and the
+  // bilinear reads of the lines. The halo scene below shows the convergence.
+  if (!(std::max({ lines[0], lines[1], lines[2] }) < 0.004))
   {
-    return dovrTest::Fail("the straight-line mode does not converge to the reference");
+    return dovrTest::Fail("the straight-line mode is not at the reference");
   }
 
   // The halo scene.
@@ -123,6 +127,22 @@ int TestDOAgainstReference(int, char*[])
   if (!(haloLines[1] < haloLines[0]) || !(haloLines[1] < haloDisk[1]))
   {
     return dovrTest::Fail("on the halo scene the straight lines do not beat the disk blur");
+  }
+  // The gap between plate and backdrop is empty: its straight-line updates
+  // are skipped and their shifts added to the next one's, which leaves out
+  // the blur of one bilinear read per skipped update. That must not take
+  // the picture farther from the model.
+  halo.Mapper->EmptySpaceSkippingOff();
+  const double unskipped = haloError(L, hp / 4);
+  halo.Mapper->EmptySpaceSkippingOn();
+  const double skipped = haloError(L, hp / 4);
+  const int skippedUpdates = halo.Mapper->GetLastRenderStatistics().SkippedOcclusionUpdates;
+  std::cout << "halo scene, straight lines at h/4: RMSE " << skipped << " with " << skippedUpdates
+            << " updates over the gap skipped, " << unskipped << " without skipping\n";
+  if (!(skippedUpdates > 0) || !(skipped <= unskipped + 1e-4))
+  {
+    return dovrTest::Fail("skipping the empty gap's occlusion updates moves the picture away "
+                          "from the reference");
   }
   return EXIT_SUCCESS;
 }

@@ -150,6 +150,9 @@ int TestDOComponentsAndVolumes(int, char*[])
   {
     dovrTest::Scene scene(ball, Size, Size);
     scene.Mapper->SetOcclusionImageSampleDistance(1);
+    // Multi-component input classifies slabs at their middle: so must the
+    // one-component picture it is compared with.
+    scene.Mapper->PreIntegrationOff();
     ApplyRamp(scene.Property, 0, 0.5, 0.05);
     scene.Renderer->ResetCamera();
     scene.Renderer->GetActiveCamera()->Azimuth(20.0);
@@ -163,6 +166,7 @@ int TestDOComponentsAndVolumes(int, char*[])
   {
     dovrTest::Scene scene(image, Size, Size);
     scene.Mapper->SetOcclusionImageSampleDistance(1);
+    scene.Mapper->PreIntegrationOff();
     set(scene.Property);
     scene.Renderer->GetActiveCamera()->DeepCopy(camera);
     scene.Renderer->ResetCameraClippingRange();

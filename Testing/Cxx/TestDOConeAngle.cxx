@@ -1,8 +1,8 @@
 // Two properties of the cone:
 // 1. ConeAngle 0 is a hard occlusion along the view ray. With white emission the
 //    model then gives C = integral sigma T^2 = (1 - T^2) / 2 = A - A^2 / 2 at
-//    every pixel, whatever the material's distribution; the slicer must agree
-//    when its slices are fine.
+//    every pixel, whatever the material's distribution; the slicer agrees
+//    within 2e-3 at the volume's spacing and at half of it.
 // 2. A wide cone softens occlusion: beside the silhouette of an opaque plate in
 //    front of a glowing backdrop, the backdrop darkens (a halo) that ConeAngle
 //    0 does not show.
@@ -34,13 +34,12 @@ int TestDOConeAngle(int, char*[])
     }
     std::cout << "cone 0: largest |C - (A - A^2/2)| " << worst[0] << " at spacing h, " << worst[1]
               << " at h/2\n";
-    if (worst[1] > 0.02)
+    // Each slab's emission is occluded by its own material too (docs/model.md
+    // (8a)), so the identity holds slab by slab: what is left is the ball's
+    // variation inside a slab, at either spacing.
+    if (std::max(worst[0], worst[1]) > 2e-3)
     {
       return dovrTest::Fail("ConeAngle 0 is not the hard occlusion of the model");
-    }
-    if (!(worst[1] < 0.75 * worst[0]))
-    {
-      return dovrTest::Fail("halving the slice spacing did not reduce the error");
     }
   }
 

@@ -1,7 +1,8 @@
-// PrefilterOcclusionExtinction: with coarse occlusion (f = 4) turning the
-// 2^3-voxel extinction average off must change the picture (the occlusion
-// passes then point-sample), and at full resolution (f = 1, where no
-// prefilter runs) it must change nothing.
+// PrefilterOcclusionExtinction: with coarse occlusion (f = 4) and slabs
+// classified at their middle (PreIntegration off), turning the 2^3-voxel
+// extinction average off must change the picture (the occlusion passes then
+// point-sample); at full resolution (f = 1, where no prefilter runs), and
+// with pre-integrated slabs (which take precedence), it must change nothing.
 #include "dovrTestScene.h"
 
 #include "vtkFloatArray.h"
@@ -38,7 +39,20 @@ int TestDOPrefilterSwitch(int, char*[])
   scene.Renderer->ResetCamera();
   dovrTest::ErrorCatcher catcher(scene.Mapper);
 
+  // Pre-integrated slabs (the default for one component and a 1D function)
+  // take precedence: the occlusion passes then pre-integrate as the eye
+  // pass does, and the prefilter is not used.
   scene.Mapper->SetOcclusionImageSampleDistance(4);
+  const std::vector<float> preintegratedOn = Capture(scene);
+  scene.Mapper->PrefilterOcclusionExtinctionOff();
+  const std::vector<float> preintegratedOff = Capture(scene);
+  scene.Mapper->PrefilterOcclusionExtinctionOn();
+  const double preintegrated = dovrTest::MaxDifference(preintegratedOn, preintegratedOff);
+  dovrTest::Check(failures, "f=4, pre-integrated: the switch changes nothing",
+    preintegrated == 0.0 && scene.Mapper->GetLastRenderStatistics().PreIntegrated,
+    "largest difference " + std::to_string(preintegrated));
+
+  scene.Mapper->PreIntegrationOff();
   const std::vector<float> coarseOn = Capture(scene);
   scene.Mapper->PrefilterOcclusionExtinctionOff();
   const std::vector<float> coarseOff = Capture(scene);

@@ -7,7 +7,14 @@
 // - an opaque volume stops early: slices are skipped once every ray has
 //   reached the termination opacity, and the picture changes by less than
 //   what was left (1 - 0.998);
-// - ConeAngle 0 and DirectionalOcclusion off run no occlusion passes.
+// - ConeAngle 0 and DirectionalOcclusion off run no occlusion passes;
+// - between a plate and a backdrop (the cone's halo is the whole signal),
+//   straight-line occlusion updates over the empty gap are skipped, and so
+//   are eye passes of empty groups; the picture differs from the unskipped
+//   one by RMSE < 2e-3 (1% of its mean), the numerical blur of one bilinear
+//   read per skipped update, which TestDOAgainstReference shows takes it
+//   closer to the model; the eye passes' skipping changes nothing; the disk
+//   blur skips no update.
 #include "dovrTestScene.h"
 
 #include "vtkPlane.h"
@@ -156,5 +163,51 @@ int TestDOSkipping(int, char*[])
   Check("occlusion passes", wide > 0 && cone0 == 0 && off == 0,
     std::to_string(wide) + " at 30 degrees, " + std::to_string(cone0) + " at 0, " +
       std::to_string(off) + " with occlusion off");
+
+  // The empty gap between a plate and its backdrop, in perspective.
+  {
+    auto plate = dovrTest::MakePlateAndBackdrop(48, 0.2, 1.0f);
+    dovrTest::Scene halo(plate, 64, 64);
+    dovrTest::ApplyWhite(halo.Property, 1.0, 1.0);
+    vtkCamera* camera = halo.Renderer->GetActiveCamera();
+    camera->SetFocalPoint(0.0, 0.0, 0.0);
+    camera->SetPosition(0.0, 0.0, 3.0);
+    camera->SetViewUp(0.0, 1.0, 0.0);
+    halo.Renderer->ResetCamera();
+    halo.Mapper->SetSlicesPerPass(8);
+    halo.Mapper->SetSampleDistance(1.0 / 94);
+    vtkDirectionalOcclusionVolumeMapper* hm = halo.Mapper;
+    const std::vector<float> skipping = halo.RenderFloat();
+    const vtkDORenderStatistics on = hm->GetLastRenderStatistics();
+    hm->EmptySpaceSkippingOff();
+    const std::vector<float> full = halo.RenderFloat();
+    const vtkDORenderStatistics offStats = hm->GetLastRenderStatistics();
+    hm->EmptySpaceSkippingOn();
+    double sum = 0.0;
+    for (size_t i = 0; i < full.size(); ++i)
+    {
+      sum += (skipping[i] - full[i]) * (skipping[i] - full[i]);
+    }
+    const double rmse = std::sqrt(sum / std::max<size_t>(1, full.size()));
+    double mean = 0.0;
+    for (size_t i = 0; i < full.size(); i += 4)
+    {
+      mean += full[i];
+    }
+    mean /= std::max<size_t>(1, full.size() / 4);
+    hm->SetOcclusionModeToDiskBlur();
+    halo.Window->Render();
+    const int diskSkipped = hm->GetLastRenderStatistics().SkippedOcclusionUpdates;
+    Check("occlusion updates over the empty gap",
+      on.SkippedOcclusionUpdates > 1 && on.SkippedEyePasses > 0 &&
+        offStats.SkippedOcclusionUpdates == 0 && offStats.SkippedEyePasses == 0 &&
+        on.OcclusionPasses + on.SkippedOcclusionUpdates == offStats.OcclusionPasses &&
+        rmse < 2e-3 && mean > 0.05 && diskSkipped == 0,
+      std::to_string(on.SkippedOcclusionUpdates) + " of " +
+        std::to_string(offStats.OcclusionPasses) + " updates and " +
+        std::to_string(on.SkippedEyePasses) + " eye passes skipped (" +
+        std::to_string(diskSkipped) + " updates with the disk blur); RMSE " + std::to_string(rmse) +
+        " against no skipping (mean red " + std::to_string(mean) + ")");
+  }
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -4,10 +4,10 @@
 // occlusion (ConeAngle 0, full-resolution occlusion, one slice per update) the
 // white emission gives C = (1 - T^2) / 2 with T = 1 - A, whatever the slicing
 // (docs/model.md equations (5) and (7)). Checked: every pixel finite and in
-// [0, 1]; the opacity is exact for any slice count, 1 and 2 included (slabs
-// cut by the box are weighted by what is left of them, so a homogeneous block
-// shows no banding); the occluded colour's error falls as slices grow and is
-// small at 4096; a very faint medium (a = 1e-6) over 4096 slices keeps its
+// [0, 1]; the opacity, and the occluded colour, are exact for any slice
+// count, 1 and 2 included (slabs cut by the box are weighted by what is left
+// of them, so a homogeneous block shows no banding, and each slab's emission
+// is occluded by its own material in front of it); a very faint medium (a = 1e-6) over 4096 slices keeps its
 // relative accuracy (no precision loss in the sums); opacity 1 saturates.
 #include "dovrTestScene.h"
 
@@ -162,28 +162,13 @@ int TestDOStressSlices(int, char*[])
       failures += e.InRange ? 0 : 1;
       errors.push_back(std::max(e.Alpha, e.Color));
     }
-    if (!occlusion)
+    // Exact, up to float rounding, whatever the slicing: the opacity of each
+    // slab, and with hard occlusion its emission's occlusion by its own
+    // material too (docs/model.md (8a): (1 - T^2) / 2 holds slab by slab).
+    if (*std::max_element(errors.begin(), errors.end()) > 1e-5)
     {
-      // Exact, up to float rounding, whatever the slicing.
-      if (*std::max_element(errors.begin(), errors.end()) > 1e-5)
-      {
-        std::cerr << "ERROR: the opacity of a homogeneous block depends on the slicing\n";
-        ++failures;
-      }
-      continue;
-    }
-    // Converges: each of 16, 128, 1024 and 4096 slices beats the one before.
-    for (size_t i = 3; i < errors.size(); ++i)
-    {
-      if (!(errors[i] < errors[i - 1]))
-      {
-        std::cerr << "ERROR: " << what << " the error does not fall as slices grow\n";
-        ++failures;
-      }
-    }
-    if (errors.back() > 2e-3)
-    {
-      std::cerr << "ERROR: " << what << " 4096 slices are still off by " << errors.back() << "\n";
+      std::cerr << "ERROR: " << what
+                << " the picture of a homogeneous block depends on the slicing\n";
       ++failures;
     }
   }

@@ -293,15 +293,15 @@ int TestDOViewerInteraction(int, char*[])
   // differ a little), occlusion on/off and the sample distance.
   viewer.HandleKey("o");
   const std::vector<float> lines = scene.RenderRGB();
-  Check(failures, "o switches to straight lines",
-    mapper->GetOcclusionMode() == vtkDirectionalOcclusionVolumeMapper::STRAIGHT_LINES &&
+  Check(failures, "o switches to the disk blur",
+    mapper->GetOcclusionMode() == vtkDirectionalOcclusionVolumeMapper::DISK_BLUR &&
       dovrTest::MaxDifference(wider, lines) > 0.02,
     Describe(wider, lines));
   viewer.HandleKey("o");
   viewer.HandleKey("d");
   const std::vector<float> off = scene.RenderRGB();
   Check(failures, "o again, then d turns the occlusion off",
-    mapper->GetOcclusionMode() == vtkDirectionalOcclusionVolumeMapper::DISK_BLUR &&
+    mapper->GetOcclusionMode() == vtkDirectionalOcclusionVolumeMapper::STRAIGHT_LINES &&
       !mapper->GetDirectionalOcclusion() && Changed(wider, off),
     Describe(wider, off));
   viewer.HandleKey("d");
@@ -333,7 +333,7 @@ int TestDOViewerInteraction(int, char*[])
   Check(failures, "status text",
     viewer.GetLastFrameMilliseconds() > 0.0 && status.find("ms/frame") != std::string::npos &&
       status.find("cone 60 deg") != std::string::npos &&
-      status.find("disk blur") != std::string::npos &&
+      status.find("straight lines") != std::string::npos &&
       status.find("ct-skin") != std::string::npos && status.find("planes 1") != std::string::npos,
     "'" + status + "'");
   Check(failures, "text drawn in the window", dovrTest::MaxDifference(back, withText) > 0.3,

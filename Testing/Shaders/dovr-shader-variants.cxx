@@ -185,6 +185,29 @@ int main(int argc, char* argv[])
       }
       ok = ok && out.Add(f);
     }
+    // The near field, and pre-integrated slabs (one volume of one component,
+    // a 1D function, no gradient opacity) with what they meet.
+    for (int near : { 4, 16 })
+    {
+      Features f = base;
+      f.NearField = near;
+      ok = ok && out.Add(f);
+    }
+    for (int bits = 0; bits < 32; ++bits)
+    {
+      Features f = base;
+      Volume v;
+      v.Preintegrated = true;
+      f.Volumes = { v };
+      f.NearField = (bits & 1) ? 8 : 0;
+      f.Shade = (bits & 2) != 0;
+      f.PrefilteredExtinction = (bits & 4) != 0;
+      f.LineDirections = (bits & 8) ? 8 : 0;
+      f.OcclusionStride = std::min(f.OcclusionStride, MostStride(f.LineDirections));
+      f.Occlusion = (bits & 16) == 0;
+      f.ViewOcclusion = !f.Occlusion;
+      ok = ok && out.Add(f);
+    }
   }
 
   // The ladders: volumes x bricks x occlusion layout.
@@ -238,6 +261,10 @@ int main(int argc, char* argv[])
     }
     f.AlignedVolumes = volumes > 1 && chance();
     f.Bricks = chance() ? 1 : pick(1, vtkDOLimits::MaximumNumberOfBricks);
+    f.NearField = chance() ? pick(1, 4) * f.OcclusionStride : 0;
+    Volume& first = f.Volumes.front();
+    first.Preintegrated = volumes == 1 && first.Components == 1 && !first.GradientOpacity &&
+      !first.TransferFunction2D && chance();
     ok = ok && out.Add(f);
   }
 

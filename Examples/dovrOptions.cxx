@@ -69,7 +69,7 @@ Mapper
                       1 is the paper's update). straight-lines with D
                       directions allows at most 8 - D/4 (do only)
   --near-field N      slabs in front of each sample whose occlusion the eye
-                      pass adds at full resolution, -1..32 (0: none; default
+                      pass adds at full resolution, -1..32 (default 0: none;
                       -1: automatic, an occlusion texel's width; do only)
   --no-jittering      no per-pixel sample offset (default on; do only)
   --no-occlusion-prefilter

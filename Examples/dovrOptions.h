@@ -59,7 +59,7 @@ struct Options
   std::string OcclusionMode = "straight-lines"; // or "disk-blur"
   int OcclusionImageSampleDistance = 0;
   int SlicesPerOcclusionUpdate = 4;
-  int NearFieldSlices = -1;
+  int NearFieldSlices = 0;
   bool PreIntegration = true;
   bool Jittering = true;
   bool OcclusionPrefilter = true;

@@ -47,13 +47,15 @@ void DrawBuffers(vtkOpenGLState* state, int count)
 }
 
 bool vtkDOOcclusionBuffers::Allocate(vtkOpenGLRenderWindow* context, int width, int height,
-  bool occlusion, int occlusionFactor, int stackDepth, int stateTargets, int stateComponents)
+  bool occlusion, int occlusionFactor, int stackDepth, int stateTargets, int stateComponents,
+  int stackComponents)
 {
   const bool same = context == this->Context && width == this->Width && height == this->Height &&
     occlusion == this->HasOcclusion &&
     (!occlusion ||
       (occlusionFactor == this->OcclusionFactor && stackDepth == this->StackDepth &&
-        stateTargets == this->StateTargets && stateComponents == this->StateComponents)) &&
+        stateTargets == this->StateTargets && stateComponents == this->StateComponents &&
+        stackComponents == this->StackComponents)) &&
     this->Eye[0]->GetHandle();
   if (same)
   {
@@ -73,6 +75,7 @@ bool vtkDOOcclusionBuffers::Allocate(vtkOpenGLRenderWindow* context, int width, 
   this->StackDepth = occlusion ? stackDepth : 0;
   this->StateTargets = stateTargets;
   this->StateComponents = stateComponents;
+  this->StackComponents = stackComponents;
 
   vtkOpenGLState* state = context->GetState();
   state->PushFramebufferBindings();
@@ -131,10 +134,11 @@ bool vtkDOOcclusionBuffers::AllocateOcclusion()
     this->OcclusionTargets[k]->SetContext(context);
   }
   vtkDOTextures::SetSampling(this->Stack, context, true);
-  // Per slice the visibility, and with a near field the far field at the
-  // update's start (r) and end (g).
-  if (!this->Stack->Allocate3D(
-        this->OcclusionWidth, this->OcclusionHeight, this->StackDepth, 2, VTK_FLOAT))
+  // Per slice the visibility, or with a near field the far field at the
+  // update's start (r) and end (g). (Half floats were tried: their rounding
+  // of V let more absorption brighten a pixel by 2e-4, TestDOInvariants.)
+  if (!this->Stack->Allocate3D(this->OcclusionWidth, this->OcclusionHeight, this->StackDepth,
+        this->StackComponents, VTK_FLOAT))
   {
     return false;
   }

@@ -42,11 +42,14 @@ public:
   /**
    * (Re)allocate for a viewport of width x height pixels; occlusion state of
    * ceil(size / occlusionFactor) in `stateTargets` (1 to 4) targets of
-   * `stateComponents` (1 or 4) floats, and a stack of `stackDepth` layers, or
-   * none when `occlusion` is off. Does nothing when nothing changed.
+   * `stateComponents` (1 or 4) floats, and a stack of `stackDepth` layers of
+   * `stackComponents` floats (2 with a near field: the far field at an
+   * update's start and end), or none when `occlusion` is off. Does nothing
+   * when nothing changed.
    */
   bool Allocate(vtkOpenGLRenderWindow* context, int width, int height, bool occlusion,
-    int occlusionFactor, int stackDepth, int stateTargets = 1, int stateComponents = 1);
+    int occlusionFactor, int stackDepth, int stateTargets = 1, int stateComponents = 1,
+    int stackComponents = 1);
 
   /**
    * Copy the depth of the framebuffer bound for drawing now, from the
@@ -118,6 +121,7 @@ private:
   int OcclusionHeight = 0;
   int StackDepth = 0;
   int StateTargets = 1;
+  int StackComponents = 1;
   int StateComponents = 1;
 };
 

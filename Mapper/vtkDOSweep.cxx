@@ -490,16 +490,8 @@ int vtkDOSweep::Run(vtkRenderer* renderer, vtkOpenGLRenderWindow* context,
   }
   if (settings.Occlusion)
   {
-    // Secants of two directions of equal solid angle: cos at the midpoints
-    // of the two halves of [cos(theta), 1] (a two-point rule for the cone's
-    // mean of exp(-x sec)).
-    const double c = std::cos(settings.ConeAngle);
-    float secants[2];
-    for (int k = 0; k < 2; ++k)
-    {
-      secants[k] = static_cast<float>(1.0 / (1.0 - (k + 0.5) / 2.0 * (1.0 - c)));
-    }
-    eye->SetUniform2f("coneSecants", secants);
+    eye->SetUniformf(
+      "coneSecant", static_cast<float>(vtkDOConeKernel::MeanSecant(settings.ConeAngle)));
   }
   if (settings.Occlusion)
   {

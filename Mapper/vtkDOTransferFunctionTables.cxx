@@ -284,15 +284,17 @@ bool vtkDOTransferFunctionTables::BuildPreintegrated(
           mean[c] = (pb[c] - pa[c]) / (xb - xa);
         }
       }
+      // Associated colour (mean of k * colour) and mean k: interpolated
+      // between entries, more absorbing black material can only darken.
       float* o = out.data() + 4 * (static_cast<size_t>(b) * m + a);
-      const double k = std::max(mean[3], 0.0);
-      for (int c = 0; c < 3; ++c)
+      for (int c = 0; c < 4; ++c)
       {
-        o[c] = k > 0.0 ? static_cast<float>(mean[c] / k) : 0.0f;
+        o[c] = static_cast<float>(std::max(mean[c], 0.0));
       }
-      o[3] = static_cast<float>(k);
     }
   }
+  // (Half floats were tried: the colour, associated colour over extinction,
+  // lost its monotonicity in faint entries, TestDOInvariants.)
   if (!vtkDOTextures::CreateTable(this->Preintegrated, context, m, 4, out.data(), m))
   {
     vtkErrorMacro("Could not create the pre-integrated transfer function texture.");

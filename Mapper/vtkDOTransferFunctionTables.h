@@ -62,7 +62,7 @@ public:
    * whose scalar runs linearly from a (front) to b (back), both normalised:
    * entry (a, b) holds the mean extinction over [a, b] (in the units of
    * opticalDepth(opacity), before the extinction scale) in alpha and the
-   * extinction-weighted mean colour in RGB, so the slab's opacity is
+   * mean of extinction times colour in RGB, so the slab's opacity is
    * 1 - exp(-mean extinction * length) whatever its length. Built only when
    * SupportsPreintegration(); null handle otherwise.
    */

@@ -180,6 +180,28 @@ bool vtkDOVolumeInput::AlignedWith(const vtkDOVolumeInput* other) const
   return true;
 }
 
+namespace
+{
+// Grows `out` (min x, y, z, max x, y, z) by the corners of `box` mapped by `m`.
+void GrowByCorners(const glm::dmat4& m, const double box[6], std::array<double, 6>& out)
+{
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    glm::dvec4 p(1.0);
+    for (int a = 0; a < 3; ++a)
+    {
+      p[a] = box[a + (((corner >> a) & 1) ? 3 : 0)];
+    }
+    const glm::dvec4 q = m * p;
+    for (int a = 0; a < 3; ++a)
+    {
+      out[a] = std::min(out[a], q[a]);
+      out[a + 3] = std::max(out[a + 3], q[a]);
+    }
+  }
+}
+}
+
 void vtkDOVolumeInput::AddOccupiedBlockBoxes(
   const vtkDOVolumeInput* frame, std::vector<std::array<double, 6>>& boxes) const
 {
@@ -195,20 +217,7 @@ void vtkDOVolumeInput::AddOccupiedBlockBoxes(
   {
     std::array<double, 6> out = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
       -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-    for (int corner = 0; corner < 8; ++corner)
-    {
-      glm::dvec4 p(1.0);
-      for (int a = 0; a < 3; ++a)
-      {
-        p[a] = box[a + (((corner >> a) & 1) ? 3 : 0)];
-      }
-      const glm::dvec4 q = toFrame * p;
-      for (int a = 0; a < 3; ++a)
-      {
-        out[a] = std::min(out[a], q[a]);
-        out[a + 3] = std::max(out[a + 3], q[a]);
-      }
-    }
+    GrowByCorners(toFrame, box.data(), out);
     boxes.push_back(out);
   }
 }
@@ -234,21 +243,7 @@ bool vtkDOVolumeInput::GrowFrameBox(
       local[a + 3] = 1.0 - 0.5 / dims[a];
     }
   }
-  const glm::dmat4 toFrame = this->TextureToTextureOf(frame);
-  for (int corner = 0; corner < 8; ++corner)
-  {
-    glm::dvec4 p(1.0);
-    for (int a = 0; a < 3; ++a)
-    {
-      p[a] = local[a + (((corner >> a) & 1) ? 3 : 0)];
-    }
-    const glm::dvec4 q = toFrame * p;
-    for (int a = 0; a < 3; ++a)
-    {
-      box[a] = std::min(box[a], q[a]);
-      box[a + 3] = std::max(box[a + 3], q[a]);
-    }
-  }
+  GrowByCorners(this->TextureToTextureOf(frame), local, box);
   return true;
 }
 

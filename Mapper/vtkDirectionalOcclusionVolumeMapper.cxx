@@ -137,11 +137,11 @@ int vtkDirectionalOcclusionVolumeMapper::OcclusionStride() const
 
 int vtkDirectionalOcclusionVolumeMapper::StackDepth(const int size[2], int factor) const
 {
-  // Layers of the visibility stack: SlicesPerPass, within the RG32F budget,
-  // a multiple of the occlusion update's slices.
+  // Layers of the visibility stack: SlicesPerPass, within the budget (R32F,
+  // RG32F with a near field), a multiple of the occlusion update's slices.
   const int stride = this->OcclusionStride();
-  const double layerBytes =
-    8.0 * ((size[0] + factor - 1) / factor) * double((size[1] + factor - 1) / factor);
+  const double layerBytes = (this->FrameNearField > 0 ? 8.0 : 4.0) *
+    ((size[0] + factor - 1) / factor) * double((size[1] + factor - 1) / factor);
   const int budget =
     static_cast<int>(vtkDOLimits::VisibilityStackBudgetBytes / std::max(layerBytes, 1.0));
   const int layers = std::max(stride, std::min(this->SlicesPerPass, budget));
@@ -186,7 +186,7 @@ bool vtkDirectionalOcclusionVolumeMapper::UpdateResources(
   return this->Buffers->Allocate(context, size[0], size[1], this->RunsOcclusionPasses(),
     occlusionFactor, this->StackDepth(size, occlusionFactor),
     std::max(1, lines / vtkDOLimits::LineDirectionsPerTarget),
-    lines > 0 ? vtkDOLimits::LineDirectionsPerTarget : 1);
+    lines > 0 ? vtkDOLimits::LineDirectionsPerTarget : 1, this->FrameNearField > 0 ? 2 : 1);
 }
 
 bool vtkDirectionalOcclusionVolumeMapper::UsesPreIntegration() const

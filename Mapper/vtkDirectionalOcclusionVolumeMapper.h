@@ -161,10 +161,11 @@ public:
    * is a product along the line, so the split is exact but for the near
    * field's short lines following the ray (docs/model.md section 2.5). It
    * spans whole occlusion updates (SlicesPerOcclusionUpdate), at most four.
-   * Range [-1, 32]; 0 turns it off; default -1: automatic, as many slabs as
-   * an occlusion texel is wide at the volume's centre, none at full
-   * occlusion resolution. It costs the eye pass a few operations per sample
-   * and, with several eye passes, this many extra samples per pass.
+   * Range [-1, 32]; default 0: off; -1: automatic, as many slabs as an
+   * occlusion texel is wide at the volume's centre, none at full occlusion
+   * resolution. Off by default for its cost: on the CT head at 512^2 the
+   * automatic near field takes RMSE from 0.016 to 0.014 for about 20% more
+   * time per frame on llvmpipe (docs/accuracy.md).
    */
   vtkSetClampMacro(NearFieldSlices, int, -1, 32);
   vtkGetMacro(NearFieldSlices, int);
@@ -361,7 +362,7 @@ protected:
   bool PrefilterOcclusionExtinction = true;
   int SlicesPerPass = 128;
   int SlicesPerOcclusionUpdate = 4;
-  int NearFieldSlices = -1;
+  int NearFieldSlices = 0;
   bool PreIntegration = true;
   // This frame's occlusion resolution and near field (the automatic ones resolved).
   int FrameOcclusionFactor = 1;

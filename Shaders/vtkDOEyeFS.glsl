@@ -32,7 +32,7 @@ uniform float jitterScale;      // 1: jittered slab offsets, 0: none
 uniform sampler3D visibilityStack;
 uniform vec2 stackScale; // fragment coordinate -> stack texture coordinate
 uniform float stackDepth;
-uniform vec2 coneSecants; // of two directions of equal solid angle in the cone
+uniform float coneSecant; // the mean secant over the cone (docs/model.md (12))
 #endif
 
 #ifdef DOVR_NEAR_FIELD
@@ -40,50 +40,37 @@ uniform vec2 coneSecants; // of two directions of equal solid angle in the cone
 // update the stack holds the transmittance of what lies in front of the
 // update's first slab minus nearFieldLag slabs; the pixel's own ray supplies
 // the slabs from there to the sample at full resolution, the directions of
-// the cone differing only by their secants over so short a path. The ray
-// keeps the optical depth of its current update and of the previous four;
-// nearBlocks picks the nearFieldLag / occlusionStride of them in the near field.
+// the cone differing only by their secants over so short a path (their mean
+// is taken). The ray keeps the transmittance of its current update and of
+// the previous four; nearBlocks picks the nearFieldLag / occlusionStride of
+// them in the near field.
 uniform float slicesBefore; // slabs before the group the near field reads
 uniform int occlusionStride;
 uniform vec4 nearBlocks;    // 1 for each previous update in the near field
 uniform vec4 nearBlocksEnd; // the same, one update fewer (from the update's end)
+
+// The products of the previous updates' transmittances in the near field,
+// from the update's start (x) and from its end (y).
+vec2 nearFieldProducts(vec4 lits)
+{
+  vec4 s = mix(vec4(1.0), lits, nearBlocks);
+  vec4 e = mix(vec4(1.0), lits, nearBlocksEnd);
+  return vec2(s.x * s.y * s.z * s.w, e.x * e.y * e.z * e.w);
+}
 #endif
 
 #if defined(DOVR_OCCLUSION) || defined(DOVR_VIEW_OCCLUSION)
-vec2 oneMinusExp(vec2 x)
-{
-  return mix(1.0 - exp(-x), x * (1.0 - x * (0.5 - x / 6.0)), lessThan(x, vec2(1.0e-3)));
-}
-
 // The light a slab of optical depth x (along the ray) sends to the eye, per
-// unit colour and per unit visibility in front of what the occlusion
-// buffers hold: within the slab the material in front of each point
-// occludes it too (docs/model.md section 2.2),
-//   integral_0^1 x exp(-x u) exp(-x u s) du = (1 - exp(-x (1 + s))) / (1 + s)
-// for a direction of secant s, averaged over the cone (s = 1 toward the
-// eye).
-vec2 slabEmission(float x)
+// unit colour and per unit visibility in front of it: within the slab the
+// material in front of each point occludes it too (docs/model.md (8a)),
+//   integral_0^1 x exp(-x u) exp(-x u s) du = (1 - exp(-x) exp(-x s)) / (1 + s)
+// with s the cone's mean secant (1 toward the eye), from the slab's own
+// transmittance along the ray and along the light, which the caller has.
+float slabEmission(float x, float transmitted, float lit, float s)
 {
-#ifdef DOVR_OCCLUSION
-  return oneMinusExp(x * (1.0 + coneSecants)) / (1.0 + coneSecants);
-#else
-  return vec2(0.5 * oneMinusExp(2.0 * x));
-#endif
+  float y = x * (1.0 + s);
+  return (y < 1.0e-3 ? y * (1.0 - y * (0.5 - y / 6.0)) : 1.0 - transmitted * lit) / (1.0 + s);
 }
-
-#ifdef DOVR_NEAR_FIELD
-// With a near field the stack holds the far field at the start and at the
-// end of the sample's update; each is completed by the near field from
-// there (one update longer from the start) and the two are blended by the
-// sample's place in the update, so nothing jumps where updates meet.
-float nearFieldEmission(float x, vec2 far, float nearFromStart, float nearFromEnd, float w)
-{
-  vec2 e = slabEmission(x);
-  vec2 start = e * exp(-nearFromStart * coneSecants);
-  vec2 end = e * exp(-nearFromEnd * coneSecants);
-  return 0.5 * mix(far.r * (start.x + start.y), far.g * (end.x + end.y), w);
-}
-#endif
 #endif
 
 #ifdef DOVR_SHADE
@@ -200,8 +187,12 @@ vec4 compositeSlices(vec4 eye, int first, int last, float lo, float hi, vec3 tex
   float rayLength, float offset, vec3 toViewer)
 {
 #ifdef DOVR_NEAR_FIELD
-  float current = 0.0;       // optical depth of this update's slabs so far
-  vec4 previous = vec4(0.0); // of the four updates before, latest first
+  // Transmittance along the light of this update's slabs so far and of each
+  // of the four updates before (latest first); the products of those in the
+  // near field counted from the update's start and from its end.
+  float currentLit = 1.0;
+  vec4 previousLits = vec4(1.0);
+  vec2 previousLit = vec2(1.0);
   // Slab j's place in its update (first >= -4 occlusionStride).
   int phase = (first + 8 * occlusionStride) % occlusionStride - 1;
 #endif
@@ -216,8 +207,9 @@ vec4 compositeSlices(vec4 eye, int first, int last, float lo, float hi, vec3 tex
     if (++phase == occlusionStride)
     {
       phase = 0;
-      previous = vec4(current, previous.xyz); // a new update begins
-      current = 0.0;
+      previousLits = vec4(currentLit, previousLits.xyz); // a new update begins
+      currentLit = 1.0;
+      previousLit = nearFieldProducts(previousLits);
     }
 #endif
     float depth = 0.0; // this slab's optical depth along the ray
@@ -229,10 +221,18 @@ vec4 compositeSlices(vec4 eye, int first, int last, float lo, float hi, vec3 tex
       int skip = stepsInBlock(p, texStep); // empty block: jump to its exit
 #ifdef DOVR_NEAR_FIELD
       // The empty slabs skipped may start new updates.
-      for (phase += skip; phase >= occlusionStride; phase -= occlusionStride)
+      if (phase + skip >= occlusionStride)
       {
-        previous = vec4(current, previous.xyz);
-        current = 0.0;
+        for (phase += skip; phase >= occlusionStride; phase -= occlusionStride)
+        {
+          previousLits = vec4(currentLit, previousLits.xyz);
+          currentLit = 1.0;
+        }
+        previousLit = nearFieldProducts(previousLits);
+      }
+      else
+      {
+        phase += skip;
       }
 #endif
 #ifdef DOVR_PREINTEGRATED_0
@@ -264,6 +264,9 @@ vec4 compositeSlices(vec4 eye, int first, int last, float lo, float hi, vec3 tex
       vec4 tf = classify(p, g);
 #endif
       depth = tf.a * rayLength * (t1 - t0);
+#ifdef DOVR_OCCLUSION
+      float lit = tf.a > 0.0 ? exp(-depth * coneSecant) : 1.0; // the slab along the light
+#endif
       if (tf.a > 0.0 && j >= 0)
       {
         float alpha = oneMinusExp(depth);
@@ -282,12 +285,18 @@ vec4 compositeSlices(vec4 eye, int first, int last, float lo, float hi, vec3 tex
 #ifdef DOVR_VIEW_OCCLUSION
         color *= 1.0 - eye.a; // ConeAngle 0: V is the transmittance toward the eye
 #endif
+#if defined(DOVR_OCCLUSION)
+        emission = slabEmission(depth, 1.0 - alpha, lit, coneSecant);
+#elif defined(DOVR_VIEW_OCCLUSION)
+        emission = slabEmission(depth, 1.0 - alpha, 1.0 - alpha, 1.0);
+#endif
 #ifdef DOVR_NEAR_FIELD
-        emission = nearFieldEmission(depth, far, current + dot(previous, nearBlocks),
-          current + dot(previous, nearBlocksEnd), (float(phase) + 0.5) / float(occlusionStride));
-#elif defined(DOVR_OCCLUSION) || defined(DOVR_VIEW_OCCLUSION)
-        vec2 e = slabEmission(depth);
-        emission = 0.5 * (e.x + e.y);
+        // The far field at the update's start and end, each completed by the
+        // near field from there, blended by the sample's place in the update
+        // (docs/model.md (21)): nothing jumps where updates meet.
+        vec2 near = previousLit * currentLit;
+        emission *= mix(far.r * near.x, far.g * near.y,
+          (float(phase) + 0.5) / float(occlusionStride));
 #endif
         eye += (1.0 - eye.a) * vec4(color * emission, alpha);
         if (eye.a >= terminationOpacity)
@@ -295,10 +304,10 @@ vec4 compositeSlices(vec4 eye, int first, int last, float lo, float hi, vec3 tex
           break;
         }
       }
-    }
 #ifdef DOVR_NEAR_FIELD
-    current += depth;
+      currentLit *= lit;
 #endif
+    }
   }
   return eye;
 }

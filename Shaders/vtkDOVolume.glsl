@@ -216,7 +216,7 @@ vec4 classify@V@(vec3 p, out vec3 g)
 }
 
 #ifdef DOVR_PREINTEGRATED_@V@
-uniform sampler2D preintegratedTable@V@; // (front, back scalar): mean colour, mean extinction
+uniform sampler2D preintegratedTable@V@; // (front, back scalar): mean extinction * colour, mean extinction
 uniform vec2 scalarToPreintegrated@V@;   // either axis: s * x + y
 
 // The normalised scalar at frame position p (NaN where the voxels are).
@@ -236,7 +236,7 @@ vec4 classifySlab@V@(float sf, float sb)
   }
   vec4 tf = texture(preintegratedTable@V@,
     vec2(sf, sb) * scalarToPreintegrated@V@.x + scalarToPreintegrated@V@.y);
-  return vec4(tf.rgb, tf.a * extinctionScale@V@.x);
+  return tf.a > 0.0 ? vec4(tf.rgb / tf.a, tf.a * extinctionScale@V@.x) : vec4(0.0);
 }
 
 #ifdef DOVR_GRADIENT

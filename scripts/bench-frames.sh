@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Frame-time benchmark: dovr-render --frames N with the directional-occlusion
-# mapper beside VTK's plain and shadowed GPU ray casters, same volume, window
-# and sample distance. Each round runs the three in turn (rotating the order),
-# each reporting the median of its N frames; the script prints the median over
+# mapper (its defaults, and its defaults before issue 12 with --old-defaults)
+# beside VTK's plain and shadowed GPU ray casters, same volume, window and
+# sample distance. Each round runs the four in turn (rotating the order), each
+# reporting the median of its N frames; the script prints the median over
 # rounds and the ratios.
 #
 # Usage: scripts/bench-frames.sh [--rounds R] [--frames N] [--size W H] [-- dovr-render args]
@@ -31,12 +32,14 @@ renderer="$(dovr_build_dir)/bin/dovr-render"
 DOVR_DATA_DIR="$(dovr_data_dir)"
 export DOVR_DATA_DIR
 
-mappers=('do' raycast raycast-shadows)
+mappers=('do' do-old raycast raycast-shadows)
 declare -A times
 for ((r = 0; r < rounds; ++r)); do
-  for ((k = 0; k < 3; ++k)); do
-    m="${mappers[$(((k + r) % 3))]}"
-    line="$(xvfb-run -a -s "${DOVR_XVFB_SERVER_ARGS}" "${renderer}" --mapper "${m}" \
+  for ((k = 0; k < 4; ++k)); do
+    m="${mappers[$(((k + r) % 4))]}"
+    args=(--mapper "${m}")
+    [[ "${m}" == do-old ]] && args=(--mapper do --old-defaults)
+    line="$(xvfb-run -a -s "${DOVR_XVFB_SERVER_ARGS}" "${renderer}" "${args[@]}" \
       --frames "${frames}" --size "${size[0]}" "${size[1]}" "${extra[@]}" | tail -n 1)"
     median="$(sed -n 's/^ms\/frame median=\([0-9.]*\) .*/\1/p' <<<"${line}")"
     [[ -n "${median}" ]] || die "unexpected output from dovr-render: ${line}"
@@ -47,13 +50,16 @@ done
 
 median_of() { tr ' ' '\n' <<<"$1" | sed '/^$/d' | sort -g | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR+1)/2] : (a[NR/2] + a[NR/2+1]) / 2}'; }
 do_ms="$(median_of "${times[do]}")"
+old_ms="$(median_of "${times[do-old]}")"
 rc_ms="$(median_of "${times[raycast]}")"
 sh_ms="$(median_of "${times[raycast-shadows]}")"
 echo
 echo "size ${size[0]}x${size[1]}, ${frames} frames x ${rounds} rounds; GL renderer: $(xvfb-run -a glxinfo -B 2>/dev/null | sed -n 's/.*OpenGL renderer string: //p')"
 printf 'do              median %8.2f ms/frame\n' "${do_ms}"
+printf 'do --old-defaults median %6.2f ms/frame\n' "${old_ms}"
 printf 'raycast         median %8.2f ms/frame\n' "${rc_ms}"
 printf 'raycast-shadows median %8.2f ms/frame\n' "${sh_ms}"
-awk -v d="${do_ms}" -v r="${rc_ms}" -v s="${sh_ms}" 'BEGIN {
+awk -v d="${do_ms}" -v o="${old_ms}" -v r="${rc_ms}" -v s="${sh_ms}" 'BEGIN {
+  printf "do / do --old-defaults = %.2f (target <= 1.30)\n", d / o
   printf "do / raycast          = %.2f (target <= 1.00)\n", d / r
-  printf "raycast-shadows / do  = %.2f (target >= 3.00)\n", s / d }'
+  printf "raycast-shadows / do  = %.2f (target >= 6.00)\n", s / d }'

@@ -175,7 +175,7 @@ expect() { # description lines name=value...
 }
 defaults="$(settings --tf "${d}/opaque.tf")"
 expect "defaults as documented" "${defaults}" occlusion-mode=straight-lines \
-  occlusion-image-sample-distance=0 slices-per-occlusion-update=4 near-field=-1 \
+  occlusion-image-sample-distance=0 slices-per-occlusion-update=4 near-field=0 \
   preintegration=on jittering=on occlusion-prefilter=on early-ray-termination=on \
   empty-space-skipping=on tight-slicing=on lod=on
 set_all="$(settings --tf "${d}/opaque.tf" --occlusion-mode disk-blur --kernel 8 \
@@ -241,8 +241,8 @@ for option in "--occlusion-mode disk-blur" "--occlusion-image-sample-distance 4"
 done
 # The near field and the prefilter matter where the occlusion is coarse;
 # the prefilter only for slabs classified at their middle.
-differs "--near-field 0" "--occlusion-image-sample-distance 4" \
-  "--occlusion-image-sample-distance 4 --near-field 0"
+differs "--near-field -1" "--occlusion-image-sample-distance 4" \
+  "--occlusion-image-sample-distance 4 --near-field -1"
 far=(--occlusion-image-sample-distance 4 --near-field 0 --no-preintegration)
 differs "--no-occlusion-prefilter" "${far[*]}" "${far[*]} --no-occlusion-prefilter"
 

@@ -2,7 +2,8 @@
 // on the real data at a small size: the CT head with a skin-over-bone
 // function and the brain MRI, front views, cone 30 degrees, 64x64. A user
 // sets nothing; also the same with the occlusion at 1/4 resolution (what the
-// automatic resolution picks in larger windows) and its near field. Each
+// automatic resolution picks in larger windows) and the automatic near
+// field. Each
 // must stay within a bound that the defaults before
 // issue 12 (disk blur, occlusion at 1/4 resolution, no near field, slabs
 // classified at their middle) exceed, which that setting is checked to do
@@ -12,7 +13,6 @@
 #include "dovrImageMetrics.h"
 #include "dovrReferenceRenderer.h"
 
-#include "vtkMetaImageReader.h"
 
 namespace
 {
@@ -24,21 +24,6 @@ struct Case
   double Bound;       // RMSE the defaults must stay under
   double CoarseBound; // the same with occlusion at 1/4 resolution (the near field's case)
 };
-
-// The brain MRI (128x128x84 unsigned char), or nullptr with a message.
-vtkSmartPointer<vtkImageData> LoadBrain()
-{
-  const std::string path = dovrTest::DataDirectory() + "/brainsmall.mhd";
-  vtkNew<vtkMetaImageReader> reader;
-  if (!reader->CanReadFile(path.c_str()))
-  {
-    std::cerr << "ERROR: brain MRI not found at " << path << " (run scripts/fetch-data.sh)\n";
-    return nullptr;
-  }
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  return reader->GetOutput();
-}
 
 // Soft tissue faint, the brightest tissue denser (the mri preset's shape).
 void ApplyMRI(vtkVolumeProperty* property, const double range[2])
@@ -97,8 +82,9 @@ void Measure(vtkImageData* image, const Case& c, const std::function<void(vtkVol
   const dovr::ErrorMetrics defaults = compare();
   const vtkDORenderStatistics used = scene.Mapper->GetLastRenderStatistics();
   // At this size the automatic occlusion resolution is full: the coarse
-  // path (a larger window's) with its near field, forced.
+  // path (a larger window's) with the automatic near field, forced.
   scene.Mapper->SetOcclusionImageSampleDistance(4);
+  scene.Mapper->SetNearFieldSlices(-1);
   const dovr::ErrorMetrics coarse = compare();
   const int near = scene.Mapper->GetLastRenderStatistics().NearFieldSlices;
 
@@ -125,7 +111,7 @@ void Measure(vtkImageData* image, const Case& c, const std::function<void(vtkVol
 int TestDOAccuracyDefaults(int, char*[])
 {
   auto head = dovrTest::LoadCTHead();
-  auto brain = LoadBrain();
+  auto brain = dovrTest::LoadMetaImage("brainsmall.mhd", "brain MRI"); // 128x128x84
   if (!head || !brain)
   {
     return EXIT_FAILURE;

@@ -39,19 +39,25 @@ inline std::string DataDirectory()
   return dovr::DataDirectory();
 }
 
-/// The CT head (256x256x108 short), or nullptr with a message.
-inline vtkSmartPointer<vtkImageData> LoadCTHead()
+/// A MetaImage of the data folder, or nullptr with a message naming `what`.
+inline vtkSmartPointer<vtkImageData> LoadMetaImage(const std::string& file, const char* what)
 {
-  const std::string path = DataDirectory() + "/cranium_ct.mhd";
+  const std::string path = DataDirectory() + "/" + file;
   vtkNew<vtkMetaImageReader> reader;
   if (!reader->CanReadFile(path.c_str()))
   {
-    std::cerr << "ERROR: CT head not found at " << path << " (run scripts/fetch-data.sh)\n";
+    std::cerr << "ERROR: " << what << " not found at " << path << " (run scripts/fetch-data.sh)\n";
     return nullptr;
   }
   reader->SetFileName(path.c_str());
   reader->Update();
   return reader->GetOutput();
+}
+
+/// The CT head (256x256x108 short), or nullptr with a message.
+inline vtkSmartPointer<vtkImageData> LoadCTHead()
+{
+  return LoadMetaImage("cranium_ct.mhd", "CT head");
 }
 
 /// Skin over bone, in Hounsfield units.

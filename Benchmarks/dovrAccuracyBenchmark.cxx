@@ -387,7 +387,9 @@ void WritePlot(const std::string& path, const std::string& title, const std::vec
   chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(true);
   chart->GetAxis(vtkAxis::LEFT)->SetLogScale(true);
   const double colors[][3] = { { 0.85, 0.2, 0.1 }, { 0.1, 0.4, 0.85 }, { 0.2, 0.65, 0.2 },
-    { 0.55, 0.3, 0.7 }, { 0.9, 0.6, 0.1 } };
+    { 0.55, 0.3, 0.7 }, { 0.9, 0.6, 0.1 }, { 0.0, 0.0, 0.0 }, { 0.5, 0.5, 0.5 },
+    { 0.0, 0.7, 0.7 } };
+  constexpr int palette = static_cast<int>(sizeof(colors) / sizeof(colors[0]));
   int c = 0;
   std::vector<vtkSmartPointer<vtkTable>> tables;
   for (auto& method : byMethod)
@@ -409,9 +411,49 @@ void WritePlot(const std::string& path, const std::string& title, const std::vec
     table->AddColumn(y);
     vtkPlot* plot = chart->AddPlot(vtkChart::POINTS);
     plot->SetInputData(table, 0, 1);
-    const double* rgb = colors[c++ % 5];
+    const double* rgb = colors[c++ % palette];
     plot->SetColorF(rgb[0], rgb[1], rgb[2]);
-    plot->SetWidth(3.0);
+    plot->SetWidth(method.first == "do-default" || method.first == "do-old-default" ? 8.0 : 3.0);
+    tables.push_back(table);
+  }
+  // The Pareto front of the DO configurations against the DO reference:
+  // those no other one beats in both time and error.
+  std::vector<const Point*> front;
+  for (const auto& method : byMethod)
+  {
+    if (method.first.rfind("do-", 0) != 0 || method.first == "do-off")
+    {
+      continue;
+    }
+    for (const Point* p : method.second)
+    {
+      front.push_back(p);
+    }
+  }
+  std::sort(front.begin(), front.end(),
+    [](const Point* a, const Point* b) { return a->Milliseconds < b->Milliseconds; });
+  auto table = vtkSmartPointer<vtkTable>::New();
+  vtkNew<vtkFloatArray> x, y;
+  x->SetName("ms");
+  y->SetName("Pareto front (DO)");
+  double best = VTK_DOUBLE_MAX;
+  for (const Point* p : front)
+  {
+    if (p->Error.RMSE < best)
+    {
+      best = p->Error.RMSE;
+      x->InsertNextValue(static_cast<float>(p->Milliseconds));
+      y->InsertNextValue(static_cast<float>(p->Error.RMSE));
+    }
+  }
+  if (x->GetNumberOfTuples() > 1)
+  {
+    table->AddColumn(x);
+    table->AddColumn(y);
+    vtkPlot* line = chart->AddPlot(vtkChart::LINE);
+    line->SetInputData(table, 0, 1);
+    line->SetColorF(0.0, 0.0, 0.0);
+    line->SetWidth(1.0);
     tables.push_back(table);
   }
   view->GetRenderWindow()->SetMultiSamples(0);
@@ -561,13 +603,17 @@ int main(int argc, char* argv[])
                 << " ms, RMSE " << Format(p.Error.RMSE) << ", SSIM " << Format(p.Error.SSIM)
                 << "\n";
     };
-    auto configure = [&](int mode, int samples, int f, int stride)
+    // The sweep's classic points: slabs classified at their middle, no
+    // near field (what the mapper had before issue 12), unless `modern`.
+    auto configure = [&](int mode, int samples, int f, int stride, bool modern = false)
     {
       mapper->SetDirectionalOcclusion(true);
       mapper->SetOcclusionMode(mode);
       mapper->SetKernelSamples(samples);
       mapper->SetOcclusionImageSampleDistance(f);
       mapper->SetSlicesPerOcclusionUpdate(stride);
+      mapper->SetNearFieldSlices(modern ? -1 : 0);
+      mapper->SetPreIntegration(modern);
     };
     if (opt.Budget)
     {
@@ -607,10 +653,34 @@ int main(int argc, char* argv[])
       return s.str();
     };
 
-    // Disk blur: the defaults, then the paper's update (full resolution, every slice).
+    // The mapper's defaults as a user gets them, and those before issue 12.
+    {
+      vtkNew<vtkDirectionalOcclusionVolumeMapper> fresh;
+      configure(fresh->GetOcclusionMode(), fresh->GetKernelSamples(),
+        fresh->GetOcclusionImageSampleDistance(), fresh->GetSlicesPerOcclusionUpdate(), true);
+      mapper->SetNearFieldSlices(fresh->GetNearFieldSlices());
+      mapper->SetPreIntegration(fresh->GetPreIntegration());
+      measureDO("do-default", "defaults: lines dirs=8 f=auto S=4 ds=1h near=auto preintegrated", h,
+        false, "errormap-" + name + "-default.png");
+    }
     configure(vtkDirectionalOcclusionVolumeMapper::DISK_BLUR, 8, 4, 4);
-    measureDO("do-disk", settings(1, 8, 4, 4, "taps") + " (default)", h, false,
-      "errormap-" + name + "-disk-default.png");
+    measureDO("do-old-default", settings(1, 8, 4, 4, "taps") + " (old default)", h, false,
+      "errormap-" + name + "-old-default.png");
+    // The new levers at other settings: lines with pre-integration and the
+    // near field, over slice spacing and occlusion resolution.
+    for (double r : { 1.0, 0.5 })
+    {
+      for (int f : { 1, 2, 4 })
+      {
+        configure(vtkDirectionalOcclusionVolumeMapper::STRAIGHT_LINES, 8, f, 4, true);
+        measureDO("do-lines-pi-near", settings(r, 8, f, 4, "dirs") + " preintegrated near=auto",
+          r * h, false);
+      }
+    }
+    configure(vtkDirectionalOcclusionVolumeMapper::STRAIGHT_LINES, 16, 1, 4, true);
+    measureDO(
+      "do-lines-pi-near", settings(0.25, 16, 1, 4, "dirs") + " preintegrated", 0.25 * h, false);
+    // Disk blur: the paper's update (full resolution, every slice).
     for (double r : { 1.0, 0.5 })
     {
       configure(vtkDirectionalOcclusionVolumeMapper::DISK_BLUR, 16, 1, 1);

@@ -136,7 +136,8 @@ bool vtkDOTransferFunctionTables::Update(
     return false;
   }
   this->NumberOfClasses = independent ? components : 1;
-  if (!this->BuildColorOpacity(context, property, volume, independent, components) ||
+  std::vector<float> colorOpacity; // the rows, for the pre-integration below
+  if (!this->BuildColorOpacity(context, property, volume, independent, components, colorOpacity) ||
     !this->BuildGradientOpacity(context, property) ||
     (this->UsesTransferFunction2D && !this->BuildTransfer2D(context, property)))
   {
@@ -152,9 +153,7 @@ bool vtkDOTransferFunctionTables::Update(
   this->BuiltComponents = components;
   if (this->SupportsPreintegration())
   {
-    const bool built = this->BuildPreintegrated(context, this->ColorOpacityValues);
-    this->ColorOpacityValues.clear();
-    if (!built)
+    if (!this->BuildPreintegrated(context, colorOpacity))
     {
       return false;
     }
@@ -173,11 +172,12 @@ bool vtkDOTransferFunctionTables::Update(
 }
 
 bool vtkDOTransferFunctionTables::BuildColorOpacity(vtkOpenGLRenderWindow* context,
-  vtkVolumeProperty* property, const vtkDOVolumeTexture* volume, bool independent, int components)
+  vtkVolumeProperty* property, const vtkDOVolumeTexture* volume, bool independent, int components,
+  std::vector<float>& table)
 {
   const int n = this->TableSize;
   const int rows = this->NumberOfClasses;
-  std::vector<float> table(4 * static_cast<size_t>(n) * rows, 0.0f);
+  table.assign(4 * static_cast<size_t>(n) * rows, 0.0f);
   std::vector<double> rgb(3 * static_cast<size_t>(n));
   std::vector<double> opacity(n);
   this->Channels.assign(rows, OpacityChannel());
@@ -213,7 +213,6 @@ bool vtkDOTransferFunctionTables::BuildColorOpacity(vtkOpenGLRenderWindow* conte
     vtkErrorMacro("Could not create the colour/opacity table texture.");
     return false;
   }
-  this->ColorOpacityValues = std::move(table);
   return true;
 }
 

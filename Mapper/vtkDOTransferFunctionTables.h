@@ -140,7 +140,7 @@ private:
   void operator=(const vtkDOTransferFunctionTables&) = delete;
 
   bool BuildColorOpacity(vtkOpenGLRenderWindow* context, vtkVolumeProperty* property,
-    const vtkDOVolumeTexture* volume, bool independent, int components);
+    const vtkDOVolumeTexture* volume, bool independent, int components, std::vector<float>& table);
   bool BuildGradientOpacity(vtkOpenGLRenderWindow* context, vtkVolumeProperty* property);
   bool BuildTransfer2D(vtkOpenGLRenderWindow* context, vtkVolumeProperty* property);
   bool BuildPreintegrated(vtkOpenGLRenderWindow* context, const std::vector<float>& table);
@@ -160,7 +160,6 @@ private:
   std::array<std::array<double, 2>, 4> GradientRanges{}; // gradient TF range of each class
   std::array<double, 8> BuiltRanges{};
   int BuiltComponents = 0;
-  std::vector<float> ColorOpacityValues; // the colour/opacity rows, kept for the pre-integration
   bool BuiltIndependent = false;
   std::array<float, 4> ExtinctionScales = { { 1.0f, 1.0f, 1.0f, 1.0f } };
   std::array<int, 2> Transfer2DSize = { { 1, 1 } };

@@ -28,6 +28,19 @@ constexpr int MaximumNumberOfLineTargets = MaximumNumberOfLineDirections / LineD
 /// one visibility-stack layer per slice. GL 3.2 guarantees 8.
 constexpr int MaximumNumberOfDrawBuffers = 8;
 
+/// vtkVolumeMapper's blend modes, as the shader sources select them (the
+/// mapper checks they match vtkVolumeMapper's enumeration).
+constexpr int CompositeBlend = 0;
+constexpr int MaximumIntensityBlend = 1;
+constexpr int MinimumIntensityBlend = 2;
+constexpr int AverageIntensityBlend = 3;
+constexpr int AdditiveBlend = 4;
+constexpr int IsoSurfaceBlend = 5;
+
+/// Most isosurface values one render takes (vtkVolumeProperty's
+/// IsoSurfaceValues).
+constexpr int MaximumNumberOfIsoValues = 16;
+
 /// Most lights the shading loop takes from the renderer.
 constexpr int MaximumNumberOfLights = 6;
 

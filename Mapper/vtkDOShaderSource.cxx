@@ -137,6 +137,25 @@ std::string vtkDOShaderSource::Check(const SliceFeatures& f)
   {
     return "a near field of 0 to " + std::to_string(vtkDOLimits::MaximumNearFieldSlices) + " slabs";
   }
+  if (f.Blend < vtkDOLimits::CompositeBlend || f.Blend > vtkDOLimits::IsoSurfaceBlend)
+  {
+    return "blend modes composite (0) to isosurface (5), not " + std::to_string(f.Blend);
+  }
+  if (f.Blend != vtkDOLimits::CompositeBlend)
+  {
+    if (volumes > 1 || f.Occlusion || f.ViewOcclusion || f.NearField > 0 || f.OpenRayTest ||
+      f.KernelTaps > 0 || f.Volumes.front().Preintegrated || f.Volumes.front().TransferFunction2D)
+    {
+      return "blend modes other than composite take one volume, a 1D transfer function, no "
+             "occlusion and no pre-integration";
+    }
+    if (f.Blend == vtkDOLimits::IsoSurfaceBlend &&
+      (f.IsoValues < 1 || f.IsoValues > vtkDOLimits::MaximumNumberOfIsoValues))
+    {
+      return "the isosurface blend takes 1 to " +
+        std::to_string(vtkDOLimits::MaximumNumberOfIsoValues) + " values";
+    }
+  }
   // The occlusion update's own (the eye pass has no kernel taps).
   const bool update = f.KernelTaps > 0;
   if (update &&
@@ -231,6 +250,26 @@ std::string vtkDOShaderSource::Defines(const SliceFeatures& f)
   if (f.EmptySpaceSkipping)
   {
     d << "#define DOVR_EMPTY_SPACE_SKIPPING\n";
+  }
+  switch (f.Blend)
+  {
+    case vtkDOLimits::MaximumIntensityBlend:
+      d << "#define DOVR_BLEND_MAXIMUM\n";
+      break;
+    case vtkDOLimits::MinimumIntensityBlend:
+      d << "#define DOVR_BLEND_MINIMUM\n";
+      break;
+    case vtkDOLimits::AverageIntensityBlend:
+      d << "#define DOVR_BLEND_AVERAGE\n";
+      break;
+    case vtkDOLimits::AdditiveBlend:
+      d << "#define DOVR_BLEND_ADDITIVE\n";
+      break;
+    case vtkDOLimits::IsoSurfaceBlend:
+      d << "#define DOVR_ISO_VALUES " << f.IsoValues << "\n";
+      break;
+    default:
+      break;
   }
   if (f.OpenRayTest)
   {

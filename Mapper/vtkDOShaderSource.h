@@ -60,6 +60,8 @@ public:
     int Bricks = 1;              // > 1: the volume is a grid of this many brick textures
     bool AlignedVolumes = false; // several volumes on one grid and placement
     int NearField = 0;           // eye pass: slabs of full-resolution near field (0: none)
+    int Blend = 0;               // vtkVolumeMapper's blend mode: composite, maximum ... isosurface
+    int IsoValues = 0; // isosurface blend: how many values (1 to MaximumNumberOfIsoValues)
 
     /// Whether some volume needs gradients for its classification.
     bool ClassifiesByGradient() const;

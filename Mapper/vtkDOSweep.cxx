@@ -1,6 +1,7 @@
 #include "vtkDOSweep.h"
 
 #include "vtkCamera.h"
+#include "vtkDOBlendParameters.h"
 #include "vtkDOConeKernel.h"
 #include "vtkDOLimits.h"
 #include "vtkDOOcclusionBuffers.h"
@@ -61,6 +62,12 @@ bool vtkDOSweep::SelectFeatures(vtkVolumeProperty* property)
   f.ViewOcclusion = s.DirectionalOcclusion && !s.Occlusion;
   f.AlignedVolumes = s.AlignedVolumes;
   f.EmptySpaceSkipping = s.EmptySpaceSkipping;
+  if (s.Blend && s.Blend->GetBlend() != vtkDOLimits::CompositeBlend)
+  {
+    f.Blend = s.Blend->GetBlend();
+    f.IsoValues = static_cast<int>(s.Blend->GetIsoValues().size());
+    f.Volumes.front().GradientOpacity = false; // VTK's other modes leave it out too
+  }
 
   this->OcclusionQuad =
     s.Occlusion ? this->Programs->BindOcclusionProgram(this->Context, f) : nullptr;
@@ -154,6 +161,10 @@ void vtkDOSweep::SetEyeUniforms(vtkShaderProgram* program, bool gradient)
   program->SetUniformf("terminationOpacity", static_cast<float>(termination));
   program->SetUniformf("nearDepth", static_cast<float>(this->Geometry->GetNearDepth()));
   program->SetUniformf("jitterScale", this->Frame.Jitter ? 1.0f : 0.0f);
+  if (this->Frame.Blend)
+  {
+    this->Frame.Blend->SetUniforms(program);
+  }
 }
 
 void vtkDOSweep::SetShadingUniforms(vtkRenderer* renderer, vtkShaderProgram* program)

@@ -25,6 +25,7 @@
 #include <array>  // for std::array
 #include <vector> // for std::vector
 
+class vtkDOBlendParameters;
 class vtkDOConeKernel;
 class vtkDOOcclusionBuffers;
 class vtkDOSliceGeometry;
@@ -72,6 +73,9 @@ public:
     /// lines (shifts add up), and groups with nothing to composite need no
     /// eye pass: both are skipped.
     const std::vector<unsigned char>* OccupiedSlices = nullptr;
+    /// The blend mode and what it needs (composite when null); any other
+    /// mode runs no occlusion passes and one eye pass over all slices.
+    const vtkDOBlendParameters* Blend = nullptr;
   };
 
   /**

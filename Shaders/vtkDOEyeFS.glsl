@@ -12,6 +12,11 @@
 // (the program that only asks whether a ray is still open). With jitterScale
 // 1, each pixel samples its slabs at a fixed offset of its own, which turns
 // the wood-grain rings of thin layers into fine noise.
+// The other blend modes of vtkVolumeMapper (one volume, no occlusion; the
+// sweep is then one eye pass over every slice): DOVR_BLEND_MAXIMUM,
+// DOVR_BLEND_MINIMUM, DOVR_BLEND_AVERAGE, DOVR_BLEND_ADDITIVE (intensity
+// projections, as vtkOpenGLGPUVolumeRayCastMapper defines them) and
+// DOVR_ISO_VALUES n (isosurfaces: the ray's crossings of n scalar values).
 
 in vec3 texturePosition; // at the group's first slice
 in vec3 eyePosition;
@@ -154,6 +159,252 @@ void rayBounds(ivec2 pixel, vec3 texStep, float offset, float before, out float 
   hi = min(hi, (sceneDistance - firstSliceDepth) / sliceSpacing);
   lo = max(lo, (nearDepth - firstSliceDepth) / sliceSpacing);
 }
+
+#if defined(DOVR_BLEND_MAXIMUM) || defined(DOVR_BLEND_MINIMUM)
+#define DOVR_INTENSITY_BLEND
+#endif
+#if defined(DOVR_BLEND_AVERAGE) || defined(DOVR_BLEND_ADDITIVE)
+#define DOVR_INTENSITY_BLEND
+#endif
+#if defined(DOVR_INDEPENDENT_0)
+#define DOVR_CLASSES DOVR_COMPONENTS_0
+#else
+#define DOVR_CLASSES 1
+#endif
+
+#ifdef DOVR_INTENSITY_BLEND
+uniform vec4 componentWeights; // independent components (1 for one component)
+uniform vec4 averageLow;       // AverageIPScalarRange per component, normalised
+uniform vec4 averageHigh;
+uniform vec4 additiveScale;    // per component: 1 / ScalarOpacityUnitDistance
+
+// One sample s (normalised, every component) of the slab that covers weight
+// (t1 - t0 slices) of the ray, into the projection's running state: the
+// extreme sample (maximum and minimum: s, keyed by the opacity component when
+// dependent), or per class the sums of opacity * scalar and of the weights
+// of the samples counted (average), or of opacity * scalar * length (additive).
+void accumulate(vec4 s, float weight, float worldLength, inout vec4 extreme, inout vec4 sum,
+  inout vec4 count, inout bool found)
+{
+#if defined(DOVR_BLEND_MAXIMUM) || defined(DOVR_BLEND_MINIMUM)
+#if DOVR_CLASSES > 1 || DOVR_COMPONENTS_0 == 1
+  // Each component's own extreme.
+#ifdef DOVR_BLEND_MAXIMUM
+  extreme = found ? max(extreme, s) : s;
+#else
+  extreme = found ? min(extreme, s) : s;
+#endif
+#else
+  // The sample whose opacity component is extreme, whole.
+  const int k = DOVR_COMPONENTS_0 - 1;
+#ifdef DOVR_BLEND_MAXIMUM
+  bool beyond = s[k] > extreme[k];
+#else
+  bool beyond = s[k] < extreme[k];
+#endif
+  if (!found || beyond)
+  {
+    extreme = s;
+  }
+#endif
+#else
+  for (int c = 0; c < DOVR_CLASSES; ++c)
+  {
+    float opacity = transferFunction0(s, c).a;
+#ifdef DOVR_BLEND_AVERAGE
+    if (s[c] >= averageLow[c] && s[c] <= averageHigh[c])
+    {
+      sum[c] += weight * opacity * s[c];
+      count[c] += weight;
+    }
+#else
+    sum[c] += opacity * s[c] * worldLength * additiveScale[c];
+#endif
+  }
+#endif
+  found = true;
+}
+
+// The projection's premultiplied colour from its state (vtkOpenGLGPUVolume-
+// RayCastMapper's definitions): maximum and minimum, the transfer functions'
+// colour and opacity at the extreme sample, independent components summed
+// by weight; average and additive, the weighted sum clamped to [0, 1] as an
+// opaque grey.
+vec4 finishProjection(vec4 extreme, vec4 sum, vec4 count, bool found, bool inside)
+{
+  if (!inside)
+  {
+    return vec4(0.0);
+  }
+#if defined(DOVR_BLEND_MAXIMUM) || defined(DOVR_BLEND_MINIMUM)
+  if (!found)
+  {
+    return vec4(0.0); // no sample: nothing drawn
+  }
+  vec4 result = vec4(0.0);
+  for (int c = 0; c < DOVR_CLASSES; ++c)
+  {
+    vec4 tf = transferFunction0(extreme, c);
+    result += componentWeights[c] * vec4(tf.rgb * tf.a, tf.a);
+  }
+  return clamp(result, 0.0, 1.0);
+#else
+  float grey = 0.0;
+  bool counted = false;
+  for (int c = 0; c < DOVR_CLASSES; ++c)
+  {
+#ifdef DOVR_BLEND_AVERAGE
+    if (count[c] > 0.0)
+    {
+      grey += componentWeights[c] * sum[c] / count[c];
+      counted = true;
+    }
+#else
+    grey += componentWeights[c] * sum[c];
+    counted = true;
+#endif
+  }
+#if DOVR_CLASSES == 1
+  if (!counted)
+  {
+    return vec4(0.0); // no sample in the average's range: nothing drawn
+  }
+#endif
+  return vec4(vec3(clamp(grey, 0.0, 1.0)), 1.0);
+#endif
+}
+
+// Slices first..last of the ray, all of them (no early termination: any
+// sample may still change the result). Empty-space skipping is on only for
+// additive, where a transparent sample adds nothing.
+vec4 projectSlices(int first, int last, float lo, float hi, vec3 texStep, float rayLength,
+  float offset)
+{
+  vec4 extreme = vec4(0.0), sum = vec4(0.0), count = vec4(0.0);
+  bool found = false;  // a sample was taken
+  bool inside = false; // the ray crossed the visible part of the volume
+  for (int j = first; j <= last; ++j)
+  {
+    float t0 = max(lo, float(j) + offset - 0.5);
+    float t1 = min(hi, float(j) + offset + 0.5);
+    if (t1 <= t0)
+    {
+      continue;
+    }
+    vec3 p = texturePosition + 0.5 * (t0 + t1) * texStep;
+    inside = true; // average and additive draw an opaque grey, black if need be
+    if (!isOccupied(p))
+    {
+      j += stepsInBlock(p, texStep);
+      continue;
+    }
+    if (!insideCropping(p))
+    {
+      continue;
+    }
+    vec4 s = sampleVolume0(p);
+    if (!any(isnan(s)))
+    {
+      accumulate(s, t1 - t0, rayLength * (t1 - t0), extreme, sum, count, found);
+    }
+  }
+  return finishProjection(extreme, sum, count, found, inside);
+}
+#endif
+
+#ifdef DOVR_ISO_VALUES
+uniform float isoValues[DOVR_ISO_VALUES]; // normalised, ascending
+uniform int isoComponent;                  // the component the values are of
+
+// The scalar the isosurfaces are of at p (NaN where the voxels are).
+float isoScalar(vec3 p)
+{
+  return sampleVolume0(p)[isoComponent];
+}
+
+// Composites the isosurfaces crossed between the samples a (at pa) and b (at
+// pb) over `eye`, nearest first: each with the transfer functions' colour
+// and opacity at its value, shaded at the crossing when Shade is on.
+vec4 compositeCrossings(vec4 eye, float a, float b, vec3 pa, vec3 pb, vec3 toViewer)
+{
+  if (isnan(a) || isnan(b) || a == b)
+  {
+    return eye;
+  }
+  for (int i = 0; i < DOVR_ISO_VALUES; ++i)
+  {
+    int k = b > a ? i : DOVR_ISO_VALUES - 1 - i; // in the order the ray meets them
+    float v = isoValues[k];
+    if (v < min(a, b) || v >= max(a, b) || (b < a && v == b))
+    {
+      continue;
+    }
+    vec3 p = mix(pa, pb, (v - a) / (b - a));
+    if (!insideCropping(p))
+    {
+      continue;
+    }
+    vec4 tf = transferFunction0(vec4(v), isoComponent);
+    vec3 color = tf.rgb;
+#ifdef DOVR_SHADE
+    vec4 gx, gy, gz;
+    indexGradients0(p, gx, gy, gz);
+    color = shade(color, finiteGradient(vec3(gx[isoComponent], gy[isoComponent],
+      gz[isoComponent])), toViewer);
+#endif
+    eye += (1.0 - eye.a) * vec4(color * tf.a, tf.a);
+  }
+  return eye;
+}
+
+// The isosurfaces along slices first..last, front to back. Across an empty
+// block (whose values hold no visible isosurface) the ray still compares its
+// last sample before the block with the first inside, and restarts from the
+// last inside.
+vec4 isoSlices(vec4 eye, int first, int last, float lo, float hi, vec3 texStep, float offset,
+  vec3 toViewer)
+{
+  float previous = 0.0;
+  vec3 previousPosition = vec3(0.0);
+  bool started = false;
+  for (int j = first; j <= last; ++j)
+  {
+    float t0 = max(lo, float(j) + offset - 0.5);
+    float t1 = min(hi, float(j) + offset + 0.5);
+    if (t1 <= t0)
+    {
+      continue;
+    }
+    vec3 p = texturePosition + 0.5 * (t0 + t1) * texStep;
+    float s = isoScalar(p);
+    if (started)
+    {
+      eye = compositeCrossings(eye, previous, s, previousPosition, p, toViewer);
+      if (eye.a >= terminationOpacity)
+      {
+        break;
+      }
+    }
+    previous = s;
+    previousPosition = p;
+    started = true;
+    if (!isOccupied(p))
+    {
+      int skip = stepsInBlock(p, texStep);
+      if (skip > 0)
+      {
+        j += skip;
+        t0 = max(lo, float(j) + offset - 0.5);
+        t1 = min(hi, float(j) + offset + 0.5);
+        previousPosition = texturePosition + 0.5 * (t0 + t1) * texStep;
+        previous = isoScalar(previousPosition);
+        started = t1 > t0;
+      }
+    }
+  }
+  return eye;
+}
+#endif
 
 #ifdef DOVR_OPEN_RAY_TEST
 // Drawn in an occlusion query over the slices still to come: a fragment
@@ -351,6 +602,10 @@ void main()
     discard;
   }
   gl_FragData[0] = vec4(0.0);
+#elif defined(DOVR_INTENSITY_BLEND)
+  gl_FragData[0] = projectSlices(first, last, lo, hi, texStep, rayLength, offset);
+#elif defined(DOVR_ISO_VALUES)
+  gl_FragData[0] = isoSlices(eye, first, last, lo, hi, texStep, offset, toViewer);
 #else
   gl_FragData[0] = compositeSlices(eye, first, last, lo, hi, texStep, rayLength, offset, toViewer);
 #endif

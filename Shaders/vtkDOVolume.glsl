@@ -121,6 +121,27 @@ float tableRow@V@(int c)
 #endif
 }
 
+// Colour and opacity (per unit distance: the transfer functions' value) of
+// class c (an independent component, or the one dependent sample) of the
+// normalised sample s.
+vec4 transferFunction@V@(vec4 s, int c)
+{
+#if defined(DOVR_INDEPENDENT_@V@) || DOVR_COMPONENTS_@V@ == 1
+  return texture(colorOpacityTable@V@,
+    vec2(s[c] * scalarToTable@V@.x + scalarToTable@V@.y, tableRow@V@(c)));
+#elif DOVR_COMPONENTS_@V@ == 2
+  // Colour from the first component, opacity from the second.
+  return vec4(
+    texture(colorOpacityTable@V@, vec2(s.x * scalarToTable@V@.x + scalarToTable@V@.y, 0.5)).rgb,
+    texture(colorOpacityTable@V@, vec2(s.y * scalarToTable@V@.x + scalarToTable@V@.y, 0.5)).a);
+#else
+  // RGB given directly, opacity from the last component.
+  return vec4(s.rgb,
+    texture(colorOpacityTable@V@,
+      vec2(s[DOVR_COMPONENTS_@V@ - 1] * scalarToTable@V@.x + scalarToTable@V@.y, 0.5)).a);
+#endif
+}
+
 // Colour and extinction (optical depth per world unit) of volume @V@ at
 // frame texture position p; g gets the gradient that shades it, in the frame
 // volume's index units (zero when none is computed).
@@ -151,19 +172,7 @@ vec4 classify@V@(vec3 p, out vec3 g)
   bool visible = false;
   for (int c = 0; c < classes; ++c)
   {
-#if defined(DOVR_INDEPENDENT_@V@) || DOVR_COMPONENTS_@V@ == 1
-    tf[c] = texture(colorOpacityTable@V@,
-      vec2(s[c] * scalarToTable@V@.x + scalarToTable@V@.y, tableRow@V@(c)));
-#elif DOVR_COMPONENTS_@V@ == 2
-    // Colour from the first component, opacity from the second.
-    tf[c] = vec4(
-      texture(colorOpacityTable@V@, vec2(s.x * scalarToTable@V@.x + scalarToTable@V@.y, 0.5)).rgb,
-      texture(colorOpacityTable@V@, vec2(s.y * scalarToTable@V@.x + scalarToTable@V@.y, 0.5)).a);
-#else
-    // RGB given directly, opacity from the last component.
-    tf[c] = vec4(s.rgb,
-      texture(colorOpacityTable@V@, vec2(s[components - 1] * scalarToTable@V@.x + scalarToTable@V@.y, 0.5)).a);
-#endif
+    tf[c] = transferFunction@V@(s, c);
     visible = visible || tf[c].a > 0.0;
   }
 #ifdef DOVR_TF2D_@V@

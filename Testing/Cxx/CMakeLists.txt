@@ -59,6 +59,7 @@ vtk_add_test_cxx(dovrCxxTests tests
   TestDOMultiVolumeCycle.cxx
   TestDOContracts.cxx
   TestDOPrefilterSwitch.cxx
+  TestDOBlendModes.cxx
   ${dovr_reference_tests}
   ${dovr_viewer_tests})
 

@@ -69,8 +69,11 @@ struct Writer
   {
     Features test = f;
     test.OpenRayTest = true;
-    bool ok = this->Write("eye", this->Build(vtkDOShaderSource::EyeRequest(f))) &&
-      this->Write("openray", this->Build(vtkDOShaderSource::EyeRequest(test)));
+    bool ok = this->Write("eye", this->Build(vtkDOShaderSource::EyeRequest(f)));
+    if (f.Blend == vtkDOLimits::CompositeBlend)
+    {
+      ok = ok && this->Write("openray", this->Build(vtkDOShaderSource::EyeRequest(test)));
+    }
     if (f.Occlusion)
     {
       ok = ok && this->Write("occlusion", this->Build(vtkDOShaderSource::OcclusionRequest(f)));
@@ -231,6 +234,34 @@ int main(int argc, char* argv[])
             ok = ok && out.Add(f);
           }
         }
+      }
+    }
+  }
+
+  // The other blend modes: one volume of each 1D classification, no
+  // occlusion, with what else an eye pass can meet.
+  for (int blend = vtkDOLimits::MaximumIntensityBlend; blend <= vtkDOLimits::IsoSurfaceBlend;
+       ++blend)
+  {
+    for (const Volume& v : classes)
+    {
+      if (v.TransferFunction2D ||
+        (blend == vtkDOLimits::IsoSurfaceBlend && v.Components > 1 && !v.Independent))
+      {
+        continue; // refused by the mapper
+      }
+      for (int bits = 0; bits < 4; ++bits)
+      {
+        Features f = Base((bits & 1) != 0);
+        f.Occlusion = f.ViewOcclusion = false;
+        f.PrefilteredExtinction = false;
+        f.NearField = 0;
+        f.Volumes = { v };
+        f.Volumes.front().GradientOpacity = false;
+        f.Blend = blend;
+        f.IsoValues = (bits & 2) ? vtkDOLimits::MaximumNumberOfIsoValues : 1;
+        f.EmptySpaceSkipping = (bits & 2) != 0;
+        ok = ok && out.Add(f);
       }
     }
   }

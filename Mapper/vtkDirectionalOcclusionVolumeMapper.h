@@ -271,6 +271,21 @@ public:
 
   ///@{
   /**
+   * GetLastRenderStatistics() one field at a time, for the wrapped languages
+   * (Python), which cannot take the struct: `name` is a field of
+   * vtkDORenderStatistics as spelled there ("NumberOfSlices",
+   * "SampleDistance", "PreIntegrated", ...; a bool is 0 or 1). An unknown
+   * name (or nullptr) is an error and gives NaN.
+   * GetNumberOfLastRenderStatistics() and GetLastRenderStatisticName(i) list
+   * every field's name in the struct's order (nullptr outside the range).
+   */
+  double GetLastRenderStatistic(const char* name);
+  static int GetNumberOfLastRenderStatistics();
+  static const char* GetLastRenderStatisticName(int index);
+  ///@}
+
+  ///@{
+  /**
    * Largest 3D texture, in MiB, that holds the volume or one brick of it.
    * A volume over this (as 32-bit floats), or longer than the context's
    * GL_MAX_3D_TEXTURE_SIZE along an axis, is split into at most 8 bricks

@@ -3,12 +3,16 @@
 #include "vtkContourValues.h"
 #include "vtkDOLimits.h"
 #include "vtkDOScalarNormalization.h"
+#include "vtkPlane.h"
+#include "vtkPlaneCollection.h"
 #include "vtkShaderProgram.h"
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include "vtkNew.h"
 
 namespace
 {
@@ -29,6 +33,7 @@ bool vtkDOBlendParameters::Update(int blend, vtkVolumeProperty* property, int co
   this->Blend = blend;
   this->IsoValues.clear();
   this->IsoComponent = 0;
+  this->SlicePlane = nullptr;
   if (blend == vtkDOLimits::CompositeBlend)
   {
     return true;
@@ -45,6 +50,28 @@ bool vtkDOBlendParameters::Update(int blend, vtkVolumeProperty* property, int co
     const vtkDOScalarNormalization normalize(ranges[k]);
     this->AverageLow[c] = ToShaderFloat(normalize(averageRange[0]));
     this->AverageHigh[c] = ToShaderFloat(normalize(averageRange[1]));
+  }
+  if (blend == vtkDOLimits::SliceBlend)
+  {
+    auto* plane = vtkPlane::SafeDownCast(property->GetSliceFunction());
+    if (!plane)
+    {
+      error = "The slice blend mode needs a vtkPlane as the vtkVolumeProperty's SliceFunction.";
+      return false;
+    }
+    double n[3];
+    plane->GetNormal(n);
+    if (n[0] == 0.0 && n[1] == 0.0 && n[2] == 0.0)
+    {
+      error = "The slice plane's normal is zero.";
+      return false;
+    }
+    vtkNew<vtkPlane> copy;
+    copy->SetOrigin(plane->GetOrigin());
+    copy->SetNormal(n);
+    this->SlicePlane = vtkSmartPointer<vtkPlaneCollection>::New();
+    this->SlicePlane->AddItem(copy);
+    return true;
   }
   if (blend != vtkDOLimits::IsoSurfaceBlend)
   {
@@ -85,6 +112,11 @@ bool vtkDOBlendParameters::Update(int blend, vtkVolumeProperty* property, int co
     return false;
   }
   return true;
+}
+
+vtkPlaneCollection* vtkDOBlendParameters::GetSlicePlane() const
+{
+  return this->SlicePlane;
 }
 
 void vtkDOBlendParameters::SetUniforms(vtkShaderProgram* program) const

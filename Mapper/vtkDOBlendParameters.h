@@ -9,17 +9,21 @@
  * sample; average is the mean of opacity * scalar over the samples inside
  * AverageIPScalarRange; additive the sum of opacity * scalar over the ray,
  * per ScalarOpacityUnitDistance; isosurfaces composite the colour and
- * opacity of each value the ray crosses. Scalars are those normalised over
+ * opacity of each value the ray crosses; slice samples the volume where the
+ * ray meets vtkVolumeProperty's SliceFunction plane. Scalars are those normalised over
  * each component's finite range, as VTK's are.
  */
 
 #ifndef vtkDOBlendParameters_h
 #define vtkDOBlendParameters_h
 
+#include "vtkSmartPointer.h" // for vtkSmartPointer
+
 #include <array>  // for std::array
 #include <string> // for std::string
 #include <vector> // for std::vector
 
+class vtkPlaneCollection;
 class vtkShaderProgram;
 class vtkVolumeProperty;
 
@@ -40,7 +44,11 @@ public:
   /// Isosurface values, normalised and ascending (isosurface blend).
   const std::vector<float>& GetIsoValues() const { return this->IsoValues; }
 
-  /// Sets the eye pass's uniforms of the mode (none for composite).
+  /// The slice blend mode's plane (world coordinates), else null.
+  vtkPlaneCollection* GetSlicePlane() const;
+
+  /// Sets the pass's uniforms of the mode (none for composite; the slice
+  /// plane is the caller's, in texture coordinates).
   void SetUniforms(vtkShaderProgram* program) const;
 
 private:
@@ -51,6 +59,7 @@ private:
   std::array<float, 4> AverageLow = { { 0.0f, 0.0f, 0.0f, 0.0f } };
   std::array<float, 4> AverageHigh = { { 1.0f, 1.0f, 1.0f, 1.0f } };
   std::array<float, 4> AdditiveScale = { { 1.0f, 1.0f, 1.0f, 1.0f } };
+  vtkSmartPointer<vtkPlaneCollection> SlicePlane;
 };
 
 #endif

@@ -36,6 +36,7 @@ constexpr int MinimumIntensityBlend = 2;
 constexpr int AverageIntensityBlend = 3;
 constexpr int AdditiveBlend = 4;
 constexpr int IsoSurfaceBlend = 5;
+constexpr int SliceBlend = 6;
 
 /// Most isosurface values one render takes (vtkVolumeProperty's
 /// IsoSurfaceValues).

@@ -137,20 +137,24 @@ std::string vtkDOShaderSource::Check(const SliceFeatures& f)
   {
     return "a near field of 0 to " + std::to_string(vtkDOLimits::MaximumNearFieldSlices) + " slabs";
   }
-  if (f.Blend < vtkDOLimits::CompositeBlend || f.Blend > vtkDOLimits::IsoSurfaceBlend)
+  if (f.Blend < vtkDOLimits::CompositeBlend || f.Blend > vtkDOLimits::SliceBlend)
   {
-    return "blend modes composite (0) to isosurface (5), not " + std::to_string(f.Blend);
+    return "blend modes composite (0) to slice (6), not " + std::to_string(f.Blend);
   }
+  const bool iso = f.Blend == vtkDOLimits::IsoSurfaceBlend;
   if (f.Blend != vtkDOLimits::CompositeBlend)
   {
-    if (volumes > 1 || f.Occlusion || f.ViewOcclusion || f.NearField > 0 || f.OpenRayTest ||
-      f.KernelTaps > 0 || f.Volumes.front().Preintegrated || f.Volumes.front().TransferFunction2D)
+    const VolumeFeatures& v = f.Volumes.front();
+    // Isosurfaces take the occlusion passes (not their near field nor the
+    // prefiltered extinction); the projections and the slice none.
+    if (volumes > 1 || v.Preintegrated || v.TransferFunction2D || f.NearField > 0 ||
+      f.PrefilteredExtinction ||
+      (!iso && (f.Occlusion || f.ViewOcclusion || f.OpenRayTest || f.KernelTaps > 0)))
     {
       return "blend modes other than composite take one volume, a 1D transfer function, no "
-             "occlusion and no pre-integration";
+             "pre-integration, and occlusion only for isosurfaces";
     }
-    if (f.Blend == vtkDOLimits::IsoSurfaceBlend &&
-      (f.IsoValues < 1 || f.IsoValues > vtkDOLimits::MaximumNumberOfIsoValues))
+    if (iso && (f.IsoValues < 1 || f.IsoValues > vtkDOLimits::MaximumNumberOfIsoValues))
     {
       return "the isosurface blend takes 1 to " +
         std::to_string(vtkDOLimits::MaximumNumberOfIsoValues) + " values";
@@ -267,6 +271,9 @@ std::string vtkDOShaderSource::Defines(const SliceFeatures& f)
       break;
     case vtkDOLimits::IsoSurfaceBlend:
       d << "#define DOVR_ISO_VALUES " << f.IsoValues << "\n";
+      break;
+    case vtkDOLimits::SliceBlend:
+      d << "#define DOVR_BLEND_SLICE\n";
       break;
     default:
       break;

@@ -18,6 +18,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
+#include "vtkPlaneCollection.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
@@ -164,6 +165,14 @@ void vtkDOSweep::SetEyeUniforms(vtkShaderProgram* program, bool gradient)
   if (this->Frame.Blend)
   {
     this->Frame.Blend->SetUniforms(program);
+    if (vtkPlaneCollection* slice = this->Frame.Blend->GetSlicePlane())
+    {
+      const glm::dvec4 p = this->Geometry->PlanesToTexture(slice).front();
+      const double n = std::max(glm::length(glm::dvec3(p)), 1e-300);
+      const float plane[4] = { static_cast<float>(p.x / n), static_cast<float>(p.y / n),
+        static_cast<float>(p.z / n), static_cast<float>(p.w / n) };
+      program->SetUniform4f("slicePlane", plane);
+    }
   }
 }
 
@@ -225,6 +234,10 @@ void vtkDOSweep::SetOcclusionUniforms(vtkShaderProgram* program, bool gradient)
   const int width = this->Buffers->GetOcclusionWidth();
   const int height = this->Buffers->GetOcclusionHeight();
   this->SetCommonUniforms(program, gradient);
+  if (this->Frame.Blend)
+  {
+    this->Frame.Blend->SetUniforms(program); // the isosurfaces occlude
+  }
   const float inverseSize[2] = { 1.0f / width, 1.0f / height };
   program->SetUniform2f("inverseBufferSize", inverseSize);
   const double theta = this->Frame.ConeAngle;

@@ -146,3 +146,35 @@ vec4 classify(vec3 p, out vec3 g)
   return vec4(total.rgb / total.a, total.a);
 #endif
 }
+
+#ifdef DOVR_ISO_VALUES
+// Isosurfaces (one volume): the ray's crossings of isoValues.
+uniform float isoValues[DOVR_ISO_VALUES]; // normalised, ascending
+uniform int isoComponent;                  // the component the values are of
+
+// The scalar the isosurfaces are of at p (NaN where the voxels are).
+float isoScalar(vec3 p)
+{
+  return sampleVolume0(p)[isoComponent];
+}
+
+// Optical depth of the isosurfaces crossed between scalars a and b: each
+// surface lets 1 - opacity through, whatever the angle it is crossed at.
+float isoDepth(float a, float b)
+{
+  float depth = 0.0;
+  if (isnan(a) || isnan(b))
+  {
+    return 0.0;
+  }
+  for (int i = 0; i < DOVR_ISO_VALUES; ++i)
+  {
+    float v = isoValues[i];
+    if (v >= min(a, b) && v < max(a, b))
+    {
+      depth += opticalDepth(transferFunction0(vec4(v), isoComponent).a);
+    }
+  }
+  return depth;
+}
+#endif

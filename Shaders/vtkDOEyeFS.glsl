@@ -16,7 +16,8 @@
 // sweep is then one eye pass over every slice): DOVR_BLEND_MAXIMUM,
 // DOVR_BLEND_MINIMUM, DOVR_BLEND_AVERAGE, DOVR_BLEND_ADDITIVE (intensity
 // projections, as vtkOpenGLGPUVolumeRayCastMapper defines them) and
-// DOVR_ISO_VALUES n (isosurfaces: the ray's crossings of n scalar values).
+// DOVR_ISO_VALUES n (isosurfaces: the ray's crossings of n scalar values,
+// with occlusion if asked) and DOVR_BLEND_SLICE (the volume on a plane).
 
 in vec3 texturePosition; // at the group's first slice
 in vec3 eyePosition;
@@ -172,8 +173,43 @@ void rayBounds(ivec2 pixel, vec3 texStep, float offset, float before, out float 
 #define DOVR_CLASSES 1
 #endif
 
-#ifdef DOVR_INTENSITY_BLEND
+#if defined(DOVR_INTENSITY_BLEND) || defined(DOVR_BLEND_SLICE)
 uniform vec4 componentWeights; // independent components (1 for one component)
+
+// The transfer functions' premultiplied colour of sample s, independent
+// components summed by weight.
+vec4 weightedColor(vec4 s)
+{
+  vec4 result = vec4(0.0);
+  for (int c = 0; c < DOVR_CLASSES; ++c)
+  {
+    vec4 tf = transferFunction0(s, c);
+    result += componentWeights[c] * vec4(tf.rgb * tf.a, tf.a);
+  }
+  return clamp(result, 0.0, 1.0);
+}
+#endif
+
+#ifdef DOVR_BLEND_SLICE
+uniform vec4 slicePlane; // vtkVolumeProperty's SliceFunction, texture space
+
+// The volume where the pixel's ray meets the slice plane, inside [lo, hi].
+vec4 slicePlaneSample(float lo, float hi, vec3 texStep)
+{
+  float f0 = dot(slicePlane.xyz, texturePosition) + slicePlane.w;
+  float df = dot(slicePlane.xyz, texStep);
+  float t = df != 0.0 ? -f0 / df : -1.0e30;
+  vec3 p = texturePosition + t * texStep;
+  if (t < lo || t > hi || !insideCropping(p))
+  {
+    return vec4(0.0);
+  }
+  vec4 s = sampleVolume0(p);
+  return any(isnan(s)) ? vec4(0.0) : weightedColor(s);
+}
+#endif
+
+#ifdef DOVR_INTENSITY_BLEND
 uniform vec4 averageLow;       // AverageIPScalarRange per component, normalised
 uniform vec4 averageHigh;
 uniform vec4 additiveScale;    // per component: 1 / ScalarOpacityUnitDistance
@@ -241,13 +277,7 @@ vec4 finishProjection(vec4 extreme, vec4 sum, vec4 count, bool found, bool insid
   {
     return vec4(0.0); // no sample: nothing drawn
   }
-  vec4 result = vec4(0.0);
-  for (int c = 0; c < DOVR_CLASSES; ++c)
-  {
-    vec4 tf = transferFunction0(extreme, c);
-    result += componentWeights[c] * vec4(tf.rgb * tf.a, tf.a);
-  }
-  return clamp(result, 0.0, 1.0);
+  return weightedColor(extreme);
 #else
   float grey = 0.0;
   bool counted = false;
@@ -313,19 +343,14 @@ vec4 projectSlices(int first, int last, float lo, float hi, vec3 texStep, float 
 #endif
 
 #ifdef DOVR_ISO_VALUES
-uniform float isoValues[DOVR_ISO_VALUES]; // normalised, ascending
-uniform int isoComponent;                  // the component the values are of
-
-// The scalar the isosurfaces are of at p (NaN where the voxels are).
-float isoScalar(vec3 p)
-{
-  return sampleVolume0(p)[isoComponent];
-}
-
-// Composites the isosurfaces crossed between the samples a (at pa) and b (at
-// pb) over `eye`, nearest first: each with the transfer functions' colour
-// and opacity at its value, shaded at the crossing when Shade is on.
-vec4 compositeCrossings(vec4 eye, float a, float b, vec3 pa, vec3 pb, vec3 toViewer)
+// Composites the isosurfaces crossed between the samples a and b, at ta and
+// tb along the ray (in slices from the group's first), over `eye`, nearest
+// first: each with the transfer functions' colour and opacity at its value,
+// shaded at the crossing when Shade is on and, with occlusion, lit by the
+// visibility the occlusion passes stored there (the stack, interpolated
+// between slices) or, with a cone of 0, by the transmittance toward the eye.
+vec4 compositeCrossings(vec4 eye, float a, float b, float ta, float tb, vec3 texStep,
+  vec3 toViewer)
 {
   if (isnan(a) || isnan(b) || a == b)
   {
@@ -335,11 +360,12 @@ vec4 compositeCrossings(vec4 eye, float a, float b, vec3 pa, vec3 pb, vec3 toVie
   {
     int k = b > a ? i : DOVR_ISO_VALUES - 1 - i; // in the order the ray meets them
     float v = isoValues[k];
-    if (v < min(a, b) || v >= max(a, b) || (b < a && v == b))
+    if (v < min(a, b) || v >= max(a, b))
     {
       continue;
     }
-    vec3 p = mix(pa, pb, (v - a) / (b - a));
+    float tc = mix(ta, tb, (v - a) / (b - a));
+    vec3 p = texturePosition + tc * texStep;
     if (!insideCropping(p))
     {
       continue;
@@ -349,23 +375,30 @@ vec4 compositeCrossings(vec4 eye, float a, float b, vec3 pa, vec3 pb, vec3 toVie
 #ifdef DOVR_SHADE
     vec4 gx, gy, gz;
     indexGradients0(p, gx, gy, gz);
-    color = shade(color, finiteGradient(vec3(gx[isoComponent], gy[isoComponent],
-      gz[isoComponent])), toViewer);
+    color = shade(
+      color, finiteGradient(vec3(gx[isoComponent], gy[isoComponent], gz[isoComponent])), toViewer);
+#endif
+#ifdef DOVR_OCCLUSION
+    color *= texture(visibilityStack, vec3(gl_FragCoord.xy * stackScale, (tc + 0.5) / stackDepth)).r;
+#endif
+#ifdef DOVR_VIEW_OCCLUSION
+    color *= 1.0 - eye.a;
 #endif
     eye += (1.0 - eye.a) * vec4(color * tf.a, tf.a);
   }
   return eye;
 }
 
-// The isosurfaces along slices first..last, front to back. Across an empty
-// block (whose values hold no visible isosurface) the ray still compares its
-// last sample before the block with the first inside, and restarts from the
-// last inside.
+// The isosurfaces along slices first..last, front to back (first may be
+// -1: the previous group's last sample, where the crossing test starts).
+// Across an empty block (whose values hold no visible isosurface) the ray
+// still compares its last sample before the block with the first inside,
+// and restarts from the last inside.
 vec4 isoSlices(vec4 eye, int first, int last, float lo, float hi, vec3 texStep, float offset,
   vec3 toViewer)
 {
   float previous = 0.0;
-  vec3 previousPosition = vec3(0.0);
+  float previousT = 0.0;
   bool started = false;
   for (int j = first; j <= last; ++j)
   {
@@ -375,18 +408,19 @@ vec4 isoSlices(vec4 eye, int first, int last, float lo, float hi, vec3 texStep, 
     {
       continue;
     }
-    vec3 p = texturePosition + 0.5 * (t0 + t1) * texStep;
+    float t = 0.5 * (t0 + t1);
+    vec3 p = texturePosition + t * texStep;
     float s = isoScalar(p);
     if (started)
     {
-      eye = compositeCrossings(eye, previous, s, previousPosition, p, toViewer);
+      eye = compositeCrossings(eye, previous, s, previousT, t, texStep, toViewer);
       if (eye.a >= terminationOpacity)
       {
         break;
       }
     }
     previous = s;
-    previousPosition = p;
+    previousT = t;
     started = true;
     if (!isOccupied(p))
     {
@@ -396,8 +430,8 @@ vec4 isoSlices(vec4 eye, int first, int last, float lo, float hi, vec3 texStep, 
         j += skip;
         t0 = max(lo, float(j) + offset - 0.5);
         t1 = min(hi, float(j) + offset + 0.5);
-        previousPosition = texturePosition + 0.5 * (t0 + t1) * texStep;
-        previous = isoScalar(previousPosition);
+        previousT = 0.5 * (t0 + t1);
+        previous = isoScalar(texturePosition + previousT * texStep);
         started = t1 > t0;
       }
     }
@@ -586,9 +620,14 @@ void main()
   // Interleaved gradient noise: a fixed offset in [-1/2, 1/2) within each slab.
   float noise = fract(DOVR_JITTER_NOISE.x * fract(dot(gl_FragCoord.xy, DOVR_JITTER_NOISE.yz)));
   float offset = jitterScale * (noise - 0.5);
+#ifdef DOVR_BLEND_SLICE
+  offset = 0.0; // one sample, on the plane
+#endif
 
-#ifdef DOVR_NEAR_FIELD
+#if defined(DOVR_NEAR_FIELD)
   float before = slicesBefore;
+#elif defined(DOVR_ISO_VALUES) && !defined(DOVR_OPEN_RAY_TEST)
+  float before = 1.0; // the previous group's last sample starts the crossing test
 #else
   float before = 0.0;
 #endif
@@ -602,6 +641,8 @@ void main()
     discard;
   }
   gl_FragData[0] = vec4(0.0);
+#elif defined(DOVR_BLEND_SLICE)
+  gl_FragData[0] = slicePlaneSample(lo, hi, texStep);
 #elif defined(DOVR_INTENSITY_BLEND)
   gl_FragData[0] = projectSlices(first, last, lo, hi, texStep, rayLength, offset);
 #elif defined(DOVR_ISO_VALUES)

@@ -57,20 +57,27 @@ uniform float occlusionPathScale;          // mean secant over the cone
 // stack holds the far field alone (the eye pass adds the rest at full
 // resolution).
 // With pre-integration, `front` is the scalar at the slab's front and
-// becomes the one at its back.
+// becomes the one at its back. Isosurfaces (DOVR_ISO_VALUES) occlude by the
+// surfaces crossed between the two, whatever the path's length: the caller
+// divides by none (rayLength and secants are for extinctions per length).
 float slabDepth(vec3 start, vec3 texStep, int m, inout float front)
 {
   int slab = m - farFieldLag;
   vec3 p = start + float(slab) * texStep;
-#ifdef DOVR_PREINTEGRATED_0
+#if defined(DOVR_PREINTEGRATED_0)
   float sf = front;
   front = scalar0(p + 0.5 * texStep);
+#elif defined(DOVR_ISO_VALUES)
+  float sf = front;
+  front = isoScalar(p + 0.5 * texStep);
 #endif
   if (m >= sliceCount || firstSlice + slab < 0 || !isVisibleSample(p))
   {
     return 0.0;
   }
-#if defined(DOVR_PREINTEGRATED_0)
+#if defined(DOVR_ISO_VALUES)
+  return isoDepth(sf, front);
+#elif defined(DOVR_PREINTEGRATED_0)
   return isOccupied(p) ? classifySlab0(sf, front).a : 0.0;
 #elif defined(DOVR_PREFILTERED_EXTINCTION)
   return prefilteredExtinction(p); // averaged over 2^3 voxels, against aliasing
@@ -87,7 +94,9 @@ float slabDepth(vec3 start, vec3 texStep, int m, inout float front)
 // The scalar at the front of the update's first slab (pre-integration).
 float firstFrontScalar(vec3 texStep)
 {
-#ifdef DOVR_PREINTEGRATED_0
+#if defined(DOVR_ISO_VALUES)
+  return isoScalar(texturePosition - 0.5 * texStep);
+#elif defined(DOVR_PREINTEGRATED_0)
   return scalar0(texturePosition + (-float(farFieldLag) - 0.5) * texStep);
 #else
   return 0.0;
@@ -126,6 +135,16 @@ void updateStraightLines(vec2 centre, vec3 texStep, float rayLength,
       stored = vec4(1.0 - meanOcclusion(t));
     }
     outputs[DOVR_STATE_TARGETS + m] = stored;
+#ifdef DOVR_ISO_VALUES
+    float x = slabDepth(texturePosition, texStep, m, front);
+    if (farFieldLag == 0)
+    {
+      for (int k = 0; k < DOVR_LINE_DIRECTIONS; ++k)
+      {
+        t[k] += (1.0 - t[k]) * oneMinusExp(x);
+      }
+    }
+#else
     float x = slabDepth(texturePosition, texStep, m, front) * rayLength;
     if (farFieldLag == 0)
     {
@@ -134,6 +153,7 @@ void updateStraightLines(vec2 centre, vec3 texStep, float rayLength,
         t[k] += (1.0 - t[k]) * oneMinusExp(x * lineSecants[k]);
       }
     }
+#endif
     else
     {
       depth += x; // only the update's end is stored: one factor per direction
@@ -176,7 +196,11 @@ void updateDiskBlur(vec2 centre, vec3 texStep, float rayLength, out vec4 outputs
       stored = vec4(1.0 - occlusion);
     }
     outputs[1 + m] = stored;
+#ifdef DOVR_ISO_VALUES
+    float x = slabDepth(texturePosition, texStep, m, front);
+#else
     float x = slabDepth(texturePosition, texStep, m, front) * rayLength * occlusionPathScale;
+#endif
     occlusion += (1.0 - occlusion) * oneMinusExp(x);
   }
   outputs[0] = vec4(occlusion);

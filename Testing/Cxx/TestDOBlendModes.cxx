@@ -1,4 +1,4 @@
-// Every blend mode of vtkVolumeMapper against vtkOpenGLGPUVolumeRayCastMapper
+// Every blend mode of vtkVolumeMapper but composite against vtkOpenGLGPUVolumeRayCastMapper
 // on the same scene (the Marschner-Lobb signal, 64^3, 96^2 pixels, the same
 // sample distance, jittering off in both), and what each mode must not do:
 // - maximum, minimum, average, additive and isosurface images are within an
@@ -15,10 +15,13 @@
 //   EarlyRayTermination and TightSlicing off (a MIP does not stop early);
 // - additive and isosurfaces, which do skip empty space, give the same
 //   picture with skipping off;
+// - directional occlusion changes none of the projections and the slice;
+//   it darkens the isosurfaces (never brightens them) and, off, leaves the
+//   plain isosurfaces compared with VTK's;
 // - isosurfaces with Shade on are shaded (they differ from the plain ones);
 // - the isosurface mode without values draws nothing and warns;
-// - SLICE_BLEND, several volumes or a 2D transfer function with a blend
-//   mode other than composite are refused with one error.
+// - a slice without a vtkPlane, several volumes or a 2D transfer function
+//   with a blend mode other than composite are refused with one error.
 #include "dovrTestScene.h"
 
 #include "vtkContourValues.h"
@@ -66,14 +69,16 @@ struct Mode
 // At the voxel spacing, measured on llvmpipe (the RMSE printed below): MIP
 // 0.0104, MinIP 0.0111, average 0.0059, additive 0.0199, isosurfaces
 // 0.0469 (their silhouettes: a crossing a sample away lands on the next
-// pixel); at half of it 0.0068, 0.0077, 0.0027, 0.0094 and 0.0336. The
-// bounds leave about half as much again.
+// pixel), slice 0.0085 (bilinear interpolation in 8 bits); at half of it
+// 0.0068, 0.0077, 0.0027, 0.0094 and 0.0336. The bounds leave about half as
+// much again.
 const Mode Modes[] = {
   { vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND, "maximum intensity", 0.016 },
   { vtkVolumeMapper::MINIMUM_INTENSITY_BLEND, "minimum intensity", 0.017 },
   { vtkVolumeMapper::AVERAGE_INTENSITY_BLEND, "average intensity", 0.009 },
   { vtkVolumeMapper::ADDITIVE_BLEND, "additive", 0.03 },
   { vtkVolumeMapper::ISOSURFACE_BLEND, "isosurface", 0.07 },
+  { vtkVolumeMapper::SLICE_BLEND, "slice", 0.02 },
 };
 }
 
@@ -101,6 +106,10 @@ int TestDOBlendModes(int, char*[])
   scene.Property->SetInterpolationTypeToLinear();
   scene.Property->GetIsoSurfaceValues()->SetValue(0, 0.45);
   scene.Property->GetIsoSurfaceValues()->SetValue(1, 0.75);
+  vtkNew<vtkPlane> slicePlane;
+  slicePlane->SetOrigin(0.1, 0.0, 0.0);
+  slicePlane->SetNormal(1.0, 0.3, 0.2);
+  scene.Property->SetSliceFunction(slicePlane);
 
   vtkCamera* camera = scene.Renderer->GetActiveCamera();
   camera->SetFocalPoint(0.0, 0.0, 0.0);
@@ -135,21 +144,60 @@ int TestDOBlendModes(int, char*[])
 
   m->SetBlendMode(vtkVolumeMapper::COMPOSITE_BLEND);
   const std::vector<float> composite = scene.RenderRGB();
+  // VTK's isosurfaces have no occlusion: compared without.
+  m->DirectionalOcclusionOff();
+  m->SetBlendMode(vtkVolumeMapper::ISOSURFACE_BLEND);
+  const std::vector<float> isoWithoutOcclusion = scene.RenderRGB();
+  m->DirectionalOcclusionOn();
   std::map<int, std::vector<float>> ours;
   for (const Mode& mode : Modes)
   {
     dovrTest::ErrorCatcher errors(m);
     m->SetBlendMode(mode.Blend);
+    const bool iso = mode.Blend == vtkVolumeMapper::ISOSURFACE_BLEND;
+    // Directional occlusion on (the default): ignored but by isosurfaces.
+    const std::vector<float> withOcclusion = scene.RenderRGB();
+    const vtkDORenderStatistics occludedStats = m->GetLastRenderStatistics();
+    m->DirectionalOcclusionOff();
     const std::vector<float> image = scene.RenderRGB();
     const vtkDORenderStatistics stats = m->GetLastRenderStatistics();
+    if (!iso)
+    {
+      Check(mode.Name,
+        dovrTest::MaxDifference(image, withOcclusion) == 0.0 && occludedStats.OcclusionPasses == 0,
+        "directional occlusion is ignored: the picture changes by " +
+          Number(dovrTest::MaxDifference(image, withOcclusion)) + ", " +
+          std::to_string(occludedStats.OcclusionPasses) + " occlusion passes");
+    }
+    else
+    {
+      // Occlusion only darkens; off it is the plain isosurfaces.
+      double brighter = 0.0;
+      for (size_t i = 0; i < image.size(); ++i)
+      {
+        brighter = std::max(brighter, double(withOcclusion[i] - image[i]));
+      }
+      Check(mode.Name,
+        occludedStats.OcclusionPasses > 0 &&
+          dovrTest::Mean(withOcclusion) < dovrTest::Mean(image) - 0.01 && brighter <= 2.0 / 255 &&
+          dovrTest::MaxDifference(image, isoWithoutOcclusion) == 0.0,
+        "directional occlusion darkens the isosurfaces: mean " +
+          Number(dovrTest::Mean(withOcclusion)) + " against " + Number(dovrTest::Mean(image)) +
+          " without (" + std::to_string(occludedStats.OcclusionPasses) +
+          " occlusion passes), nowhere brighter by more than " + Number(brighter));
+    }
     const std::vector<float> vtk = renderRay(mode.Blend, spacing);
     const double rmse = RMSE(image, vtk);
     // Both at half the sample distance: closer.
     m->SetSampleDistance(0.5 * spacing);
     const double finer = RMSE(scene.RenderRGB(), renderRay(mode.Blend, 0.5 * spacing));
     m->SetSampleDistance(0.0);
-    Check(mode.Name, finer < 0.8 * rmse,
-      "at half the sample distance the RMSE falls to " + Number(finer));
+    // A slice is one sample per ray: the sample distance does not matter.
+    if (mode.Blend != vtkVolumeMapper::SLICE_BLEND)
+    {
+      Check(mode.Name, finer < 0.8 * rmse,
+        "at half the sample distance the RMSE falls to " + Number(finer));
+    }
     Check(mode.Name, errors.Count == 0 && rmse < mode.Bound,
       "RMSE against vtkOpenGLGPUVolumeRayCastMapper " + Number(rmse) + " (bound " +
         Number(mode.Bound) + "), mean " + Number(dovrTest::Mean(image)) + " vs " +
@@ -169,6 +217,7 @@ int TestDOBlendModes(int, char*[])
     m->EmptySpaceSkippingOn();
     m->EarlyRayTerminationOn();
     m->TightSlicingOn();
+    m->DirectionalOcclusionOn();
     const double tolerance = mode.Blend == vtkVolumeMapper::ISOSURFACE_BLEND ? 0.002 : 1.5 / 255;
     Check(mode.Name,
       dovrTest::MaxDifference(image, unskipped) <= 1.5 / 255 || RMSE(image, unskipped) < tolerance,
@@ -234,12 +283,14 @@ int TestDOBlendModes(int, char*[])
         Number(dovrTest::MaxDifference(image, background)));
   }
 
-  // Refused: the slice blend mode, a 2D transfer function and several volumes.
+  // Refused: a slice without a plane, a 2D transfer function and several volumes.
   {
     dovrTest::ErrorCatcher errors(m);
     m->SetBlendMode(vtkVolumeMapper::SLICE_BLEND);
+    scene.Property->SetSliceFunction(nullptr);
     scene.Window->Render();
-    Check("slice blend refused", errors.Count == 1, errors.Last);
+    scene.Property->SetSliceFunction(slicePlane);
+    Check("slice blend without a plane refused", errors.Count == 1, errors.Last);
   }
   {
     dovrTest::ErrorCatcher errors(m);

@@ -70,7 +70,7 @@ struct Writer
     Features test = f;
     test.OpenRayTest = true;
     bool ok = this->Write("eye", this->Build(vtkDOShaderSource::EyeRequest(f)));
-    if (f.Blend == vtkDOLimits::CompositeBlend)
+    if (f.Blend == vtkDOLimits::CompositeBlend || f.Blend == vtkDOLimits::IsoSurfaceBlend)
     {
       ok = ok && this->Write("openray", this->Build(vtkDOShaderSource::EyeRequest(test)));
     }
@@ -240,8 +240,7 @@ int main(int argc, char* argv[])
 
   // The other blend modes: one volume of each 1D classification, no
   // occlusion, with what else an eye pass can meet.
-  for (int blend = vtkDOLimits::MaximumIntensityBlend; blend <= vtkDOLimits::IsoSurfaceBlend;
-       ++blend)
+  for (int blend = vtkDOLimits::MaximumIntensityBlend; blend <= vtkDOLimits::SliceBlend; ++blend)
   {
     for (const Volume& v : classes)
     {
@@ -264,6 +263,20 @@ int main(int argc, char* argv[])
         ok = ok && out.Add(f);
       }
     }
+  }
+  // Isosurfaces with occlusion: disk blur and straight lines, a cone of 0.
+  for (int bits = 0; bits < 16; ++bits)
+  {
+    Features f = Base((bits & 1) != 0);
+    f.PrefilteredExtinction = false;
+    f.Volumes.front().GradientOpacity = false;
+    f.Blend = vtkDOLimits::IsoSurfaceBlend;
+    f.IsoValues = (bits & 2) ? 3 : 1;
+    f.LineDirections = (bits & 4) ? 8 : 0;
+    f.OcclusionStride = std::min(f.OcclusionStride, MostStride(f.LineDirections));
+    f.Occlusion = (bits & 8) == 0;
+    f.ViewOcclusion = !f.Occlusion;
+    ok = ok && out.Add(f);
   }
 
   // A fixed-seed sample of whole feature sets.

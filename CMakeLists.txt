@@ -34,6 +34,7 @@ if (NOT (DOVR_BUILD_EXAMPLES AND DOVR_BUILD_ACCURACY) AND
 endif ()
 option(DOVR_BUILD_PARAVIEW_PLUGIN
   "Build the ParaView plugin (ParaViewPlugin/) when find_package(ParaView) succeeds" ON)
+option(DOVR_WRAP_PYTHON "Build the Python package dovr (Python/)" ON)
 
 set(DOVR_VTK_DIR "/usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk"
   CACHE PATH "Folder holding vtk-config.cmake (ParaView's VTK)")
@@ -64,6 +65,14 @@ find_package(VTK REQUIRED
   PATHS "${DOVR_VTK_DIR}"
   NO_DEFAULT_PATH)
 message(STATUS "Building against VTK ${VTK_VERSION}")
+
+# The Python that VTK was built for (Debian's /usr/bin/python3, in VTK's
+# prefix), not the first python3 on PATH (pyenv, a venv): the wrapping compiles
+# against its headers. Every find_package(Python3) below takes it.
+if (NOT DEFINED CACHE{Python3_EXECUTABLE} AND EXISTS "${VTK_PREFIX_PATH}/bin/python3")
+  set(Python3_EXECUTABLE "${VTK_PREFIX_PATH}/bin/python3" CACHE FILEPATH
+    "Python 3 interpreter (default: the one in VTK's prefix)")
+endif ()
 
 find_package(glm REQUIRED)
 
@@ -132,6 +141,18 @@ if (DOVR_BUILD_TESTING)
   ExternalData_Add_Target(dovr-data)
 endif ()
 
+# The Python package dovr. An instrumented extension module cannot load into
+# the uninstrumented python3/pvpython either, so a sanitized build leaves it out.
+set(DOVR_PYTHON_DESTINATION "${VTK_PYTHONPATH}" CACHE STRING
+  "Where the Python package dovr goes, relative to the prefix (default: beside ParaView's vtkmodules)")
+if (DOVR_WRAP_PYTHON AND DOVR_SANITIZE)
+  message(STATUS "DOVR_SANITIZE is set: not building the Python package")
+elseif (DOVR_WRAP_PYTHON AND NOT VTK_WRAP_PYTHON)
+  message(STATUS "VTK (${DOVR_VTK_DIR}) has no Python wrapping: not building the Python package")
+elseif (DOVR_WRAP_PYTHON)
+  add_subdirectory(Python)
+endif ()
+
 # Always: the synthetic volumes of the tests live there too; DOVR_BUILD_ACCURACY
 # decides on the rest.
 add_subdirectory(Accuracy)
@@ -160,13 +181,30 @@ elseif (DOVR_BUILD_PARAVIEW_PLUGIN)
       ENABLE_BY_DEFAULT ON)
     # The plugin lands in build/lib/paraview-5.11/plugins/DirectionalOcclusionPlugin/;
     # its build RPATH names build/lib, where the mapper's library is.
+    set(dovr_plugins_subdir "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins")
     paraview_plugin_build(
       PLUGINS              ${dovr_plugins}
       RUNTIME_DESTINATION  "${CMAKE_INSTALL_BINDIR}"
       LIBRARY_DESTINATION  "${CMAKE_INSTALL_LIBDIR}"
-      LIBRARY_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins"
+      LIBRARY_SUBDIRECTORY "${dovr_plugins_subdir}"
       PLUGINS_FILE_NAME    "dovr.plugins.xml"
-      AUTOLOAD             ${dovr_plugins})
+      AUTOLOAD             ${dovr_plugins}
+      # The representation's headers are no SDK: only include/dovr is installed.
+      INSTALL_HEADERS      OFF)
+    # The plugin embeds a module `dovr` (ParaViewPlugin/dovr/__init__.py) that
+    # loads the real package; this file beside the plugin says where that is,
+    # relative to the plugin's folder (the same in the build and install trees).
+    set(dovr_plugin_dir "${CMAKE_INSTALL_LIBDIR}/${dovr_plugins_subdir}/DirectionalOcclusionPlugin")
+    if (TARGET dovrDirectionalOcclusionPython)
+      file(RELATIVE_PATH dovr_plugin_to_python
+        "/prefix/${dovr_plugin_dir}" "/prefix/${DOVR_PYTHON_DESTINATION}")
+      file(WRITE "${CMAKE_BINARY_DIR}/${dovr_plugin_dir}/dovr-python-path.txt"
+        "${dovr_plugin_to_python}\n")
+      install(
+        FILES       "${CMAKE_BINARY_DIR}/${dovr_plugin_dir}/dovr-python-path.txt"
+        DESTINATION "${dovr_plugin_dir}"
+        COMPONENT   python)
+    endif ()
     if (DOVR_BUILD_TESTING)
       add_subdirectory(ParaViewPlugin/Testing)
     endif ()

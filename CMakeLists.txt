@@ -213,9 +213,23 @@ elseif (DOVR_BUILD_PARAVIEW_PLUGIN)
   endif ()
 endif ()
 
+# Installed programs find the project's libraries in their own prefix
+# (relative RPATH; the plugin and the Python module get theirs from ParaView's
+# and VTK's CMake functions).
+file(RELATIVE_PATH dovr_bin_to_lib "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${CMAKE_INSTALL_LIBDIR}")
+set(DOVR_INSTALL_BIN_RPATH "$ORIGIN/${dovr_bin_to_lib}")
+
 if (DOVR_BUILD_EXAMPLES)
   add_subdirectory(Examples)
 endif ()
 if (DOVR_BUILD_BENCHMARKS)
   add_subdirectory(Benchmarks)
+endif ()
+
+# find_package(DOVR CONFIG) for the install tree (cmake/dovr-config.cmake.in).
+include(cmake/dovrPackage.cmake)
+
+# The Python package's, the plugin's Python and the README snippets' tests.
+if (DOVR_BUILD_TESTING)
+  add_subdirectory(Testing/Python)
 endif ()

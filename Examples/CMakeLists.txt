@@ -86,6 +86,8 @@ vtk_module_autoinit(
   MODULES ${dovr_render_vtk_modules})
 
 install(TARGETS dovr-render dovr-multivolume RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+set_target_properties(dovr-render dovr-multivolume PROPERTIES
+  INSTALL_RPATH "${DOVR_INSTALL_BIN_RPATH}")
 
 if (DOVR_BUILD_TESTING)
   # Good and bad command lines; the script says what each case checks.

@@ -44,6 +44,32 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <IntVectorProperty name="DOBlendMode"
+                         label="Blend Mode"
+                         command="SetBlendMode"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry text="Composite" value="0" />
+          <Entry text="Maximum Intensity" value="1" />
+          <Entry text="Minimum Intensity" value="2" />
+          <Entry text="Average Intensity" value="3" />
+          <Entry text="Additive" value="4" />
+          <Entry text="Isosurface" value="5" />
+          <Entry text="Slice" value="6" />
+        </EnumerationDomain>
+        <Documentation>
+          How samples along each ray combine, as for the Volume
+          representation: Composite (emission and absorption, with directional
+          occlusion), Maximum / Minimum / Average Intensity, Additive,
+          Isosurface (the Isosurface Values, with directional occlusion) or
+          Slice (the volume on the Slice Type plane), following
+          vtkVolumeMapper's blend modes. The Volume representation's Blend
+          Mode (in ParaView 5.11 only Composite, Isosurface and Slice) sets it
+          too when changed.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="OcclusionMode"
                          label="Occlusion Mode"
                          command="SetOcclusionMode"
@@ -164,9 +190,14 @@
           <Exception name="Input" />
           <Exception name="Visibility" />
           <Exception name="Representation" />
+          <!-- A proxy property with a proxy list: not carried over by the
+               sharing; exposed as DOSliceFunction instead. -->
+          <Exception name="SliceFunction" />
         </ShareProperties>
         <ExposedProperties>
           <PropertyGroup label="Directional Occlusion">
+            <Property name="DOBlendMode" />
+            <Property name="SliceFunction" exposed_name="DOSliceFunction" />
             <Property name="DirectionalOcclusion" />
             <Property name="ConeAngle" />
             <Property name="OcclusionMode" />

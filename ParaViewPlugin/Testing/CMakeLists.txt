@@ -1,5 +1,7 @@
 # Headless tests of the ParaView plugin (run under Xvfb by scripts/run-tests.sh):
 #   DOParaView-pvpython       pvpython, built-in server, against the baseline
+#   DOParaView-blend-modes    pvpython: every DOBlendMode against ParaView's Volume
+#                             representation in the same mode
 #   DOParaView-convert-data   fixture: the CT head as .vti (which pvbatch splits
 #                             over ranks; ParaView 5.11's MetaImage reader does not)
 #   DOParaView-pvbatch-mpi    pvbatch on 1 rank, then mpirun -np 2 with the image
@@ -18,6 +20,8 @@ set(dovr_pv_baseline
 add_test(NAME DOParaView-pvpython
   COMMAND bash "${dovr_pv_driver}" pvpython "${dovr_pv_plugin}" cranium_ct.mhd
     "${dovr_pv_out}" "${dovr_pv_baseline}")
+add_test(NAME DOParaView-blend-modes
+  COMMAND bash "${dovr_pv_driver}" blend "${dovr_pv_plugin}" cranium_ct.mhd "${dovr_pv_out}")
 add_test(NAME DOParaView-convert-data
   COMMAND bash "${dovr_pv_driver}" convert "${dovr_pv_plugin}" cranium_ct.mhd "${dovr_pv_out}")
 add_test(NAME DOParaView-pvbatch-mpi
@@ -37,5 +41,6 @@ set_tests_properties(DOParaView-pvbatch-mpi DOParaView-client-server-mpi PROPERT
 # The MPI tests run two ranks on this 2-core machine: nothing else beside them.
 set_tests_properties(DOParaView-pvbatch-mpi DOParaView-client-server-mpi PROPERTIES
   RUN_SERIAL ON)
-set_tests_properties(DOParaView-pvpython DOParaView-pvbatch-mpi DOParaView-client-server
+set_tests_properties(DOParaView-pvpython DOParaView-blend-modes DOParaView-pvbatch-mpi
+  DOParaView-client-server
   DOParaView-client-server-mpi PROPERTIES TIMEOUT 600 LABELS paraview)

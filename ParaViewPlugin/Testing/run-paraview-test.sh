@@ -7,6 +7,8 @@
 #   DATA: a path, or a file name in the data folder (scripts/common.sh's dovr_data_dir)
 #   MODE convert      write DATA (the CT head .mhd) as OUTDIR/cranium_ct.vti
 #   MODE pvpython     render in pvpython (built-in server), compare with BASELINE
+#   MODE blend        every DOBlendMode against the Volume representation's
+#                     (TestDirectionalOcclusionBlendModes.py)
 #   MODE mpi          render DATA in pvbatch on 1 rank and under mpirun on 2 ranks
 #                     (the image must be split over both), compare 2 ranks with 1
 #   MODE cs           start a pvserver on a free loopback port, render from a
@@ -74,6 +76,10 @@ case "${mode}" in
   pvpython)
     run "${pvpython}" --force-offscreen-rendering "${script}" --plugin "${plugin}" \
       --data "${data}" --output "${outdir}/pvpython.png" --baseline "${baseline}" --frames 5
+    ;;
+  blend)
+    run "${pvpython}" --force-offscreen-rendering "${here}/TestDirectionalOcclusionBlendModes.py" \
+      --plugin "${plugin}" --data "${data}" --output "${outdir}"
     ;;
   mpi)
     run "${pvbatch}" --force-offscreen-rendering "${script}" --plugin "${plugin}" \

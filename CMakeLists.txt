@@ -43,6 +43,7 @@ find_package(VTK REQUIRED
     CommonCore
     CommonDataModel
     CommonMath
+    CommonMisc
     CommonTransforms
     CommonExecutionModel
     RenderingCore

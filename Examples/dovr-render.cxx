@@ -12,6 +12,8 @@
 #include "vtkDirectionalOcclusionVolumeMapper.h"
 
 #include "vtkCamera.h"
+#include "vtkContourValues.h"
+#include "vtkDataArray.h"
 #include "vtkErrorCode.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -256,13 +258,14 @@ void PrintSettings(vtkVolumeMapper* mapper, vtkDirectionalOcclusionVolumeMapper*
   if (!m)
   {
     auto* ray = vtkGPUVolumeRayCastMapper::SafeDownCast(mapper);
-    std::cout << "settings: mapper=raycast sample-distance="
-              << Format("%g", ray->GetSampleDistance())
+    std::cout << "settings: mapper=raycast blend=" << dovr::BlendModeName(mapper->GetBlendMode())
+              << " sample-distance=" << Format("%g", ray->GetSampleDistance())
               << " jittering=" << onOff(ray->GetUseJittering())
               << " lod=" << onOff(ray->GetAutoAdjustSampleDistances()) << std::endl;
     return;
   }
-  std::cout << "settings: mapper=do cone-angle=" << Format("%g", m->GetConeAngle())
+  std::cout << "settings: mapper=do blend=" << dovr::BlendModeName(mapper->GetBlendMode())
+            << " cone-angle=" << Format("%g", m->GetConeAngle())
             << " sample-distance=" << Format("%g", m->GetSampleDistance())
             << " kernel=" << m->GetKernelSamples()
             << " occlusion=" << onOff(m->GetDirectionalOcclusion()) << " occlusion-mode="
@@ -289,6 +292,57 @@ void PrintSettings(vtkVolumeMapper* mapper, vtkDirectionalOcclusionVolumeMapper*
             << " occlusion-texel=" << m->GetLastRenderStatistics().OcclusionImageSampleDistance
             << " near-field-slabs=" << m->GetLastRenderStatistics().NearFieldSlices
             << " pre-integrated=" << onOff(m->GetLastRenderStatistics().PreIntegrated) << std::endl;
+}
+
+// The first scalar where the opacity reaches half its maximum (linear
+// between the function's points): --blend iso's default value.
+double HalfOpacityScalar(const dovr::TransferFunction& tf, const double range[2])
+{
+  double most = 0.0;
+  for (const auto& p : tf.Opacity)
+  {
+    most = std::max(most, p[1]);
+  }
+  const double half = 0.5 * most;
+  for (size_t i = 0; most > 0.0 && i < tf.Opacity.size(); ++i)
+  {
+    const auto& b = tf.Opacity[i];
+    if (b[1] >= half)
+    {
+      if (i == 0)
+      {
+        return b[0];
+      }
+      const auto& a = tf.Opacity[i - 1];
+      return a[0] + (half - a[1]) / (b[1] - a[1]) * (b[0] - a[0]);
+    }
+  }
+  return 0.5 * (range[0] + range[1]);
+}
+
+// --blend, --iso and --average-range on either mapper.
+void SetUpBlendMode(const Options& opt, const dovr::TransferFunction& tf, vtkVolumeMapper* mapper,
+  vtkVolumeProperty* property)
+{
+  int mode = vtkVolumeMapper::COMPOSITE_BLEND;
+  dovr::BlendModeFromName(opt.Blend, &mode);
+  mapper->SetBlendMode(mode);
+  if (opt.AverageRangeGiven)
+  {
+    mapper->SetAverageIPScalarRange(opt.AverageRange[0], opt.AverageRange[1]);
+  }
+  if (mode == vtkVolumeMapper::ISOSURFACE_BLEND)
+  {
+    double range[2];
+    mapper->GetInput()->GetPointData()->GetScalars()->GetRange(range);
+    const std::vector<double> values =
+      opt.IsoValues.empty() ? std::vector<double>{ HalfOpacityScalar(tf, range) } : opt.IsoValues;
+    property->GetIsoSurfaceValues()->SetNumberOfContours(static_cast<int>(values.size()));
+    for (size_t i = 0; i < values.size(); ++i)
+    {
+      property->GetIsoSurfaceValues()->SetValue(static_cast<int>(i), values[i]);
+    }
+  }
 }
 
 int Run(const Options& opt)
@@ -374,7 +428,7 @@ int Run(const Options& opt)
     mapper = m;
   }
   mapper->SetInputData(image);
-  mapper->SetBlendModeToComposite();
+  SetUpBlendMode(opt, tf, mapper, property);
   for (const auto& c : opt.Clips)
   {
     vtkNew<vtkPlane> plane;

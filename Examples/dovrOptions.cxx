@@ -45,6 +45,17 @@ Mapper
                       distance the do mapper uses.
   --sample-distance D slice/sample spacing in world units, >= 0; 0 or absent:
                       the smallest voxel spacing
+  --blend MODE        composite (default: directional occlusion), mip
+                      (maximum intensity), minip (minimum intensity),
+                      average, additive or iso (isosurfaces), as
+                      vtkVolumeMapper's blend modes; all but composite
+                      render without occlusion, as VTK defines them
+  --iso V[,V...]      isosurface values in data units, at most 16 (--blend
+                      iso; default: the first scalar where the preset's
+                      opacity reaches half its maximum)
+  --average-range LO,HI
+                      scalars the average counts (--blend average; default
+                      all)
   --cone-angle DEG    occlusion cone half-angle, 0..89 (default 30; do only)
   --kernel N          cone directions (straight-lines: rounded up to a
                       multiple of 4, at most 16) or disk taps (disk-blur),
@@ -216,6 +227,23 @@ int ToInt(const std::string& option, const std::string& text, int lo, int hi)
   return static_cast<int>(v);
 }
 
+// Comma-separated numbers, as many as given (at least one).
+std::vector<double> ToNumbers(const std::string& option, const std::string& text)
+{
+  std::vector<double> values;
+  size_t start = 0;
+  while (true)
+  {
+    const size_t comma = text.find(',', start);
+    values.push_back(ToDouble(option, text.substr(start, comma - start)));
+    if (comma == std::string::npos)
+    {
+      return values;
+    }
+    start = comma + 1;
+  }
+}
+
 std::vector<double> ToList(const std::string& option, const std::string& text, size_t count)
 {
   std::vector<double> values;
@@ -238,6 +266,34 @@ std::vector<double> ToList(const std::string& option, const std::string& text, s
   return values;
 }
 } // namespace
+
+//------------------------------------------------------------------------------
+namespace
+{
+const char* const BlendNames[] = { "composite", "mip", "minip", "average", "additive", "iso" };
+}
+
+std::string BlendModeName(int mode)
+{
+  return mode >= 0 && mode < 6 ? BlendNames[mode] : "blend-" + std::to_string(mode);
+}
+
+bool BlendModeFromName(const std::string& name, int* mode)
+{
+  const char* const* names = BlendNames;
+  for (int m = 0; m < 6; ++m)
+  {
+    if (name == names[m])
+    {
+      if (mode)
+      {
+        *mode = m; // vtkVolumeMapper's COMPOSITE_BLEND ... ISOSURFACE_BLEND
+      }
+      return true;
+    }
+  }
+  return false;
+}
 
 //------------------------------------------------------------------------------
 Options ParseCommandLine(int argc, const char* const argv[])
@@ -399,6 +455,36 @@ Options ParseCommandLine(int argc, const char* const argv[])
     {
       opt.Interactive = true;
     }
+    else if (arg == "--blend")
+    {
+      opt.Blend = value();
+      if (!BlendModeFromName(opt.Blend))
+      {
+        Usage("--blend: unknown mode '" + opt.Blend +
+          "' (composite, mip, minip, average, additive, iso)");
+      }
+      ++i;
+    }
+    else if (arg == "--iso")
+    {
+      opt.IsoValues = ToNumbers(arg, value());
+      if (opt.IsoValues.size() > 16)
+      {
+        Usage("--iso: at most 16 values, got " + std::to_string(opt.IsoValues.size()));
+      }
+      ++i;
+    }
+    else if (arg == "--average-range")
+    {
+      const auto range = ToList(arg, value(), 2);
+      if (!(range[0] <= range[1]))
+      {
+        Usage("--average-range: LO must not exceed HI, got '" + std::string(argv[i + 1]) + "'");
+      }
+      opt.AverageRange = { range[0], range[1] };
+      opt.AverageRangeGiven = true;
+      ++i;
+    }
     else if (arg == "--occlusion-mode")
     {
       opt.OcclusionMode = value();
@@ -485,6 +571,14 @@ Options ParseCommandLine(int argc, const char* const argv[])
         "with " + std::to_string(directions) + " directions (--kernel " +
         std::to_string(opt.Kernel) + ")");
     }
+  }
+  if (!opt.IsoValues.empty() && opt.Blend != "iso")
+  {
+    Usage("--iso needs --blend iso");
+  }
+  if (opt.AverageRangeGiven && opt.Blend != "average")
+  {
+    Usage("--average-range needs --blend average");
   }
   if (opt.Frames > 0 && opt.Interactive)
   {

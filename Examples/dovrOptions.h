@@ -40,6 +40,10 @@ struct Options
   int Width = 512;
   int Height = 512;
   std::string Mapper = "do";
+  std::string Blend = "composite"; // BlendModeFromName's names
+  std::vector<double> IsoValues;   // data units; empty: from the preset
+  std::array<double, 2> AverageRange = { -1.0e300, 1.0e300 };
+  bool AverageRangeGiven = false;
   std::string Preset; // empty: by scalar range
   std::string TFFile;
   double ConeAngle = 30.0;
@@ -71,6 +75,15 @@ struct Options
   bool PrintDataDir = false; // print DataDirectory() and stop
   bool Help = false;         // -h/--help seen: print HelpText and stop
 };
+
+/**
+ * Whether `name` is a --blend mode (composite, mip, minip, average, additive,
+ * iso); if so and `mode` is given, sets it to vtkVolumeMapper's blend mode.
+ */
+bool BlendModeFromName(const std::string& name, int* mode = nullptr);
+
+/** The --blend name of vtkVolumeMapper's blend mode `mode`. */
+std::string BlendModeName(int mode);
 
 /**
  * Parses the command line. Throws Failure{ ExitUsage, ... } when it is bad;

@@ -39,8 +39,8 @@ vtk_module_add_module(DOVR::DirectionalOcclusion
   # Plain constants and a struct: installed, not wrapped (Python reads the
   # statistics through GetLastRenderStatistic(name)).
   NOWRAP_HEADERS   vtkDOLimits.h vtkDORenderStatistics.h
-  SOURCES          ${shader_sources} vtkDOTextures.cxx
-  PRIVATE_HEADERS  ${shader_headers} vtkDOTextures.h vtkDOScalarNormalization.h vtkDOUniforms.h)
+  SOURCES          ${shader_sources} vtkDOTextures.cxx vtkDOBlendParameters.cxx
+  PRIVATE_HEADERS  ${shader_headers} vtkDOTextures.h vtkDOBlendParameters.h vtkDOScalarNormalization.h vtkDOUniforms.h)
 vtk_module_link(DOVR::DirectionalOcclusion PRIVATE glm::glm)
 vtk_module_compile_options(DOVR::DirectionalOcclusion PRIVATE ${DOVR_WARNING_FLAGS})
 # GetLastRenderStatistic(name): the statistics struct field by field, for Python.

@@ -2,6 +2,8 @@
 
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
+#include "vtkContourValues.h"
+#include "vtkDOBlendParameters.h"
 #include "vtkDOEmptySpaceGrid.h"
 #include "vtkDOOcclusionBuffers.h"
 #include "vtkDOShaderPrograms.h"
@@ -37,10 +39,25 @@
 #include <cmath>
 #include <vector>
 
+static_assert(vtkDOLimits::CompositeBlend == vtkVolumeMapper::COMPOSITE_BLEND &&
+    vtkDOLimits::MaximumIntensityBlend == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND &&
+    vtkDOLimits::MinimumIntensityBlend == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND &&
+    vtkDOLimits::AverageIntensityBlend == vtkVolumeMapper::AVERAGE_INTENSITY_BLEND &&
+    vtkDOLimits::AdditiveBlend == vtkVolumeMapper::ADDITIVE_BLEND &&
+    vtkDOLimits::IsoSurfaceBlend == vtkVolumeMapper::ISOSURFACE_BLEND,
+  "vtkDOLimits' blend modes follow vtkVolumeMapper's");
+
 vtkStandardNewMacro(vtkDirectionalOcclusionVolumeMapper);
 
 namespace
 {
+const char* BlendModeName(int mode)
+{
+  static const char* const names[] = { "composite", "maximum intensity", "minimum intensity",
+    "average intensity", "additive", "isosurface", "slice" };
+  return mode >= 0 && mode < 7 ? names[mode] : "unknown";
+}
+
 // Whether `prop` is being drawn inside the dual depth peeling of volumes
 // (vtkRenderer::UseDepthPeelingForVolumes with translucent geometry): that
 // pass draws volumes once per peel into its own targets and expects the
@@ -66,6 +83,7 @@ bool InsideVolumePeeling(vtkProp* prop)
 }
 
 vtkDirectionalOcclusionVolumeMapper::vtkDirectionalOcclusionVolumeMapper()
+  : BlendParameters(std::make_unique<vtkDOBlendParameters>())
 {
   // Port 0 for a single volume; more for vtkDirectionalOcclusionMultiVolume.
   this->SetNumberOfInputPorts(MaximumNumberOfVolumes);
@@ -191,7 +209,7 @@ bool vtkDirectionalOcclusionVolumeMapper::UpdateResources(
 
 bool vtkDirectionalOcclusionVolumeMapper::UsesPreIntegration() const
 {
-  return this->PreIntegration && this->Inputs.size() == 1 &&
+  return this->PreIntegration && this->BlendMode == COMPOSITE_BLEND && this->Inputs.size() == 1 &&
     this->Inputs.front()->GetTables()->SupportsPreintegration();
 }
 
@@ -199,6 +217,7 @@ bool vtkDirectionalOcclusionVolumeMapper::UsesPrefilteredExtinction() const
 {
   // Every volume of the frame alike, and only when the occlusion is coarse.
   if (!this->PrefilterOcclusionExtinction || !this->RunsOcclusionPasses() ||
+    this->BlendMode != COMPOSITE_BLEND ||
     this->FrameOcclusionFactor < 2 || this->UsesPreIntegration())
   {
     return false;
@@ -335,9 +354,24 @@ bool vtkDirectionalOcclusionVolumeMapper::ValidateInput(
          "are needed.");
     return false;
   }
-  if (this->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND)
+  if (this->BlendMode < COMPOSITE_BLEND || this->BlendMode > SLICE_BLEND)
   {
-    vtkErrorMacro("Only the composite blend mode is supported.");
+    vtkErrorMacro("Blend mode " << this->BlendMode
+                                << " is not one of vtkVolumeMapper's (composite 0 to slice 6).");
+    return false;
+  }
+  if (this->BlendMode != COMPOSITE_BLEND && port > 0)
+  {
+    vtkErrorMacro("Only the composite blend mode renders several volumes; the blend mode is "
+      << BlendModeName(this->BlendMode) << ".");
+    return false;
+  }
+  if (this->BlendMode != COMPOSITE_BLEND &&
+    property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D)
+  {
+    vtkErrorMacro("2D transfer functions are used with the composite blend mode only; the blend "
+                  "mode is "
+      << BlendModeName(this->BlendMode) << ".");
     return false;
   }
   if (property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D && components != 1)
@@ -425,6 +459,10 @@ void vtkDirectionalOcclusionVolumeMapper::ChooseOcclusionResolution(
       ? std::min(vtkDOLimits::MaximumNearFieldSlices, static_cast<int>(std::ceil(slabs)))
       : 0;
   }
+  if (this->BlendMode != COMPOSITE_BLEND)
+  {
+    near = 0; // the eye pass's near field is the composite's
+  }
   // Whole occlusion updates, at most four.
   const int stride = this->OcclusionStride();
   near = near > 0 ? std::min(4, (near + stride - 1) / stride) * stride : 0;
@@ -434,11 +472,27 @@ void vtkDirectionalOcclusionVolumeMapper::ChooseOcclusionResolution(
   this->Statistics.NearFieldSlices = near;
 }
 
+bool vtkDirectionalOcclusionVolumeMapper::TrimsToContent() const
+{
+  // Additive draws an opaque (possibly black) grey wherever a ray crosses
+  // the volume, and the projections count transparent samples.
+  return this->EmptySpaceSkipping &&
+    (this->BlendMode == COMPOSITE_BLEND || this->BlendMode == ISOSURFACE_BLEND ||
+      this->BlendMode == SLICE_BLEND);
+}
+
+bool vtkDirectionalOcclusionVolumeMapper::OccludesInBlendMode() const
+{
+  return this->BlendMode == COMPOSITE_BLEND || this->BlendMode == ISOSURFACE_BLEND;
+}
+
 bool vtkDirectionalOcclusionVolumeMapper::RunsOcclusionPasses() const
 {
   // ConeAngle 0 is the transmittance toward the viewer along the pixel's own
-  // ray, which the eye pass already has: no occlusion passes.
-  return this->DirectionalOcclusion && this->ConeAngle > 0.0;
+  // ray, which the eye pass already has: no occlusion passes. The model
+  // defines the occlusion for the composite blend mode; isosurfaces, as
+  // surfaces that let 1 - opacity through, occlude too.
+  return this->DirectionalOcclusion && this->ConeAngle > 0.0 && this->OccludesInBlendMode();
 }
 
 double vtkDirectionalOcclusionVolumeMapper::ComputeLODFactor(vtkVolume* vol) const
@@ -498,10 +552,10 @@ bool vtkDirectionalOcclusionVolumeMapper::LayOutSlices(vtkRenderer* ren, const i
       this->CroppingRegionFlags);
   }
   vtkDOVolumeInput* frame = this->Inputs.front();
-  const bool visible = hasContent &&
+  const bool visible = (hasContent || !this->TrimsToContent()) &&
     geometry->Update(frame->GetImage(), frame->GetVolume()->GetMatrix(), ren->GetActiveCamera(),
       ren->GetTiledAspectRatio(), size, sampleDistance, this->MaximumNumberOfSlices,
-      occlusionFactor, this->EmptySpaceSkipping ? contentBox.data() : nullptr,
+      occlusionFactor, this->TrimsToContent() ? contentBox.data() : nullptr,
       this->RunsOcclusionPasses() ? this->OcclusionStride() : 1);
   for (vtkDOVolumeInput* input : this->Inputs)
   {
@@ -625,8 +679,32 @@ void vtkDirectionalOcclusionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vo
 int vtkDirectionalOcclusionVolumeMapper::Sweep(vtkRenderer* ren, vtkDOSliceGeometry* geometry)
 {
   vtkDOSweep::Settings s;
+  std::string error;
+  vtkDOVolumeInput* first = this->Inputs.front();
+  vtkDOVolumeTexture* texture = first->GetTexture();
+  const std::array<const double*, 4> ranges = { texture->GetScalarRange(0),
+    texture->GetScalarRange(1), texture->GetScalarRange(2), texture->GetScalarRange(3) };
+  if (!this->BlendParameters->Update(this->BlendMode, first->GetVolume()->GetProperty(),
+        first->GetFeatures().Components, ranges, this->AverageIPScalarRange, error))
+  {
+    vtkErrorMacro(<< error);
+    return -1;
+  }
+  if (this->BlendMode == ISOSURFACE_BLEND && this->BlendParameters->GetIsoValues().empty())
+  {
+    if (!this->WarnedNoIsoValues)
+    {
+      vtkWarningMacro("The isosurface blend mode has no iso-surface values "
+                      "(vtkVolumeProperty::GetIsoSurfaceValues()->SetValue): nothing is drawn.");
+      this->WarnedNoIsoValues = true;
+    }
+    return 0; // the cleared eye buffer
+  }
+  const bool composite = this->BlendMode == COMPOSITE_BLEND;
+  const bool iso = this->BlendMode == ISOSURFACE_BLEND;
+  s.Blend = this->BlendParameters.get();
   s.Occlusion = this->RunsOcclusionPasses();
-  s.DirectionalOcclusion = this->DirectionalOcclusion;
+  s.DirectionalOcclusion = this->DirectionalOcclusion && this->OccludesInBlendMode();
   s.ConeAngle = vtkMath::RadiansFromDegrees(this->ConeAngle);
   // Interactive level of detail: half the disk's taps.
   s.KernelTaps = this->Statistics.LODFactor > 1.0
@@ -637,8 +715,9 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(vtkRenderer* ren, vtkDOSliceGeome
   s.OcclusionFactor = this->FrameOcclusionFactor;
   s.PrefilteredExtinction = this->UsesPrefilteredExtinction();
   s.NearField = this->FrameNearField;
-  s.Preintegration = this->PreIntegration;
-  s.EarlyRayTermination = this->EarlyRayTermination;
+  s.Preintegration = this->UsesPreIntegration();
+  // An intensity projection needs every sample of the ray.
+  s.EarlyRayTermination = this->EarlyRayTermination && (composite || iso);
   // With (nearly) no empty block, the per-sample block test only costs.
   // Several volumes on different grids keep only the slices cut to their
   // occupied blocks: the grids do not line up, so rays cannot jump, and
@@ -646,7 +725,10 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(vtkRenderer* ren, vtkDOSliceGeome
   // rotated heads). On one grid and placement (a segmentation of the CT's
   // grid) they share the blocks: rays jump where no volume has anything.
   s.AlignedVolumes = this->Inputs.size() > 1 && this->VolumesAligned();
+  // A transparent sample changes no composite, additive or isosurface
+  // result, but does count for the maximum, minimum and average.
   s.EmptySpaceSkipping = this->EmptySpaceSkipping &&
+    (composite || iso || this->BlendMode == ADDITIVE_BLEND) &&
     (this->Inputs.size() == 1 || s.AlignedVolumes) &&
     this->Statistics.EmptyBlocks >
       vtkDOLimits::EmptySpaceSkippingMinimumFraction * this->Statistics.Blocks;
@@ -659,7 +741,7 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(vtkRenderer* ren, vtkDOSliceGeome
   // The slices some occupied block reaches: the others need no straight-line
   // occlusion update and, in groups, no eye pass.
   std::vector<unsigned char> occupied;
-  if (this->EmptySpaceSkipping)
+  if (this->TrimsToContent())
   {
     std::vector<std::array<double, 6>> boxes;
     for (const vtkDOVolumeInput* input : this->Inputs)

@@ -25,8 +25,25 @@
  * geometry already drawn in the renderer (the volume stops at the scene's
  * depth buffer). Rendered through a vtkDirectionalOcclusionMultiVolume, the
  * inputs of ports 0 to MaximumNumberOfVolumes - 1 are sampled on the same
- * slices, so overlapping volumes occlude and shadow each other. Only the
- * composite blend mode is supported; other input is refused with an error.
+ * slices, so overlapping volumes occlude and shadow each other.
+ *
+ * Every blend mode of vtkVolumeMapper renders, the others as
+ * vtkOpenGLGPUVolumeRayCastMapper defines them, for one volume with a 1D
+ * transfer function (vtkDOBlendParameters.h): maximum and minimum intensity
+ * (the transfer functions at the extreme sample), average (of opacity *
+ * scalar over the samples within AverageIPScalarRange) and additive (the sum
+ * of opacity * scalar per ScalarOpacityUnitDistance), all without early ray
+ * termination; isosurfaces (vtkVolumeProperty::GetIsoSurfaceValues(), at
+ * most 16, each crossing composited with the transfer functions' colour and
+ * opacity at its value, shaded with Shade); slice (the volume where the ray
+ * meets the property's SliceFunction, a vtkPlane). Directional occlusion
+ * applies where the model defines it, the composite, and on isosurfaces,
+ * which occlude as surfaces that let 1 - opacity through (no near field,
+ * no pre-integration there); the projections and the slice have no light
+ * transport to occlude (a maximum is not an integral along the ray), so they
+ * ignore DirectionalOcclusion. Empty-space skipping stays on where a
+ * transparent sample changes nothing (composite, additive, isosurfaces,
+ * slice) and is off for maximum, minimum and average, where it counts.
  * The mapper does not take part in the renderer's depth peeling of volumes
  * (UseDepthPeelingForVolumes with translucent geometry in the scene): there it
  * draws nothing and warns once; with that option off, the volume is drawn
@@ -45,8 +62,10 @@
 #include "vtkVolumeMapper.h"
 
 #include <array>  // for std::array
+#include <memory> // for std::unique_ptr
 #include <vector> // for std::vector
 
+class vtkDOBlendParameters;
 class vtkDOOcclusionBuffers;
 class vtkDOShaderPrograms;
 class vtkDOSliceGeometry;
@@ -412,6 +431,11 @@ private:
   // Whether every volume has the first one's grid and placement.
   bool VolumesAligned() const;
   bool UsesPrefilteredExtinction() const;
+  // Whether the slices are cut to the occupied blocks (EmptySpaceSkipping
+  // in a blend mode that transparent samples do not change).
+  bool TrimsToContent() const;
+  // Whether the blend mode takes directional occlusion (composite, isosurfaces).
+  bool OccludesInBlendMode() const;
   bool UsesPreIntegration() const;
   /// Resolves the automatic occlusion resolution and near field for a frame.
   void ChooseOcclusionResolution(
@@ -441,6 +465,7 @@ private:
   vtkNew<vtkDOOcclusionBuffers> Buffers;
   vtkNew<vtkDOShaderPrograms> Programs;
   vtkNew<vtkDOSweep> SweepPasses;
+  std::unique_ptr<vtkDOBlendParameters> BlendParameters;
   vtkWeakPointer<vtkOpenGLRenderWindow> Context;
   unsigned long ContextObserver = 0;
   vtkNew<vtkImageData> FloatImage;
@@ -449,6 +474,7 @@ private:
   bool WarnedSliceLimit = false;
   bool WarnedDepthCopy = false;
   bool WarnedVolumePeeling = false;
+  bool WarnedNoIsoValues = false;
 };
 
 #endif

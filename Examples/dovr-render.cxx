@@ -7,6 +7,7 @@
 #include "dovrInput.h"
 #include "dovrOptions.h"
 #include "dovrPresets.h"
+#include "dovrProgress.h"
 #include "dovrViewer.h"
 
 #include "vtkDirectionalOcclusionVolumeMapper.h"
@@ -343,6 +344,21 @@ void SetUpBlendMode(const Options& opt, const dovr::TransferFunction& tf, vtkVol
       property->GetIsoSurfaceValues()->SetValue(static_cast<int>(i), values[i]);
     }
   }
+  if (mode == vtkVolumeMapper::SLICE_BLEND)
+  {
+    vtkNew<vtkPlane> plane;
+    if (opt.SlicePlaneGiven)
+    {
+      plane->SetOrigin(opt.SlicePlane[0], opt.SlicePlane[1], opt.SlicePlane[2]);
+      plane->SetNormal(opt.SlicePlane[3], opt.SlicePlane[4], opt.SlicePlane[5]);
+    }
+    else
+    {
+      plane->SetOrigin(mapper->GetInput()->GetCenter());
+      plane->SetNormal(0.0, 1.0, 0.0); // the default camera looks along -y
+    }
+    property->SetSliceFunction(plane);
+  }
 }
 
 int Run(const Options& opt)
@@ -354,7 +370,11 @@ int Run(const Options& opt)
 
   const std::string input = opt.Input.empty() ? DefaultInput() : opt.Input;
   std::string error;
-  vtkSmartPointer<vtkImageData> image = dovr::ReadVolume(input, error);
+  // Progress on stderr (dovrProgress.h): reading and uploading when they
+  // take more than a second, and --frames.
+  const std::string inputName = fs::path(input).filename().string();
+  vtkSmartPointer<vtkImageData> image =
+    dovr::ReadVolume(input, error, "dovr-render: reading " + inputName);
   if (!image || !dovr::ValidateVolume(image, error))
   {
     Fail(input + ": " + error);
@@ -463,6 +483,8 @@ int Run(const Options& opt)
     viewer->SetUp(interactor);
   }
 
+  // The mapper's upload of the volume (its ProgressEvent runs), over a second.
+  dovr::ProgressObserver uploadProgress(mapper, "dovr-render: uploading " + inputName, 1.0, true);
   window->Render();
   double medianMs = 0.0, minMs = 0.0;
   if (opt.Frames > 0)
@@ -471,6 +493,7 @@ int Run(const Options& opt)
     std::vector<double> ms;
     ms.reserve(opt.Frames);
     vtkCamera* camera = renderer->GetActiveCamera();
+    dovr::Progress frames("dovr-render:", opt.Frames, "frame");
     for (int f = 0; f < opt.Frames; ++f)
     {
       camera->Azimuth(1.0);
@@ -480,7 +503,9 @@ int Run(const Options& opt)
       glFinish();
       const auto stop = std::chrono::steady_clock::now();
       ms.push_back(std::chrono::duration<double, std::milli>(stop - start).count());
+      frames.Advance(); // outside the timed part
     }
+    frames.Finish();
     std::sort(ms.begin(), ms.end());
     const size_t n = ms.size();
     medianMs = n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);

@@ -47,12 +47,16 @@ Mapper
                       the smallest voxel spacing
   --blend MODE        composite (default: directional occlusion), mip
                       (maximum intensity), minip (minimum intensity),
-                      average, additive or iso (isosurfaces), as
-                      vtkVolumeMapper's blend modes; all but composite
-                      render without occlusion, as VTK defines them
+                      average, additive, iso (isosurfaces, with
+                      directional occlusion) or slice (the volume on a
+                      plane), vtkVolumeMapper's blend modes as VTK
+                      defines them; the others ignore the occlusion
   --iso V[,V...]      isosurface values in data units, at most 16 (--blend
                       iso; default: the first scalar where the preset's
                       opacity reaches half its maximum)
+  --slice ox,oy,oz,nx,ny,nz
+                      the slice plane (--blend slice; default: through the
+                      volume's centre, facing the default camera)
   --average-range LO,HI
                       scalars the average counts (--blend average; default
                       all)
@@ -270,18 +274,19 @@ std::vector<double> ToList(const std::string& option, const std::string& text, s
 //------------------------------------------------------------------------------
 namespace
 {
-const char* const BlendNames[] = { "composite", "mip", "minip", "average", "additive", "iso" };
+const char* const BlendNames[] = { "composite", "mip", "minip", "average", "additive", "iso",
+  "slice" };
 }
 
 std::string BlendModeName(int mode)
 {
-  return mode >= 0 && mode < 6 ? BlendNames[mode] : "blend-" + std::to_string(mode);
+  return mode >= 0 && mode < 7 ? BlendNames[mode] : "blend-" + std::to_string(mode);
 }
 
 bool BlendModeFromName(const std::string& name, int* mode)
 {
   const char* const* names = BlendNames;
-  for (int m = 0; m < 6; ++m)
+  for (int m = 0; m < 7; ++m)
   {
     if (name == names[m])
     {
@@ -461,7 +466,7 @@ Options ParseCommandLine(int argc, const char* const argv[])
       if (!BlendModeFromName(opt.Blend))
       {
         Usage("--blend: unknown mode '" + opt.Blend +
-          "' (composite, mip, minip, average, additive, iso)");
+          "' (composite, mip, minip, average, additive, iso, slice)");
       }
       ++i;
     }
@@ -472,6 +477,17 @@ Options ParseCommandLine(int argc, const char* const argv[])
       {
         Usage("--iso: at most 16 values, got " + std::to_string(opt.IsoValues.size()));
       }
+      ++i;
+    }
+    else if (arg == "--slice")
+    {
+      const auto p = ToList(arg, value(), 6);
+      if (p[3] == 0.0 && p[4] == 0.0 && p[5] == 0.0)
+      {
+        Usage("--slice: the normal must not be zero");
+      }
+      opt.SlicePlane = { p[0], p[1], p[2], p[3], p[4], p[5] };
+      opt.SlicePlaneGiven = true;
       ++i;
     }
     else if (arg == "--average-range")
@@ -575,6 +591,10 @@ Options ParseCommandLine(int argc, const char* const argv[])
   if (!opt.IsoValues.empty() && opt.Blend != "iso")
   {
     Usage("--iso needs --blend iso");
+  }
+  if (opt.SlicePlaneGiven && opt.Blend != "slice")
+  {
+    Usage("--slice needs --blend slice");
   }
   if (opt.AverageRangeGiven && opt.Blend != "average")
   {

@@ -44,6 +44,8 @@ struct Options
   std::vector<double> IsoValues;   // data units; empty: from the preset
   std::array<double, 2> AverageRange = { -1.0e300, 1.0e300 };
   bool AverageRangeGiven = false;
+  std::array<double, 6> SlicePlane = { 0.0, 0.0, 0.0, 0.0, 1.0, 0.0 }; // origin, normal
+  bool SlicePlaneGiven = false;
   std::string Preset; // empty: by scalar range
   std::string TFFile;
   double ConeAngle = 30.0;
@@ -78,7 +80,7 @@ struct Options
 
 /**
  * Whether `name` is a --blend mode (composite, mip, minip, average, additive,
- * iso); if so and `mode` is given, sets it to vtkVolumeMapper's blend mode.
+ * iso, slice); if so and `mode` is given, sets it to vtkVolumeMapper's blend mode.
  */
 bool BlendModeFromName(const std::string& name, int* mode = nullptr);
 

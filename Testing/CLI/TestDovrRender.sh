@@ -51,6 +51,20 @@ for m in 'do' raycast; do
     report fail "--frames 2 --mapper ${m}" "last line '${last}'"
   fi
 done
+# Every blend mode, on both mappers: a picture, and --print-settings says the mode.
+for blend in composite mip minip average additive iso slice; do
+  for m in 'do' raycast; do
+    rm -f "${out}/blend.png"
+    if "${bin}" "${data}/tiny.mhd" --mapper "${m}" --blend "${blend}" --size 48 48 \
+      -o "${out}/blend.png" --print-settings >"${work}/stdout" 2>"${work}/stderr" &&
+      [[ -s "${out}/blend.png" ]] && grep -q "^settings: mapper=${m}.* blend=${blend} " "${work}/stdout" &&
+      ! grep -q "rror" "${work}/stderr"; then
+      report ok "--blend ${blend} --mapper ${m}"
+    else
+      report fail "--blend ${blend} --mapper ${m}" "$(cat "${work}/stdout" "${work}/stderr" | head -c 300)"
+    fi
+  done
+done
 
 # Bad input: exit 1.
 bad 1 "missing file" "${data}/nope.mhd" -o "${out}/x.png"
@@ -72,6 +86,11 @@ bad 2 "value not a number" "${data}/tiny.mhd" --cone-angle wide -o "${out}/x.png
 bad 2 "value out of range" "${data}/tiny.mhd" --cone-angle 120 -o "${out}/x.png"
 bad 2 "missing value" "${data}/tiny.mhd" -o "${out}/x.png" --size 64
 bad 2 "unknown mapper" "${data}/tiny.mhd" --mapper magic -o "${out}/x.png"
+bad 2 "unknown blend mode" "${data}/tiny.mhd" --blend brightest -o "${out}/x.png"
+bad 2 "--iso without --blend iso" "${data}/tiny.mhd" --iso 100 -o "${out}/x.png"
+bad 2 "--iso value not a number" "${data}/tiny.mhd" --blend iso --iso 10,x -o "${out}/x.png"
+bad 2 "--slice with a zero normal" "${data}/tiny.mhd" --blend slice --slice 1,2,3,0,0,0 -o "${out}/x.png"
+bad 2 "--average-range reversed" "${data}/tiny.mhd" --blend average --average-range 5,1 -o "${out}/x.png"
 
 echo "dovr-render: ${passed} passed, ${failed} failed"
 [[ "${failed}" == 0 ]]

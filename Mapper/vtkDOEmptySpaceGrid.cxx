@@ -2,6 +2,7 @@
 
 #include "vtkDOScalarNormalization.h"
 #include "vtkDOTextures.h"
+#include "vtkDOUploadProgress.h"
 
 #include "vtkDataArray.h"
 #include "vtkObjectFactory.h"
@@ -21,52 +22,55 @@ namespace
 {
 // Normalised value range of each block's one-voxel-wider box (what linear
 // interpolation inside the block can reach), NaN voxels left out. Blocks
-// with nothing but NaN keep an empty range (min > max).
+// with nothing but NaN keep an empty range (min > max). Rows of blocks (along
+// x) in parallel; `progress` advances by `unitsPerVoxel` per voxel.
 template<typename T>
 void BlockRanges(const T* values, int components, int component, const int dims[3],
-  const int blocks[3], const vtkDOScalarNormalization& normalize, float* blockMin, float* blockMax)
+  const int blocks[3], const vtkDOScalarNormalization& normalize, float* blockMin, float* blockMax,
+  vtkDOUploadProgress* progress, double unitsPerVoxel)
 {
   const int size = vtkDOEmptySpaceGrid::BlockSize;
-  vtkSMPTools::For(0, blocks[2],
-    [&](vtkIdType firstSlab, vtkIdType endSlab)
+  const double voxelsPerRow =
+    static_cast<double>(dims[0]) * dims[1] * dims[2] / (static_cast<double>(blocks[1]) * blocks[2]);
+  vtkDOUploadProgress::For(progress, static_cast<vtkIdType>(blocks[1]) * blocks[2],
+    unitsPerVoxel * voxelsPerRow,
+    [&](vtkIdType firstRow, vtkIdType endRow)
     {
-      for (int bk = static_cast<int>(firstSlab); bk < endSlab; ++bk)
+      for (vtkIdType row = firstRow; row < endRow; ++row)
       {
+        const int bk = static_cast<int>(row / blocks[1]), bj = static_cast<int>(row % blocks[1]);
         const int k0 = std::max(0, size * bk - 1), k1 = std::min(dims[2] - 1, size * bk + size);
-        for (int bj = 0; bj < blocks[1]; ++bj)
+        const int j0 = std::max(0, size * bj - 1), j1 = std::min(dims[1] - 1, size * bj + size);
+        for (int bi = 0; bi < blocks[0]; ++bi)
         {
-          const int j0 = std::max(0, size * bj - 1), j1 = std::min(dims[1] - 1, size * bj + size);
-          for (int bi = 0; bi < blocks[0]; ++bi)
+          const int i0 = std::max(0, size * bi - 1), i1 = std::min(dims[0] - 1, size * bi + size);
+          bool any = false;
+          T lo = T(), hi = T();
+          for (int k = k0; k <= k1; ++k)
           {
-            const int i0 = std::max(0, size * bi - 1), i1 = std::min(dims[0] - 1, size * bi + size);
-            bool any = false;
-            T lo = T(), hi = T();
-            for (int k = k0; k <= k1; ++k)
+            for (int j = j0; j <= j1; ++j)
             {
-              for (int j = j0; j <= j1; ++j)
+              const T* line =
+                values + (static_cast<size_t>(k) * dims[1] + j) * dims[0] * components + component;
+              for (int i = i0; i <= i1; ++i)
               {
-                const T* row = values +
-                  (static_cast<size_t>(k) * dims[1] + j) * dims[0] * components + component;
-                for (int i = i0; i <= i1; ++i)
+                const T v = line[static_cast<size_t>(i) * components];
+                if (!(v == v))
                 {
-                  const T v = row[static_cast<size_t>(i) * components];
-                  if (!(v == v))
-                  {
-                    continue; // NaN: empty space for the shaders
-                  }
-                  lo = any ? std::min(lo, v) : v;
-                  hi = any ? std::max(hi, v) : v;
-                  any = true;
+                  continue; // NaN: empty space for the shaders
                 }
+                lo = any ? std::min(lo, v) : v;
+                hi = any ? std::max(hi, v) : v;
+                any = true;
               }
             }
-            if (any)
-            {
-              // Normalised like the texture; infinities clamp to [0, 1].
-              const size_t b = (static_cast<size_t>(bk) * blocks[1] + bj) * blocks[0] + bi;
-              blockMin[b] = static_cast<float>(std::min(1.0, std::max(0.0, normalize(lo))));
-              blockMax[b] = static_cast<float>(std::min(1.0, std::max(0.0, normalize(hi))));
-            }
+          }
+          if (any)
+          {
+            // Normalised like the texture; infinities clamp to [0, 1].
+            const size_t b = static_cast<size_t>(row) * blocks[0] + bi;
+            blockMin[b] = static_cast<float>(std::min(1.0, std::max(0.0, normalize(lo))));
+            blockMax[b] = static_cast<float>(std::min(1.0, std::max(0.0, normalize(hi))));
           }
         }
       }
@@ -77,7 +81,7 @@ void BlockRanges(const T* values, int components, int component, const int dims[
 bool vtkDOEmptySpaceGrid::Update(vtkOpenGLRenderWindow* context, vtkDataArray* scalars,
   const int dims[3], vtkMTimeType scalarsTime, const std::vector<std::array<double, 2>>& ranges,
   const std::vector<vtkDOTransferFunctionTables::OpacityChannel>& channels,
-  vtkMTimeType opacityTime)
+  vtkMTimeType opacityTime, vtkDOUploadProgress* progress)
 {
   const int components = static_cast<int>(ranges.size());
   const bool newRanges = scalarsTime != this->RangesTime || dims[0] != this->Dimensions[0] ||
@@ -102,7 +106,8 @@ bool vtkDOEmptySpaceGrid::Update(vtkOpenGLRenderWindow* context, vtkDataArray* s
       {
         vtkTemplateMacro(
           BlockRanges(static_cast<const VTK_TT*>(data), scalars->GetNumberOfComponents(), c, dims,
-            this->Blocks, normalize, this->BlockMin[c].data(), this->BlockMax[c].data()));
+            this->Blocks, normalize, this->BlockMin[c].data(), this->BlockMax[c].data(), progress,
+            vtkDOUploadProgress::GridCost));
         default:
           vtkErrorMacro("Unsupported scalar type " << scalars->GetDataTypeAsString() << ".");
           return false;

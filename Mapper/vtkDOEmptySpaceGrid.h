@@ -26,6 +26,7 @@
 #include <vector> // for std::vector
 
 class vtkDataArray;
+class vtkDOUploadProgress;
 class vtkOpenGLRenderWindow;
 class vtkTextureObject;
 class vtkWindow;
@@ -44,12 +45,13 @@ public:
    * Recompute the block ranges if `scalars` changed since `scalarsTime`
    * (`ranges`: each component's, which the channels' entries span), and the
    * occupancy if the ranges or the opacity `channels` changed since
-   * `opacityTime`.
+   * `opacityTime`. Recomputed ranges advance `progress` (when given) by
+   * GridCost per voxel and component.
    */
   bool Update(vtkOpenGLRenderWindow* context, vtkDataArray* scalars, const int dims[3],
     vtkMTimeType scalarsTime, const std::vector<std::array<double, 2>>& ranges,
     const std::vector<vtkDOTransferFunctionTables::OpacityChannel>& channels,
-    vtkMTimeType opacityTime);
+    vtkMTimeType opacityTime, vtkDOUploadProgress* progress = nullptr);
 
   vtkTextureObject* GetTexture() { return this->Texture; }
 

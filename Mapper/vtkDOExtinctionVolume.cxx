@@ -2,6 +2,7 @@
 
 #include "vtkDOScalarNormalization.h"
 #include "vtkDOTextures.h"
+#include "vtkDOUploadProgress.h"
 
 #include "vtkDataArray.h"
 #include "vtkObjectFactory.h"
@@ -19,49 +20,52 @@ vtkDOExtinctionVolume::~vtkDOExtinctionVolume() = default;
 namespace
 {
 // Mean optical depth of each block of Factor^3 voxels; NaN voxels count as
-// empty space, as in the shaders.
+// empty space, as in the shaders. Rows of blocks (along x) in parallel;
+// `progress` advances by `unitsPerVoxel` per voxel.
 template<typename T>
 void BlockMeans(const T* values, const int dims[3], const int blocks[3],
-  const vtkDOScalarNormalization& normalize, const std::vector<double>& depth, float* mean)
+  const vtkDOScalarNormalization& normalize, const std::vector<double>& depth, float* mean,
+  vtkDOUploadProgress* progress, double unitsPerVoxel)
 {
   const int f = vtkDOExtinctionVolume::Factor;
   const int n = static_cast<int>(depth.size());
-  vtkSMPTools::For(0, blocks[2],
-    [&](vtkIdType firstSlab, vtkIdType endSlab)
+  const double voxelsPerRow =
+    static_cast<double>(dims[0]) * dims[1] * dims[2] / (static_cast<double>(blocks[1]) * blocks[2]);
+  vtkDOUploadProgress::For(progress, static_cast<vtkIdType>(blocks[1]) * blocks[2],
+    unitsPerVoxel * voxelsPerRow,
+    [&](vtkIdType firstRow, vtkIdType endRow)
     {
-      for (int bk = static_cast<int>(firstSlab); bk < endSlab; ++bk)
+      for (vtkIdType row = firstRow; row < endRow; ++row)
       {
+        const int bk = static_cast<int>(row / blocks[1]), bj = static_cast<int>(row % blocks[1]);
         const int k1 = std::min(dims[2], f * bk + f);
-        for (int bj = 0; bj < blocks[1]; ++bj)
+        const int j1 = std::min(dims[1], f * bj + f);
+        for (int bi = 0; bi < blocks[0]; ++bi)
         {
-          const int j1 = std::min(dims[1], f * bj + f);
-          for (int bi = 0; bi < blocks[0]; ++bi)
+          const int i1 = std::min(dims[0], f * bi + f);
+          double sum = 0.0;
+          int count = 0;
+          for (int k = f * bk; k < k1; ++k)
           {
-            const int i1 = std::min(dims[0], f * bi + f);
-            double sum = 0.0;
-            int count = 0;
-            for (int k = f * bk; k < k1; ++k)
+            for (int j = f * bj; j < j1; ++j)
             {
-              for (int j = f * bj; j < j1; ++j)
+              const T* line = values + (static_cast<size_t>(k) * dims[1] + j) * dims[0];
+              for (int i = f * bi; i < i1; ++i, ++count)
               {
-                const T* row = values + (static_cast<size_t>(k) * dims[1] + j) * dims[0];
-                for (int i = f * bi; i < i1; ++i, ++count)
+                const double v = static_cast<double>(line[i]);
+                if (std::isnan(v))
                 {
-                  const double v = static_cast<double>(row[i]);
-                  if (std::isnan(v))
-                  {
-                    continue;
-                  }
-                  const double x = std::min<double>(n - 1, std::max(0.0, normalize(v) * (n - 1)));
-                  const int e = std::min(n - 2, static_cast<int>(x));
-                  const double t = x - e;
-                  sum += (1.0 - t) * depth[e] + t * depth[e + 1];
+                  continue;
                 }
+                const double x = std::min<double>(n - 1, std::max(0.0, normalize(v) * (n - 1)));
+                const int e = std::min(n - 2, static_cast<int>(x));
+                const double t = x - e;
+                sum += (1.0 - t) * depth[e] + t * depth[e + 1];
               }
             }
-            mean[(static_cast<size_t>(bk) * blocks[1] + bj) * blocks[0] + bi] =
-              count ? static_cast<float>(sum / count) : 0.0f;
           }
+          mean[static_cast<size_t>(row) * blocks[0] + bi] =
+            count ? static_cast<float>(sum / count) : 0.0f;
         }
       }
     });
@@ -70,7 +74,7 @@ void BlockMeans(const T* values, const int dims[3], const int blocks[3],
 
 bool vtkDOExtinctionVolume::Update(vtkOpenGLRenderWindow* context, vtkDataArray* scalars,
   const int dims[3], vtkMTimeType scalarsTime, const std::vector<float>& opacity,
-  const double tableRange[2], vtkMTimeType opacityTime)
+  const double tableRange[2], vtkMTimeType opacityTime, vtkDOUploadProgress* progress)
 {
   if (this->Texture->GetHandle() && scalarsTime == this->ScalarsTime &&
     opacityTime == this->OpacityTime && std::equal(dims, dims + 3, this->Dimensions))
@@ -98,8 +102,8 @@ bool vtkDOExtinctionVolume::Update(vtkOpenGLRenderWindow* context, vtkDataArray*
   void* data = scalars->GetVoidPointer(0);
   switch (scalars->GetDataType())
   {
-    vtkTemplateMacro(BlockMeans(
-      static_cast<const VTK_TT*>(data), dims, this->Blocks, normalize, depth, mean.data()));
+    vtkTemplateMacro(BlockMeans(static_cast<const VTK_TT*>(data), dims, this->Blocks, normalize,
+      depth, mean.data(), progress, vtkDOUploadProgress::ExtinctionCost));
     default:
       vtkErrorMacro("Unsupported scalar type " << scalars->GetDataTypeAsString() << ".");
       return false;

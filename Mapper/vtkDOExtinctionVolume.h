@@ -21,6 +21,7 @@
 #include <vector> // for std::vector
 
 class vtkDataArray;
+class vtkDOUploadProgress;
 class vtkOpenGLRenderWindow;
 class vtkTextureObject;
 class vtkWindow;
@@ -37,11 +38,12 @@ public:
 
   /**
    * Rebuild if `scalars` (times) or `opacity` (entries over tableRange, time)
-   * changed since the last build.
+   * changed since the last build; a rebuild advances `progress` (when given)
+   * by ExtinctionCost per voxel.
    */
   bool Update(vtkOpenGLRenderWindow* context, vtkDataArray* scalars, const int dims[3],
     vtkMTimeType scalarsTime, const std::vector<float>& opacity, const double tableRange[2],
-    vtkMTimeType opacityTime);
+    vtkMTimeType opacityTime, vtkDOUploadProgress* progress = nullptr);
 
   vtkTextureObject* GetTexture() { return this->Texture; }
 

@@ -5,6 +5,7 @@
 #include "vtkDOSliceGeometry.h"
 #include "vtkDOTransferFunctionTables.h"
 #include "vtkDOUniforms.h"
+#include "vtkDOUploadProgress.h"
 #include "vtkDOVolumeTexture.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
@@ -40,15 +41,34 @@ vtkMTimeType vtkDOVolumeInput::DataTime() const
   return std::max(this->Scalars->GetMTime(), this->Image->GetMTime());
 }
 
-bool vtkDOVolumeInput::Update(
-  vtkOpenGLRenderWindow* context, double brickLimitBytes, bool allowBricks, std::string& error)
+bool vtkDOVolumeInput::DirectColor() const
+{
+  return !this->Volume->GetProperty()->GetIndependentComponents() &&
+    this->Scalars->GetNumberOfComponents() == 4;
+}
+
+double vtkDOVolumeInput::GetUploadWork(double brickLimitBytes, bool extinction) const
+{
+  if (!this->Texture->NeedsUpload(this->Image, this->Scalars, brickLimitBytes, this->DirectColor()))
+  {
+    return 0.0;
+  }
+  const int components = std::min(4, std::max(1, this->Scalars->GetNumberOfComponents()));
+  const double voxels = static_cast<double>(this->Image->GetNumberOfPoints());
+  return voxels *
+    (components *
+        (vtkDOUploadProgress::RangeCost + vtkDOUploadProgress::AllocationCost +
+          vtkDOUploadProgress::TextureCost + vtkDOUploadProgress::GridCost) +
+      (extinction && components == 1 ? vtkDOUploadProgress::ExtinctionCost : 0.0));
+}
+
+bool vtkDOVolumeInput::Update(vtkOpenGLRenderWindow* context, double brickLimitBytes,
+  bool allowBricks, std::string& error, vtkDOUploadProgress* progress)
 {
   vtkVolumeProperty* property = this->Volume->GetProperty();
-  const bool directColor =
-    !property->GetIndependentComponents() && this->Scalars->GetNumberOfComponents() == 4;
   if (!this->Texture->Update(context, this->Image, this->Scalars,
-        property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION, brickLimitBytes, directColor,
-        error))
+        property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION, brickLimitBytes,
+        this->DirectColor(), error, progress))
   {
     if (this->Index > 0)
     {
@@ -74,7 +94,8 @@ bool vtkDOVolumeInput::Update(
     ranges.push_back({ this->Texture->GetScalarRange(c)[0], this->Texture->GetScalarRange(c)[1] });
   }
   if (!this->EmptySpace->Update(context, this->Scalars, this->Texture->GetDimensions(),
-        this->DataTime(), ranges, this->Tables->GetOpacityChannels(), this->Tables->GetBuildTime()))
+        this->DataTime(), ranges, this->Tables->GetOpacityChannels(), this->Tables->GetBuildTime(),
+        progress))
   {
     return false;
   }
@@ -108,11 +129,12 @@ bool vtkDOVolumeInput::SupportsPrefilteredExtinction(
   return bytes <= limitBytes;
 }
 
-bool vtkDOVolumeInput::UpdateExtinction(vtkOpenGLRenderWindow* context)
+bool vtkDOVolumeInput::UpdateExtinction(
+  vtkOpenGLRenderWindow* context, vtkDOUploadProgress* progress)
 {
   return this->Extinction->Update(context, this->Scalars, this->Texture->GetDimensions(),
     this->DataTime(), this->Tables->GetOpacityChannels()[0].Values,
-    this->Texture->GetScalarRange(0), this->Tables->GetBuildTime());
+    this->Texture->GetScalarRange(0), this->Tables->GetBuildTime(), progress);
 }
 
 vtkDOShaderSource::VolumeFeatures vtkDOVolumeInput::GetFeatures() const

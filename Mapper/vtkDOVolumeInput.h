@@ -30,6 +30,7 @@ class vtkDOEmptySpaceGrid;
 class vtkDOExtinctionVolume;
 class vtkDOSliceGeometry;
 class vtkDOTransferFunctionTables;
+class vtkDOUploadProgress;
 class vtkDOVolumeTexture;
 class vtkImageData;
 class vtkOpenGLRenderWindow;
@@ -55,15 +56,25 @@ public:
    * each only when what it depends on changed. False when one fails:
    * `error` then says why, or is empty when the failing piece reported its
    * own error. `allowBricks` false refuses a volume that needs more than one
-   * brick.
+   * brick. An upload advances `progress` (when given) by the work
+   * GetUploadWork announced.
    */
-  bool Update(
-    vtkOpenGLRenderWindow* context, double brickLimitBytes, bool allowBricks, std::string& error);
+  bool Update(vtkOpenGLRenderWindow* context, double brickLimitBytes, bool allowBricks,
+    std::string& error, vtkDOUploadProgress* progress = nullptr);
+
+  /**
+   * The per-voxel work (vtkDOUploadProgress units) that Update and
+   * UpdateExtinction will do for the data of this frame: 0 when the texture
+   * is up to date, else the range, texture and empty-space grid of every
+   * voxel, and with `extinction` (the frame uses the prefiltered extinction)
+   * the extinction volume's.
+   */
+  double GetUploadWork(double brickLimitBytes, bool extinction) const;
 
   /// Whether the occlusion passes can read this volume's prefiltered
   /// extinction: one component, 1D functions, blocks in one texture.
   bool SupportsPrefilteredExtinction(vtkOpenGLRenderWindow* context, double limitBytes) const;
-  bool UpdateExtinction(vtkOpenGLRenderWindow* context);
+  bool UpdateExtinction(vtkOpenGLRenderWindow* context, vtkDOUploadProgress* progress = nullptr);
 
   /// How the shaders classify this volume.
   vtkDOShaderSource::VolumeFeatures GetFeatures() const;
@@ -120,6 +131,8 @@ private:
   void SetClassificationUniforms(
     vtkShaderProgram* program, const glm::dmat3& gradientToWorld, bool gradient) const;
   vtkMTimeType DataTime() const;
+  /// Dependent four-component input: components 0 to 2 are RGB.
+  bool DirectColor() const;
 
   int Index = 0;
   vtkImageData* Image = nullptr;

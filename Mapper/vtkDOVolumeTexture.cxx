@@ -2,46 +2,110 @@
 
 #include "vtkDOScalarNormalization.h"
 #include "vtkDOTextures.h"
+#include "vtkDOUploadProgress.h"
 
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkSMPTools.h"
 #include "vtkTextureObject.h"
+#include "vtk_glew.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <type_traits>
 
 vtkStandardNewMacro(vtkDOVolumeTexture);
 
 namespace
 {
-// Copies one brick of a volume of `components` interleaved components into
-// floats, each normalised to its own range. Infinities clamp to 0 and 1, NaN
-// stays NaN (empty space in the shaders).
+// Copies a box of a volume of `components` interleaved components into
+// floats, each normalised to its own range, rows in parallel. Infinities clamp
+// to 0 and 1, NaN stays NaN (empty space in the shaders).
 template<typename T>
-void CopyBrick(const T* source, const int dims[3], int components, const std::array<int, 3>& offset,
+void CopyBox(const T* source, const int dims[3], int components, const std::array<int, 3>& offset,
   const std::array<int, 3>& size, const std::vector<vtkDOScalarNormalization>& normalize,
   float* out)
 {
-  for (int k = 0; k < size[2]; ++k)
-  {
-    for (int j = 0; j < size[1]; ++j)
+  const vtkIdType rowValues = static_cast<vtkIdType>(size[0]) * components;
+  vtkSMPTools::For(0, static_cast<vtkIdType>(size[1]) * size[2],
+    [&](vtkIdType firstRow, vtkIdType endRow)
     {
-      const T* row = source +
-        ((static_cast<size_t>(offset[2] + k) * dims[1] + offset[1] + j) * dims[0] + offset[0]) *
-          components;
-      for (int i = 0; i < size[0] * components; ++i)
+      for (vtkIdType r = firstRow; r < endRow; ++r)
       {
-        const double v = static_cast<double>(row[i]);
-        *out++ = std::isnan(v)
-          ? std::numeric_limits<float>::quiet_NaN()
-          : static_cast<float>(std::min(1.0, std::max(0.0, normalize[i % components](v))));
+        const vtkIdType k = r / size[1], j = r % size[1];
+        const T* row = source +
+          ((static_cast<size_t>(offset[2] + k) * dims[1] + offset[1] + j) * dims[0] + offset[0]) *
+            components;
+        float* o = out + r * rowValues;
+        for (vtkIdType i = 0; i < rowValues; ++i)
+        {
+          const double v = static_cast<double>(row[i]);
+          o[i] = std::isnan(v)
+            ? std::numeric_limits<float>::quiet_NaN()
+            : static_cast<float>(std::min(1.0, std::max(0.0, normalize[i % components](v))));
+        }
       }
+    });
+}
+
+// Range of component `component` over its finite values (NaN and infinities
+// left out; min > max when there is none), as vtkDataArray::GetFiniteRange
+// gives it, but in blocks of tuples in parallel and with progress between
+// them: VTK 9.2's range (ParaView 5.11's build, Sequential SMP backend) takes
+// about 30 times as long as this loop.
+template<typename T>
+void FiniteRange(const T* values, vtkIdType tuples, int components, int component, double range[2],
+  vtkDOUploadProgress* progress)
+{
+  constexpr vtkIdType block = 65536;
+  const vtkIdType blocks = (tuples + block - 1) / block;
+  std::vector<std::array<T, 2>> ranges(blocks);
+  std::vector<char> found(blocks, 0);
+  vtkDOUploadProgress::For(progress, blocks,
+    vtkDOUploadProgress::RangeCost * static_cast<double>(tuples) / std::max<vtkIdType>(1, blocks),
+    [&](vtkIdType first, vtkIdType end)
+    {
+      for (vtkIdType b = first; b < end; ++b)
+      {
+        const vtkIdType endTuple = std::min(tuples, (b + 1) * block);
+        T lo = T(), hi = T();
+        bool any = false;
+        for (vtkIdType t = b * block; t < endTuple; ++t)
+        {
+          const T v = values[t * components + component];
+          if constexpr (std::is_floating_point<T>::value)
+          {
+            if (!std::isfinite(v))
+            {
+              continue;
+            }
+          }
+          lo = any ? std::min(lo, v) : v;
+          hi = any ? std::max(hi, v) : v;
+          any = true;
+        }
+        ranges[b] = { { lo, hi } };
+        found[b] = any;
+      }
+    });
+  bool any = false;
+  T lo = T(), hi = T();
+  for (vtkIdType b = 0; b < blocks; ++b)
+  {
+    if (found[b])
+    {
+      lo = any ? std::min(lo, ranges[b][0]) : ranges[b][0];
+      hi = any ? std::max(hi, ranges[b][1]) : ranges[b][1];
+      any = true;
     }
   }
+  range[0] = any ? static_cast<double>(lo) : VTK_DOUBLE_MAX;
+  range[1] = any ? static_cast<double>(hi) : VTK_DOUBLE_MIN;
 }
 
 // Range that direct colour components are normalised over: the type's for
@@ -108,19 +172,26 @@ bool vtkDOVolumeTexture::ComputeBrickGrid(
   return found;
 }
 
-bool vtkDOVolumeTexture::Update(vtkOpenGLRenderWindow* context, vtkImageData* image,
-  vtkDataArray* scalars, bool linearInterpolation, double brickMemoryLimitBytes, bool directColor,
-  std::string& error)
+bool vtkDOVolumeTexture::NeedsUpload(
+  vtkImageData* image, vtkDataArray* scalars, double brickMemoryLimitBytes, bool directColor) const
 {
   int dims[3];
   image->GetDimensions(dims);
-  const bool changed = this->Bricks.empty() || !this->Bricks[0].Texture->GetHandle() ||
+  return this->Bricks.empty() || !this->Bricks[0].Texture->GetHandle() ||
     scalars != this->UploadedArray || scalars->GetMTime() > this->UploadTime ||
     image->GetMTime() > this->UploadTime || !std::equal(dims, dims + 3, this->UploadedDimensions) ||
     brickMemoryLimitBytes != this->BrickMemoryLimit || directColor != this->DirectColor;
-  if (changed &&
-    !this->Upload(
-      context, scalars, dims, linearInterpolation, brickMemoryLimitBytes, directColor, error))
+}
+
+bool vtkDOVolumeTexture::Update(vtkOpenGLRenderWindow* context, vtkImageData* image,
+  vtkDataArray* scalars, bool linearInterpolation, double brickMemoryLimitBytes, bool directColor,
+  std::string& error, vtkDOUploadProgress* progress)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  if (this->NeedsUpload(image, scalars, brickMemoryLimitBytes, directColor) &&
+    !this->Upload(context, scalars, dims, linearInterpolation, brickMemoryLimitBytes, directColor,
+      error, progress))
   {
     return false;
   }
@@ -137,7 +208,7 @@ bool vtkDOVolumeTexture::Update(vtkOpenGLRenderWindow* context, vtkImageData* im
 
 bool vtkDOVolumeTexture::Upload(vtkOpenGLRenderWindow* context, vtkDataArray* scalars,
   const int dims[3], bool linear, double brickMemoryLimitBytes, bool directColor,
-  std::string& error)
+  std::string& error, vtkDOUploadProgress* progress)
 {
   this->ReleaseGraphicsResources(context);
   const int components = std::min(4, std::max(1, scalars->GetNumberOfComponents()));
@@ -146,6 +217,13 @@ bool vtkDOVolumeTexture::Upload(vtkOpenGLRenderWindow* context, vtkDataArray* sc
     error = "The scalars have " + std::to_string(scalars->GetNumberOfComponents()) +
       " components; at most 4 are supported.";
     return false;
+  }
+  switch (scalars->GetDataType())
+  {
+    vtkTemplateMacro(static_cast<void>(sizeof(VTK_TT)));
+    default:
+      error = std::string("Unsupported scalar type ") + scalars->GetDataTypeAsString() + ".";
+      return false;
   }
   const int maxSide = vtkTextureObject::GetMaximumTextureSize3D(context);
   BrickGrid grid;
@@ -173,7 +251,11 @@ bool vtkDOVolumeTexture::Upload(vtkOpenGLRenderWindow* context, vtkDataArray* sc
     }
     else
     {
-      scalars->GetFiniteRange(range, c);
+      switch (scalars->GetDataType())
+      {
+        vtkTemplateMacro(FiniteRange(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)),
+          scalars->GetNumberOfTuples(), scalars->GetNumberOfComponents(), c, range, progress));
+      }
     }
     if (!(range[0] <= range[1]))
     {
@@ -183,6 +265,10 @@ bool vtkDOVolumeTexture::Upload(vtkOpenGLRenderWindow* context, vtkDataArray* sc
     normalisation.emplace_back(range);
   }
 
+  // Each brick is allocated, then filled slab by slab of z-slices: the
+  // floats of one slab at a time (UploadChunkBytes, not the whole brick) and
+  // progress between slabs.
+  void* source = scalars->GetVoidPointer(0);
   std::vector<float> values;
   for (int bz = 0; bz < grid.Counts[2]; ++bz)
   {
@@ -192,28 +278,16 @@ bool vtkDOVolumeTexture::Upload(vtkOpenGLRenderWindow* context, vtkDataArray* sc
       {
         Brick brick;
         const int b[3] = { bx, by, bz };
-        size_t count = 1;
         for (int a = 0; a < 3; ++a)
         {
           brick.Offset[a] = b[a] * grid.Step[a];
           brick.Size[a] = std::min(grid.Step[a], dims[a] - 1 - brick.Offset[a]) + 1;
           brick.Size[a] = std::min(brick.Size[a], dims[a]);
-          count *= static_cast<size_t>(brick.Size[a]);
-        }
-        values.resize(count * components);
-        void* source = scalars->GetVoidPointer(0);
-        switch (scalars->GetDataType())
-        {
-          vtkTemplateMacro(CopyBrick(static_cast<const VTK_TT*>(source), dims, components,
-            brick.Offset, brick.Size, normalisation, values.data()));
-          default:
-            error = std::string("Unsupported scalar type ") + scalars->GetDataTypeAsString() + ".";
-            this->ReleaseGraphicsResources(context);
-            return false;
         }
         brick.Texture = vtkSmartPointer<vtkTextureObject>::New();
-        if (!vtkDOTextures::Create3D(brick.Texture, context, brick.Size.data(), components,
-              VTK_FLOAT, values.data(), linear))
+        vtkDOTextures::SetSampling(brick.Texture, context, linear);
+        if (!brick.Texture->Allocate3D(
+              brick.Size[0], brick.Size[1], brick.Size[2], components, VTK_FLOAT))
         {
           error = "Could not create the 3D texture of the volume (brick of " +
             std::to_string(brick.Size[0]) + "x" + std::to_string(brick.Size[1]) + "x" +
@@ -221,6 +295,41 @@ bool vtkDOVolumeTexture::Upload(vtkOpenGLRenderWindow* context, vtkDataArray* sc
           this->ReleaseGraphicsResources(context);
           return false;
         }
+        const double brickValues =
+          static_cast<double>(brick.Size[0]) * brick.Size[1] * brick.Size[2] * components;
+        if (progress)
+        {
+          progress->Advance(vtkDOUploadProgress::AllocationCost * brickValues);
+        }
+        const size_t sliceValues = static_cast<size_t>(brick.Size[0]) * brick.Size[1] * components;
+        const int slab = static_cast<int>(std::min<double>(brick.Size[2],
+          std::max(1.0, std::floor(UploadChunkBytes / (sizeof(float) * sliceValues)))));
+        values.resize(sliceValues * slab);
+        const unsigned int format = brick.Texture->GetFormat(VTK_FLOAT, components, false);
+        brick.Texture->Activate();
+        vtkOpenGLState* state = context->GetState();
+        state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        for (int z = 0; z < brick.Size[2]; z += slab)
+        {
+          const std::array<int, 3> offset = { brick.Offset[0], brick.Offset[1],
+            brick.Offset[2] + z };
+          const std::array<int, 3> size = { brick.Size[0], brick.Size[1],
+            std::min(slab, brick.Size[2] - z) };
+          switch (scalars->GetDataType())
+          {
+            vtkTemplateMacro(CopyBox(static_cast<const VTK_TT*>(source), dims, components, offset,
+              size, normalisation, values.data()));
+          }
+          glTexSubImage3D(
+            GL_TEXTURE_3D, 0, 0, 0, z, size[0], size[1], size[2], format, GL_FLOAT, values.data());
+          if (progress)
+          {
+            progress->Advance(vtkDOUploadProgress::TextureCost * components *
+              (static_cast<double>(size[0]) * size[1] * size[2]));
+          }
+        }
+        brick.Texture->Deactivate();
+        vtkDOTextures::SendParameters(brick.Texture);
         this->Bricks.push_back(brick);
       }
     }

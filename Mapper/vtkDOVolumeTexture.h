@@ -15,7 +15,9 @@
  * boundary plane of voxels, so every interpolation cell (and every gradient
  * tap, which picks its brick per sample) lies inside one brick: no seams. The
  * upload happens only when the scalars (or the image) changed since the last
- * one, or after ReleaseGraphicsResources.
+ * one, or after ReleaseGraphicsResources. Each brick is filled in slabs of
+ * z-slices of about UploadChunkBytes (glTexSubImage3D): only one slab of
+ * floats is held at a time, and the upload reports progress between slabs.
  */
 
 #ifndef vtkDOVolumeTexture_h
@@ -31,6 +33,7 @@
 #include <vector> // for std::vector
 
 class vtkDataArray;
+class vtkDOUploadProgress;
 class vtkImageData;
 class vtkOpenGLRenderWindow;
 class vtkTextureObject;
@@ -45,6 +48,14 @@ public:
 
   /// Most bricks one volume is split into (each takes a texture unit).
   static constexpr int MaximumNumberOfBricks = vtkDOLimits::MaximumNumberOfBricks;
+
+  /**
+   * Floats converted and sent to OpenGL at a time: a slab of whole z-slices
+   * of a brick this large (at least one slice). Small enough that a 128^3
+   * volume takes several slabs (progress), large enough that the calls cost
+   * nothing next to the copy.
+   */
+  static constexpr double UploadChunkBytes = 1024.0 * 1024.0;
 
   /// How a volume is split: bricks per axis and voxel intervals per brick.
   struct BrickGrid
@@ -66,10 +77,17 @@ public:
    * or the brick limit did, and sets the filtering (linear or nearest).
    * `directColor`: components 0 to 2 are RGB given directly. Returns false,
    * with the reason in `error` (for the mapper to report), when the volume
-   * cannot be held in this context's textures.
+   * cannot be held in this context's textures. An upload advances
+   * `progress` (when given) by RangeCost and TextureCost per voxel and
+   * component.
    */
   bool Update(vtkOpenGLRenderWindow* context, vtkImageData* image, vtkDataArray* scalars,
-    bool linearInterpolation, double brickMemoryLimitBytes, bool directColor, std::string& error);
+    bool linearInterpolation, double brickMemoryLimitBytes, bool directColor, std::string& error,
+    vtkDOUploadProgress* progress = nullptr);
+
+  /// Whether Update with these arguments uploads (the data or the limits changed).
+  bool NeedsUpload(vtkImageData* image, vtkDataArray* scalars, double brickMemoryLimitBytes,
+    bool directColor) const;
 
   int GetNumberOfBricks() const { return static_cast<int>(this->Bricks.size()); }
   vtkTextureObject* GetTexture(int brick = 0);
@@ -111,7 +129,8 @@ private:
     std::array<int, 3> Size;
   };
   bool Upload(vtkOpenGLRenderWindow* context, vtkDataArray* scalars, const int dims[3], bool linear,
-    double brickMemoryLimitBytes, bool directColor, std::string& error);
+    double brickMemoryLimitBytes, bool directColor, std::string& error,
+    vtkDOUploadProgress* progress);
 
   std::vector<Brick> Bricks;
   BrickGrid Grid;

@@ -10,6 +10,7 @@
 #include "vtkDOSliceGeometry.h"
 #include "vtkDOSweep.h"
 #include "vtkDOTransferFunctionTables.h"
+#include "vtkDOUploadProgress.h"
 #include "vtkDOVolumeInput.h"
 #include "vtkDOVolumeTexture.h"
 #include "vtkDataArray.h"
@@ -171,10 +172,22 @@ bool vtkDirectionalOcclusionVolumeMapper::UpdateResources(
 {
   // Each piece re-does its work only when what it depends on changed.
   const double brickLimit = this->BrickMemoryLimit * 1024.0 * 1024.0;
+  // ProgressEvent over an upload, ended on return; the extinction volume is
+  // rebuilt with it where UsesPrefilteredExtinction will be true (as far as
+  // it is known before the tables are).
+  vtkDOUploadProgress progress(this);
+  const bool extinction = this->PrefilterOcclusionExtinction && this->RunsOcclusionPasses() &&
+    this->BlendMode == COMPOSITE_BLEND && this->FrameOcclusionFactor > 1 &&
+    !(this->PreIntegration && this->Inputs.size() == 1);
+  for (vtkDOVolumeInput* input : this->Inputs)
+  {
+    progress.AddWork(input->GetUploadWork(brickLimit, extinction));
+  }
+  progress.Begin();
   for (vtkDOVolumeInput* input : this->Inputs)
   {
     std::string error;
-    if (!input->Update(context, brickLimit, input == this->Inputs.front(), error))
+    if (!input->Update(context, brickLimit, input == this->Inputs.front(), error, &progress))
     {
       if (!error.empty())
       {
@@ -194,7 +207,7 @@ bool vtkDirectionalOcclusionVolumeMapper::UpdateResources(
   {
     for (vtkDOVolumeInput* input : this->Inputs)
     {
-      if (!input->UpdateExtinction(context))
+      if (!input->UpdateExtinction(context, &progress))
       {
         return false;
       }

@@ -10,6 +10,15 @@ target_link_libraries(dovrSyntheticVolumes PUBLIC VTK::CommonCore VTK::CommonDat
 target_compile_options(dovrSyntheticVolumes PRIVATE ${DOVR_WARNING_FLAGS})
 set_target_properties(dovrSyntheticVolumes PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# The progress line of the command-line tools (dovrProgress.h): dovr-render,
+# dovr-reference, the benchmarks and the soak. Also built without
+# DOVR_BUILD_ACCURACY, for the soak.
+add_library(dovrProgress STATIC dovrProgress.cxx)
+target_include_directories(dovrProgress PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(dovrProgress PRIVATE VTK::CommonCore)
+target_compile_options(dovrProgress PRIVATE ${DOVR_WARNING_FLAGS})
+set_target_properties(dovrProgress PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 if (NOT DOVR_BUILD_ACCURACY)
   return ()
 endif ()
@@ -41,7 +50,7 @@ set_target_properties(dovrAccuracy PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Renders the reference of a scene to EXR + PNG (cached by a hash of the inputs).
 add_executable(dovr-reference dovr-reference.cxx)
-target_link_libraries(dovr-reference PRIVATE dovrAccuracy VTK::IOImage VTK::IOXML)
+target_link_libraries(dovr-reference PRIVATE dovrAccuracy dovrProgress VTK::IOImage VTK::IOXML)
 target_compile_options(dovr-reference PRIVATE ${DOVR_WARNING_FLAGS})
 vtk_module_autoinit(TARGETS dovr-reference MODULES VTK::IOImage VTK::IOXML VTK::RenderingCore)
 

@@ -7,6 +7,7 @@ target_link_libraries(dovr-accuracy-bench
     DOVR::DirectionalOcclusion
     dovrAccuracy
     dovrExampleSupport
+    dovrProgress
     VTK::RenderingVolumeOpenGL2
     VTK::RenderingOpenGL2
     VTK::IOImage
@@ -26,6 +27,7 @@ add_executable(dovr-large-bench dovr-large-bench.cxx)
 target_link_libraries(dovr-large-bench
   PRIVATE
     DOVR::DirectionalOcclusion
+    dovrProgress
     VTK::RenderingOpenGL2
     VTK::opengl
     VTK::glew)

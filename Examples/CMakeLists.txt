@@ -20,6 +20,7 @@ target_link_libraries(dovrExampleSupport
   PUBLIC VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore
   PRIVATE
     DOVR::DirectionalOcclusion
+    dovrProgress
     VTK::CommonExecutionModel
     VTK::ImagingCore
     VTK::IOImage
@@ -62,6 +63,7 @@ target_link_libraries(dovr-render
   PRIVATE
     DOVR::DirectionalOcclusion
     dovrExampleSupport
+    dovrProgress
     ${dovr_render_vtk_modules}
     OpenEXR::OpenEXR)
 target_compile_definitions(dovr-render

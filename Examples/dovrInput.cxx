@@ -1,5 +1,6 @@
 #include "dovrInput.h"
 
+#include "dovrProgress.h"
 #include "dovrVolumeHeaders.h"
 
 #include "vtkAlgorithm.h"
@@ -33,6 +34,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include <sys/resource.h>
@@ -295,10 +297,14 @@ bool CheckClaimedSize(vtkInformation* info, const DataBound& bound, std::string&
   return true;
 }
 
+// Seconds a read must take before its progress shows: small files stay quiet.
+constexpr double ProgressDelay = 1.0;
+
 // Runs `reader` and returns a copy of its output, or nullptr with `error` set.
 // With `bound`, the size its header claims is checked before it allocates.
-vtkSmartPointer<vtkImageData> RunReader(
-  vtkAlgorithm* reader, std::string& error, const DataBound* bound = nullptr)
+// A non-empty `progressLabel` shows its progress.
+vtkSmartPointer<vtkImageData> RunReader(vtkAlgorithm* reader, std::string& error,
+  const DataBound* bound = nullptr, const std::string& progressLabel = std::string())
 {
   if (bound &&
     (!UpdateQuietly(reader, error, true) ||
@@ -306,9 +312,18 @@ vtkSmartPointer<vtkImageData> RunReader(
   {
     return nullptr;
   }
+  std::unique_ptr<ProgressObserver> progress;
+  if (!progressLabel.empty())
+  {
+    progress = std::make_unique<ProgressObserver>(reader, progressLabel, ProgressDelay, false);
+  }
   if (!UpdateQuietly(reader, error))
   {
-    return nullptr;
+    return nullptr; // the progress, if shown, ends without "done"
+  }
+  if (progress)
+  {
+    progress->Finish();
   }
   auto* output = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));
   if (!output)
@@ -365,7 +380,8 @@ const char* SupportedExtensions()
 }
 
 //------------------------------------------------------------------------------
-vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string& error)
+vtkSmartPointer<vtkImageData> ReadVolume(
+  const std::string& path, std::string& error, const std::string& progressLabel)
 {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec))
@@ -400,13 +416,13 @@ vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string& e
   {
     vtkNew<vtkMetaImageReader> reader;
     reader->SetFileName(path.c_str());
-    image = RunReader(reader, error, &bound);
+    image = RunReader(reader, error, &bound, progressLabel);
   }
   else if (EndsWith(name, ".nii") || EndsWith(name, ".nii.gz"))
   {
     vtkNew<vtkNIFTIImageReader> reader;
     reader->SetFileName(path.c_str());
-    image = RunReader(reader, error, &bound);
+    image = RunReader(reader, error, &bound, progressLabel);
     const double slope = reader->GetRescaleSlope();
     const double intercept = reader->GetRescaleIntercept();
     // scl_slope == 0 means "no scaling" in NIfTI.
@@ -418,26 +434,27 @@ vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string& e
       rescale->SetScale(slope);
       rescale->SetOutputScalarTypeToFloat();
       rescale->ClampOverflowOff();
-      image = RunReader(rescale, error);
+      image = RunReader(
+        rescale, error, nullptr, progressLabel.empty() ? "" : progressLabel + " (scaling)");
     }
   }
   else if (EndsWith(name, ".nrrd") || EndsWith(name, ".nhdr"))
   {
     vtkNew<vtkNrrdReader> reader;
     reader->SetFileName(path.c_str());
-    image = RunReader(reader, error, &bound);
+    image = RunReader(reader, error, &bound, progressLabel);
   }
   else if (EndsWith(name, ".vti"))
   {
     vtkNew<vtkXMLImageDataReader> reader;
     reader->SetFileName(path.c_str());
-    image = RunReader(reader, error, &bound);
+    image = RunReader(reader, error, &bound, progressLabel);
   }
   else if (EndsWith(name, ".slc"))
   {
     vtkNew<vtkSLCReader> reader;
     reader->SetFileName(path.c_str());
-    image = RunReader(reader, error, &bound);
+    image = RunReader(reader, error, &bound, progressLabel);
   }
   else
   {
@@ -457,7 +474,8 @@ vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string& e
     vtkNew<vtkImageCast> cast;
     cast->SetInputData(image);
     cast->SetOutputScalarTypeToFloat();
-    image = RunReader(cast, error);
+    image = RunReader(
+      cast, error, nullptr, progressLabel.empty() ? "" : progressLabel + " (to float)");
   }
   return image;
 }

@@ -26,8 +26,11 @@ const char* SupportedExtensions();
  * first (dovrVolumeHeaders.h), and the size it claims, before any voxel is
  * allocated, against what the data file can hold and against half the
  * available memory. On failure returns nullptr and sets `error` to one line.
+ * A non-empty `progressLabel` shows the reader's progress on stderr under
+ * that label (dovrProgress.h), when reading takes more than a second.
  */
-vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string& error);
+vtkSmartPointer<vtkImageData> ReadVolume(
+  const std::string& path, std::string& error, const std::string& progressLabel = std::string());
 
 /**
  * Checks a volume for the mappers: non-empty, at least 2 samples along every

@@ -7,6 +7,7 @@ target_link_libraries(dovr-soak
   PRIVATE
     DOVR::DirectionalOcclusion
     dovrSyntheticVolumes
+    dovrProgress
     VTK::FiltersSources
     VTK::RenderingOpenGL2
     VTK::opengl

@@ -230,8 +230,8 @@ bool vtkDirectionalOcclusionVolumeMapper::UsesPrefilteredExtinction() const
 {
   // Every volume of the frame alike, and only when the occlusion is coarse.
   if (!this->PrefilterOcclusionExtinction || !this->RunsOcclusionPasses() ||
-    this->BlendMode != COMPOSITE_BLEND ||
-    this->FrameOcclusionFactor < 2 || this->UsesPreIntegration())
+    this->BlendMode != COMPOSITE_BLEND || this->FrameOcclusionFactor < 2 ||
+    this->UsesPreIntegration())
   {
     return false;
   }

@@ -39,6 +39,7 @@ Progress::Progress(std::string label, long long total, std::string unit, double 
 
 Progress::~Progress()
 {
+  this->StopKeepingAlive();
   std::lock_guard<std::mutex> lock(this->Mutex);
   if (!this->Finished && this->LineVisible)
   {
@@ -83,7 +84,50 @@ void Progress::SetLabel(const std::string& label)
 
 void Progress::Finish()
 {
+  this->StopKeepingAlive();
   this->Update(true);
+}
+
+void Progress::KeepAlive()
+{
+  if (!this->Terminal || this->Ticker.joinable())
+  {
+    return;
+  }
+  this->Ticker = std::thread(
+    [this]()
+    {
+      std::unique_lock<std::mutex> lock(this->TickMutex);
+      while (!this->StopTicking)
+      {
+        this->Wake.wait_for(lock, std::chrono::milliseconds(250));
+        if (!this->StopTicking)
+        {
+          this->Update(false);
+        }
+      }
+    });
+}
+
+void Progress::StopKeepingAlive()
+{
+  {
+    std::lock_guard<std::mutex> lock(this->TickMutex);
+    this->StopTicking = true;
+  }
+  this->Wake.notify_all();
+  if (this->Ticker.joinable())
+  {
+    this->Ticker.join();
+  }
+}
+
+void Progress::Dismiss()
+{
+  this->StopKeepingAlive();
+  this->Clear();
+  std::lock_guard<std::mutex> lock(this->Mutex);
+  this->Finished = true;
 }
 
 void Progress::Clear()
@@ -142,6 +186,10 @@ std::string Progress::Text(long long done, double elapsed, bool final) const
   {
     text += "  ETA " + FormatDuration(elapsed * (1.0 - fraction) / fraction);
   }
+  else if (elapsed >= 1.0)
+  {
+    text += "  elapsed " + FormatDuration(elapsed);
+  }
   return text;
 }
 
@@ -178,9 +226,9 @@ void Progress::Update(bool final)
       return; // over before it was worth showing
     }
   }
-  else if (elapsed < this->Delay)
+  else if (elapsed < this->Delay || done >= this->Total)
   {
-    return;
+    return; // not yet worth showing; or all done, which Finish shows
   }
 
   if (this->Terminal)
@@ -200,9 +248,9 @@ void Progress::Update(bool final)
     return;
   }
 
-  // Plain lines: one per tenth passed; the tenth of 100% is the final line's.
+  // Plain lines: one per tenth passed.
   const int tenth = this->Total > 0 ? static_cast<int>(10 * done / this->Total) : 10;
-  if (!final && (tenth >= 10 || tenth <= this->PlainTenth))
+  if (!final && tenth <= this->PlainTenth)
   {
     return;
   }
@@ -222,19 +270,25 @@ struct ProgressObserver::Internals
   unsigned long Tags[3] = { 0, 0, 0 };
   std::unique_ptr<Progress> Current;
 
+  void Start()
+  {
+    this->Current = std::make_unique<Progress>(this->Label, 1000, std::string(), this->Delay);
+    this->Current->KeepAlive();
+  }
+
   static void OnEvent(vtkObject*, unsigned long event, void* clientData, void* callData)
   {
     auto* self = static_cast<Internals*>(clientData);
     if (event == vtkCommand::StartEvent && self->PerRun)
     {
       self->Current.reset(); // a run that did not end: abandoned
-      self->Current = std::make_unique<Progress>(self->Label, 1000, std::string(), self->Delay);
+      self->Start();
     }
     else if (event == vtkCommand::ProgressEvent && callData)
     {
       if (!self->Current)
       {
-        self->Current = std::make_unique<Progress>(self->Label, 1000, std::string(), self->Delay);
+        self->Start();
       }
       self->Current->SetFraction(*static_cast<double*>(callData));
     }

@@ -26,10 +26,12 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
 #include <memory>
 #include <mutex>
 #include <string>
+#include <thread>
 
 class vtkObject;
 
@@ -79,10 +81,24 @@ public:
   void Finish();
 
   /**
+   * All done, without the final line: a terminal line is taken away (work
+   * whose result line follows at once, such as a table row).
+   */
+  void Dismiss();
+
+  /**
    * Takes a terminal line away (before other output to the terminal, such
    * as a result line on stdout); the next update draws it again.
    */
   void Clear();
+
+  /**
+   * On a terminal, redraw the line four times a second even without
+   * updates (the elapsed time while no estimate can be made), so that work
+   * which reports rarely still shows it is running: vtkMetaImageReader
+   * reports 0, then 1. Stops at Finish or destruction.
+   */
+  void KeepAlive();
 
   /// Whether this progress draws a terminal line ('\r') or plain lines.
   bool IsTerminal() const { return this->Terminal; }
@@ -95,6 +111,7 @@ public:
 
 private:
   void Update(bool final);
+  void StopKeepingAlive();
   std::string Text(long long done, double elapsed, bool final) const;
   void Write(const std::string& text);
 
@@ -114,6 +131,11 @@ private:
   int PlainTenth = -1; // the last tenth a plain line was written for
   double LastDraw = -1.0;
   size_t LastLength = 0;
+
+  std::thread Ticker; // KeepAlive's
+  std::mutex TickMutex;
+  std::condition_variable Wake;
+  bool StopTicking = false;
 };
 
 /**

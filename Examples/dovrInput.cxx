@@ -474,8 +474,8 @@ vtkSmartPointer<vtkImageData> ReadVolume(
     vtkNew<vtkImageCast> cast;
     cast->SetInputData(image);
     cast->SetOutputScalarTypeToFloat();
-    image = RunReader(
-      cast, error, nullptr, progressLabel.empty() ? "" : progressLabel + " (to float)");
+    image =
+      RunReader(cast, error, nullptr, progressLabel.empty() ? "" : progressLabel + " (to float)");
   }
   return image;
 }

@@ -3,6 +3,7 @@
 // reference renderer's self-convergence check on a built-in scene.
 // Run with --help for the options.
 
+#include "dovrProgress.h"
 #include "dovrReferenceRenderer.h"
 #include "dovrSyntheticVolumes.h"
 #include "vtkDOInputOnlyVolumeMapper.h"
@@ -28,6 +29,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -109,6 +111,9 @@ bool EndsWith(std::string s, const std::string& suffix)
     s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+// Seconds before a progress line shows (dovrProgress.h): quick work stays quiet.
+constexpr double ProgressDelay = 1.0;
+
 double Seconds(std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -164,7 +169,12 @@ int Convergence(int threads)
     settings.Threads = threads;
     std::string error;
     const auto start = std::chrono::steady_clock::now();
+    dovr::Progress progress("reference level " + std::to_string(level) + " " +
+        std::to_string(size) + "x" + std::to_string(size),
+      size, std::string(), ProgressDelay);
+    settings.OnRowsDone = [&progress](int done, int) { progress.Set(done); };
     dovr::ImageRGBA out = dovr::RenderReference(renderer, volume, size, size, settings, &error);
+    progress.Dismiss(); // the level's row follows
     const double seconds = Seconds(start);
     if (out.Empty())
     {
@@ -350,7 +360,12 @@ int main(int argc, char* argv[])
   {
     return UsageError("the input must be .mhd, .mha or .vti");
   }
-  reader->Update();
+  const std::string name = std::filesystem::path(input).filename().string();
+  {
+    dovr::ProgressObserver reading(reader, "dovr-reference: reading " + name, ProgressDelay, false);
+    reader->Update();
+    reading.Finish();
+  }
   vtkImageData* image = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));
   if (!image || !image->GetPointData()->GetScalars())
   {
@@ -398,12 +413,17 @@ int main(int argc, char* argv[])
 
   std::string error;
   const auto start = std::chrono::steady_clock::now();
+  dovr::Progress progress("reference " + std::filesystem::path(input).stem().string() + " " +
+      std::to_string(width) + "x" + std::to_string(height),
+    height, std::string(), ProgressDelay);
+  settings.OnRowsDone = [&progress](int done, int) { progress.Set(done); };
   const dovr::ImageRGBA result =
     dovr::RenderReference(renderer, volume, width, height, settings, &error);
   if (result.Empty())
   {
     return Error(error);
   }
+  progress.Finish();
   std::printf("reference %dx%d: view step %g, shadow step %g, %d directions, cone %g deg%s: "
               "%.2f s\n",
     width, height, settings.ViewStep, settings.ShadowStep, settings.Directions, settings.ConeAngle,

@@ -49,6 +49,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -57,6 +58,7 @@
 #include <filesystem>
 #include <limits>
 #include <memory>
+#include <numeric>
 #include <string>
 #include <system_error>
 #include <thread>
@@ -1264,23 +1266,42 @@ ImageRGBA Render(const Scene& scene)
   int threads = scene.Settings.Threads > 0 ? scene.Settings.Threads
                                            : static_cast<int>(std::thread::hardware_concurrency());
   threads = std::clamp(threads, 1, scene.Height);
-  // Rows interleaved over the threads (balances a centred object); each thread writes its own rows.
-  auto work = [&scene, &image, threads](int first)
+  // Rows are handed out one at a time from an atomic counter (the threads
+  // balance themselves), in an order that strides through the image: row i
+  // is (i * stride) mod height, stride coprime to the height. The rows done
+  // so far are then a fair sample of the image's cost, which keeps the
+  // progress' time estimate close from the start. Each pixel is computed
+  // alone, so the order changes nothing in the image.
+  const int height = scene.Height;
+  int stride = std::max(1, static_cast<int>(std::lround(0.6180339887 * height)));
+  while (std::gcd(stride, height) != 1)
   {
-    for (int y = first; y < scene.Height; y += threads)
+    ++stride;
+  }
+  std::atomic<int> nextRow{ 0 };
+  std::atomic<int> rowsDone{ 0 };
+  auto work = [&scene, &image, &nextRow, &rowsDone, stride, height]()
+  {
+    for (int i = nextRow++; i < height; i = nextRow++)
     {
+      const int y = static_cast<int>(static_cast<long long>(i) * stride % height);
       for (int x = 0; x < scene.Width; ++x)
       {
         scene.RenderPixel(x, y, image.At(x, y));
+      }
+      const int done = ++rowsDone;
+      if (scene.Settings.OnRowsDone)
+      {
+        scene.Settings.OnRowsDone(done, height);
       }
     }
   };
   std::vector<std::thread> pool;
   for (int t = 1; t < threads; ++t)
   {
-    pool.emplace_back(work, t);
+    pool.emplace_back(work);
   }
-  work(0);
+  work();
   for (std::thread& t : pool)
   {
     t.join();

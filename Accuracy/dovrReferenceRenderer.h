@@ -18,7 +18,7 @@
  * the interpolated field has kinks; see dovrReferenceRenderer.cxx), and
  * Directions stratified directions of equal solid angle on the cone (a
  * spiral on the spherical cap, the set of the mapper's straight-line mode).
- * Rows are split over threads.
+ * Rows are split over threads, which report them (ReferenceSettings::OnRowsDone).
  */
 
 #ifndef dovrReferenceRenderer_h
@@ -26,6 +26,7 @@
 
 #include "dovrImageMetrics.h"
 
+#include <functional>
 #include <string>
 
 class vtkRenderer;
@@ -41,6 +42,13 @@ struct ReferenceSettings
   double ShadowStep = 0.5; // world units
   int Directions = 64;     // cone directions
   int Threads = 0;         // 0: std::thread::hardware_concurrency()
+  /**
+   * Progress, when set: called after each finished row with the rows done
+   * so far and the image height, from the worker threads at once (the count
+   * is atomic; the callback must be thread-safe, as dovr::Progress::Set is).
+   * Not part of the cache key; a cached image calls it not at all.
+   */
+  std::function<void(int rowsDone, int rows)> OnRowsDone;
 };
 
 /**

@@ -6,7 +6,10 @@
 // --frames later frames (glFinish after each), the brick grid, and the peak
 // resident memory (VmHWM) before and after rendering. One volume per run, so
 // the peak belongs to it: scripts/bench-large.sh runs 512^3 and
-// 1024x1024x512.
+// 1024x1024x512. Progress on stderr: the upload (the mapper's ProgressEvent)
+// and the later frames.
+#include "dovrProgress.h"
+
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDirectionalOcclusionVolumeMapper.h"
@@ -179,16 +182,23 @@ int main(int argc, char* argv[])
   renderer->ResetCamera();
   const double peakBefore = StatusMiB("VmHWM:");
 
-  start = std::chrono::steady_clock::now();
-  window->Render();
-  glFinish();
-  const double first = Seconds(start);
+  const std::string volumeName =
+    std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" + std::to_string(dims[2]);
+  double first = 0.0;
+  {
+    dovr::ProgressObserver upload(mapper, "dovr-large-bench: uploading " + volumeName, 1.0, true);
+    start = std::chrono::steady_clock::now();
+    window->Render();
+    glFinish();
+    first = Seconds(start);
+  }
   if (mapper->GetLastRenderStatistics().NumberOfSlices == 0)
   {
     std::cerr << "dovr-large-bench: nothing was drawn (see the errors above)\n";
     return 1;
   }
   std::vector<double> times;
+  dovr::Progress progress("dovr-large-bench:", frames, "frame");
   for (int f = 0; f < frames; ++f)
   {
     camera->Azimuth(360.0 / frames);
@@ -196,7 +206,9 @@ int main(int argc, char* argv[])
     window->Render();
     glFinish();
     times.push_back(Seconds(start));
+    progress.Advance();
   }
+  progress.Finish();
   std::sort(times.begin(), times.end());
   const double median = times[times.size() / 2];
   std::cout << "volume " << dims[0] << "x" << dims[1] << "x" << dims[2] << " unsigned short ("

@@ -18,6 +18,7 @@
 #include "dovrImageMetrics.h"
 #include "dovrInput.h"
 #include "dovrPresets.h"
+#include "dovrProgress.h"
 #include "dovrReferenceRenderer.h"
 #include "dovrSyntheticVolumes.h"
 #include "vtkAxis.h"
@@ -465,6 +466,16 @@ void WritePlot(const std::string& path, const std::string& title, const std::vec
   writer->SetFileName(path.c_str());
   writer->Write();
 }
+
+// The points one scene measures outside --budget: the defaults, the old
+// defaults, 6 + 1 lines with pre-integration and near field, 2 disk blur,
+// 3 per slice spacing of plain lines (2 spacings with --quick, else 3) and
+// 1 more, 3 without occlusion, 4 ray casts and the shadowed one. Only the
+// progress line's total: keep it in step with the measurements in main().
+size_t PointsPerScene(bool quick)
+{
+  return 1 + 1 + 7 + 2 + 3 * (quick ? 2 : 3) + 1 + 3 + 4 + 1;
+}
 }
 
 int main(int argc, char* argv[])
@@ -532,10 +543,29 @@ int main(int argc, char* argv[])
   renderer->SetBackground(0, 0, 0);
   window->AddRenderer(renderer);
 
+  // Progress over scenes x configurations on stderr (dovrProgress.h).
+  std::vector<std::pair<std::string, Knobs>> budgetRows;
+  if (opt.Budget && !opt.Configs.empty() && !ParseConfigs(opt.Configs, budgetRows))
+  {
+    return 2;
+  }
+  const size_t perScene = !opt.Budget ? PointsPerScene(opt.Quick)
+    : opt.Configs.empty()             ? BudgetRows().size()
+                                      : budgetRows.size();
+  dovr::Progress progress(
+    "dovr-accuracy-bench:", static_cast<long long>(perScene * opt.Scenes.size()), "configuration");
+  // A result line on stdout: the progress line steps aside for it.
+  auto result = [&progress](const std::string& line)
+  {
+    progress.Clear();
+    std::cout << line << std::flush;
+  };
+
   std::vector<Point> points;
   const double background[3] = { 0, 0, 0 };
   for (const std::string& name : opt.Scenes)
   {
+    progress.SetLabel("dovr-accuracy-bench: " + name);
     Scene scene;
     std::string error;
     if (!MakeScene(name, scene, error))
@@ -562,19 +592,35 @@ int main(int argc, char* argv[])
     ref.ShadowStep = h / 2;
     ref.Directions = opt.Quick ? 16 : 128;
     const auto t0 = std::chrono::steady_clock::now();
-    const dovr::ImageRGBA refDO =
-      dovr::RenderReferenceCached(renderer, volume, opt.Size, opt.Size, ref, "", &error);
+    // Minutes each unless cached: a progress line of their own, over a second.
+    auto reference = [&](const std::string& what)
+    {
+      progress.Clear();
+      dovr::Progress rows("reference " + name + " " + std::to_string(opt.Size) + "x" +
+          std::to_string(opt.Size) + what,
+        opt.Size, std::string(), 1.0);
+      ref.OnRowsDone = [&rows](int done, int) { rows.Set(done); };
+      dovr::ImageRGBA image =
+        dovr::RenderReferenceCached(renderer, volume, opt.Size, opt.Size, ref, "", &error);
+      ref.OnRowsDone = nullptr;
+      rows.Finish();
+      return image;
+    };
+    const dovr::ImageRGBA refDO = reference("");
     ref.Occlusion = false;
-    const dovr::ImageRGBA refPlain =
-      dovr::RenderReferenceCached(renderer, volume, opt.Size, opt.Size, ref, "", &error);
+    const dovr::ImageRGBA refPlain = reference(" (no occlusion)");
     if (refDO.Empty() || refPlain.Empty())
     {
       std::cerr << "dovr-accuracy-bench: error: reference: " << error << "\n";
       return 1;
     }
-    std::cout << name << ": references ready in "
-              << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()
-              << " s (cached after the first run)\n";
+    {
+      std::ostringstream line;
+      line << name << ": references ready in "
+           << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()
+           << " s (cached after the first run)\n";
+      result(line.str());
+    }
     dovr::WritePNG(refDO, opt.Out + "/reference-" + name + ".png", background);
 
     std::vector<Point> scenePoints;
@@ -599,9 +645,9 @@ int main(int argc, char* argv[])
         dovr::WritePNG(image, opt.Out + "/image-" + errorMap, background);
       }
       scenePoints.push_back(p);
-      std::cout << "  " << method << " " << settings << ": " << Format(p.Milliseconds)
-                << " ms, RMSE " << Format(p.Error.RMSE) << ", SSIM " << Format(p.Error.SSIM)
-                << "\n";
+      result("  " + method + " " + settings + ": " + Format(p.Milliseconds) + " ms, RMSE " +
+        Format(p.Error.RMSE) + ", SSIM " + Format(p.Error.SSIM) + "\n");
+      progress.Advance();
     };
     // The sweep's classic points: slabs classified at their middle, no
     // near field (what the mapper had before issue 12), unless `modern`.
@@ -617,15 +663,8 @@ int main(int argc, char* argv[])
     };
     if (opt.Budget)
     {
-      std::vector<std::pair<std::string, Knobs>> rows;
-      if (opt.Configs.empty())
-      {
-        rows = BudgetRows();
-      }
-      else if (!ParseConfigs(opt.Configs, rows))
-      {
-        return 2;
-      }
+      const std::vector<std::pair<std::string, Knobs>> rows =
+        opt.Configs.empty() ? BudgetRows() : budgetRows;
       for (const auto& row : rows)
       {
         const Knobs& k = row.second;
@@ -731,8 +770,9 @@ int main(int argc, char* argv[])
       p.Milliseconds = TimeFrames(window, opt.Frames);
       p.Error = dovr::Compare(WindowImage(window), refPlain);
       scenePoints.push_back(p);
-      std::cout << "  raycast " << p.Settings << ": " << Format(p.Milliseconds) << " ms, RMSE "
-                << Format(p.Error.RMSE) << ", SSIM " << Format(p.Error.SSIM) << " (8-bit window)\n";
+      result("  raycast " + p.Settings + ": " + Format(p.Milliseconds) + " ms, RMSE " +
+        Format(p.Error.RMSE) + ", SSIM " + Format(p.Error.SSIM) + " (8-bit window)\n");
+      progress.Advance();
     }
     raycaster->SetSampleDistance(h);
     raycaster->SetGlobalIlluminationReach(0.5f);
@@ -747,7 +787,8 @@ int main(int argc, char* argv[])
       p.Milliseconds = TimeFrames(window, opt.Frames);
       p.HasError = false;
       scenePoints.push_back(p);
-      std::cout << "  raycast-shadows: " << Format(p.Milliseconds) << " ms (time only)\n";
+      result("  raycast-shadows: " + Format(p.Milliseconds) + " ms (time only)\n");
+      progress.Advance();
     }
     scene.Property->ShadeOff();
     volume->SetMapper(mapper);
@@ -759,6 +800,7 @@ int main(int argc, char* argv[])
     points.insert(points.end(), scenePoints.begin(), scenePoints.end());
   }
 
+  progress.Finish();
   std::ofstream csv(opt.Out + (opt.Budget ? "/budget.csv" : "/accuracy.csv"));
   csv << "scene,method,settings,sample_distance,ms_per_frame,rmse,max_abs,psnr,ssim\n";
   for (const Point& p : points)

@@ -32,6 +32,7 @@
 //   - for any kind of object, the count at the end exceeds the largest count
 //     sampled in the first half by more than --object-slack (default 4).
 // The run is reproducible: the same --seed and options give the same frames.
+#include "dovrProgress.h"
 #include "dovrSyntheticVolumes.h"
 #include "vtkActor.h"
 #include "vtkCamera.h"
@@ -1371,6 +1372,8 @@ int Soak::Run()
   this->SetUp();
   this->Start = std::chrono::steady_clock::now();
   this->StartCpu = std::clock();
+  // Progress on stderr (dovrProgress.h); it steps aside for the lines on stdout.
+  dovr::Progress progress("dovr-soak:", this->Opts.Frames, "frame");
   for (int frame = 0; frame < this->Opts.Frames; ++frame)
   {
     CurrentFrame = frame;
@@ -1397,15 +1400,19 @@ int Soak::Run()
     }
     if (this->Opts.Trace)
     {
+      progress.Clear();
       std::cout << "frame " << frame << " (" << this->FrameMilliseconds.back()
                 << " ms): " << this->Events.str() << "\n";
     }
     if (frame + 1 == this->Opts.Warmup || frame + 1 == this->Opts.Frames ||
       (frame + 1 > this->Opts.Warmup && (frame + 1 - this->Opts.Warmup) % this->Opts.Every == 0))
     {
+      progress.Clear();
       this->TakeSample(frame + 1);
     }
+    progress.Advance();
   }
+  progress.Finish();
   CurrentFrame = -1;
   const int status = this->Report();
   vtkOutputWindow::SetInstance(nullptr);

@@ -105,6 +105,11 @@ if (DOVR_BUILD_TESTING)
   add_test(NAME dovr-render-input
     COMMAND bash "${PROJECT_SOURCE_DIR}/Testing/CLI/TestDovrInput.sh" "$<TARGET_FILE:dovr-render>")
   set_tests_properties(dovr-render-input PROPERTIES TIMEOUT 300)
+  # Progress on stderr: plain lines when it is a file or pipe, one line
+  # redrawn with \r on a terminal (Testing/CLI/TestDovrProgress.sh).
+  add_test(NAME dovr-render-progress
+    COMMAND bash "${PROJECT_SOURCE_DIR}/Testing/CLI/TestDovrProgress.sh" "$<TARGET_FILE:dovr-render>")
+  set_tests_properties(dovr-render-progress PROPERTIES TIMEOUT 120)
   # dovr-render --print-data-dir and scripts/common.sh's dovr_data_dir agree.
   add_test(NAME dovr-data-dir
     COMMAND bash "${PROJECT_SOURCE_DIR}/Testing/CLI/TestDataDirectory.sh" "$<TARGET_FILE:dovr-render>"

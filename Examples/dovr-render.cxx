@@ -335,7 +335,7 @@ void SetUpBlendMode(const Options& opt, const dovr::TransferFunction& tf, vtkVol
   if (mode == vtkVolumeMapper::ISOSURFACE_BLEND)
   {
     double range[2];
-    mapper->GetInput()->GetPointData()->GetScalars()->GetRange(range);
+    dovr::ScalarRange(mapper->GetInput()->GetPointData()->GetScalars(), range);
     const std::vector<double> values =
       opt.IsoValues.empty() ? std::vector<double>{ HalfOpacityScalar(tf, range) } : opt.IsoValues;
     property->GetIsoSurfaceValues()->SetNumberOfContours(static_cast<int>(values.size()));
@@ -384,7 +384,7 @@ int Run(const Options& opt)
 
   // Transfer function: preset, then the file over it.
   double range[2];
-  image->GetPointData()->GetScalars()->GetRange(range);
+  dovr::ScalarRange(image->GetPointData()->GetScalars(), range); // VTK's takes seconds
   const std::string presetName = opt.Preset.empty() ? dovr::DefaultPresetName(range) : opt.Preset;
   dovr::TransferFunction tf = dovr::MakePreset(presetName, range);
   if (!opt.TFFile.empty())

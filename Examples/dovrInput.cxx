@@ -23,6 +23,7 @@
 #include "vtkSLCReader.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringOutputWindow.h"
+#include "vtkTypeTraits.h"
 #include "vtkXMLImageDataReader.h"
 
 #include <algorithm>
@@ -549,6 +550,49 @@ bool ValidateVolume(vtkImageData* image, std::string& error)
     return false;
   }
   return true;
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+template<typename T>
+void ValueRange(const T* values, vtkIdType tuples, int components, double range[2])
+{
+  bool any = false;
+  T lo = T(), hi = T();
+  for (vtkIdType t = 0; t < tuples; ++t)
+  {
+    const T v = values[t * components];
+    if (!(v == v))
+    {
+      continue; // NaN
+    }
+    lo = any ? std::min(lo, v) : v;
+    hi = any ? std::max(hi, v) : v;
+    any = true;
+  }
+  // Nothing but NaN: VTK's empty range, the type's largest and smallest.
+  range[0] = static_cast<double>(any ? lo : vtkTypeTraits<T>::Max());
+  range[1] = static_cast<double>(any ? hi : vtkTypeTraits<T>::Min());
+}
+}
+
+void ScalarRange(vtkDataArray* scalars, double range[2])
+{
+  bool done = false;
+  if (scalars->HasStandardMemoryLayout() && scalars->GetNumberOfTuples() > 0)
+  {
+    switch (scalars->GetDataType())
+    {
+      vtkTemplateMacro(ValueRange(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)),
+        scalars->GetNumberOfTuples(), scalars->GetNumberOfComponents(), range);
+                       done = true);
+    }
+  }
+  if (!done)
+  {
+    scalars->GetRange(range);
+  }
 }
 
 //------------------------------------------------------------------------------

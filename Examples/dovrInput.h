@@ -12,6 +12,7 @@
 #include <string>
 
 class vtkAlgorithm;
+class vtkDataArray;
 class vtkImageData;
 
 namespace dovr
@@ -50,6 +51,15 @@ bool UpdateQuietly(vtkAlgorithm* algorithm, std::string& error, bool information
 
 /** The smallest absolute voxel spacing: the default sample distance. */
 double SmallestSpacing(vtkImageData* image);
+
+/**
+ * The range of component 0 of `scalars` as vtkDataArray::GetRange(range)
+ * gives it (NaN left out, infinities kept), in a plain loop over the values:
+ * VTK 9.2's, in ParaView 5.11's build (Sequential SMP backend), takes about
+ * 30 times as long (3 s for 512^3 voxels, 24 s for 1024^3) and reports no
+ * progress.
+ */
+void ScalarRange(vtkDataArray* scalars, double range[2]);
 
 } // namespace dovr
 

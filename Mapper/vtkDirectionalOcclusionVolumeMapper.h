@@ -48,6 +48,12 @@
  * (UseDepthPeelingForVolumes with translucent geometry in the scene): there it
  * draws nothing and warns once; with that option off, the volume is drawn
  * after the translucent geometry.
+ *
+ * A render that uploads a volume (new or modified scalars) reports it as a
+ * vtkAlgorithm does: StartEvent, ProgressEvent with a double* rising from 0 to
+ * exactly 1 over the finite range, the float 3D texture (sent in slabs of
+ * z-slices), the empty-space grid and the extinction volume, then EndEvent
+ * (vtkDOUploadProgress.h); renders without an upload fire none of them.
  */
 
 #ifndef vtkDirectionalOcclusionVolumeMapper_h

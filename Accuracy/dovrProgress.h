@@ -12,7 +12,7 @@
  * finished by a last "100%  done in 3.2s" and a newline. Elsewhere (a pipe,
  * a file, a CI log) plain lines instead, one each time the work passes
  * another tenth (so at most eleven, or one per item when there are fewer
- * than ten), the last "100% (done in 3.2s)"; never a '\r'. With a delay,
+ * than ten), the last "100%  done in 3.2s"; never a '\r'. With a delay,
  * nothing at all is shown of work that ends sooner (reading a small file).
  * The lines go to the C stream stderr, not std::cerr, which the tools
  * redirect while VTK readers run to catch their messages.

@@ -15,6 +15,8 @@
  * a hundredth apart are dropped, so a volume of any size fires at most about
  * a hundred events. Only on the thread that renders: VTK observers are not
  * thread-safe, so parallel pieces report between their parallel sections.
+ * (When the mapper's input changed, VTK's executive has run the mapper's
+ * pipeline request before, with its own StartEvent, 0, 1 and EndEvent.)
  */
 
 #ifndef vtkDOUploadProgress_h

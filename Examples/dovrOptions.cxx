@@ -250,18 +250,7 @@ std::vector<double> ToNumbers(const std::string& option, const std::string& text
 
 std::vector<double> ToList(const std::string& option, const std::string& text, size_t count)
 {
-  std::vector<double> values;
-  size_t start = 0;
-  while (true)
-  {
-    const size_t comma = text.find(',', start);
-    values.push_back(ToDouble(option, text.substr(start, comma - start)));
-    if (comma == std::string::npos)
-    {
-      break;
-    }
-    start = comma + 1;
-  }
+  const std::vector<double> values = ToNumbers(option, text);
   if (values.size() != count)
   {
     Usage(option + ": expected " + std::to_string(count) + " comma-separated numbers, got '" +

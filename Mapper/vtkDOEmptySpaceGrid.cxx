@@ -30,48 +30,42 @@ void BlockRanges(const T* values, int components, int component, const int dims[
   vtkDOUploadProgress* progress, double unitsPerVoxel)
 {
   const int size = vtkDOEmptySpaceGrid::BlockSize;
-  const double voxelsPerRow =
-    static_cast<double>(dims[0]) * dims[1] * dims[2] / (static_cast<double>(blocks[1]) * blocks[2]);
-  vtkDOUploadProgress::For(progress, static_cast<vtkIdType>(blocks[1]) * blocks[2],
-    unitsPerVoxel * voxelsPerRow,
-    [&](vtkIdType firstRow, vtkIdType endRow)
+  vtkDOUploadProgress::ForBlockRows(progress, dims, blocks, unitsPerVoxel,
+    [&](int bj, int bk)
     {
-      for (vtkIdType row = firstRow; row < endRow; ++row)
+      const size_t row = static_cast<size_t>(bk) * blocks[1] + bj;
+      const int k0 = std::max(0, size * bk - 1), k1 = std::min(dims[2] - 1, size * bk + size);
+      const int j0 = std::max(0, size * bj - 1), j1 = std::min(dims[1] - 1, size * bj + size);
+      for (int bi = 0; bi < blocks[0]; ++bi)
       {
-        const int bk = static_cast<int>(row / blocks[1]), bj = static_cast<int>(row % blocks[1]);
-        const int k0 = std::max(0, size * bk - 1), k1 = std::min(dims[2] - 1, size * bk + size);
-        const int j0 = std::max(0, size * bj - 1), j1 = std::min(dims[1] - 1, size * bj + size);
-        for (int bi = 0; bi < blocks[0]; ++bi)
+        const int i0 = std::max(0, size * bi - 1), i1 = std::min(dims[0] - 1, size * bi + size);
+        bool any = false;
+        T lo = T(), hi = T();
+        for (int k = k0; k <= k1; ++k)
         {
-          const int i0 = std::max(0, size * bi - 1), i1 = std::min(dims[0] - 1, size * bi + size);
-          bool any = false;
-          T lo = T(), hi = T();
-          for (int k = k0; k <= k1; ++k)
+          for (int j = j0; j <= j1; ++j)
           {
-            for (int j = j0; j <= j1; ++j)
+            const T* line =
+              values + (static_cast<size_t>(k) * dims[1] + j) * dims[0] * components + component;
+            for (int i = i0; i <= i1; ++i)
             {
-              const T* line =
-                values + (static_cast<size_t>(k) * dims[1] + j) * dims[0] * components + component;
-              for (int i = i0; i <= i1; ++i)
+              const T v = line[static_cast<size_t>(i) * components];
+              if (!(v == v))
               {
-                const T v = line[static_cast<size_t>(i) * components];
-                if (!(v == v))
-                {
-                  continue; // NaN: empty space for the shaders
-                }
-                lo = any ? std::min(lo, v) : v;
-                hi = any ? std::max(hi, v) : v;
-                any = true;
+                continue; // NaN: empty space for the shaders
               }
+              lo = any ? std::min(lo, v) : v;
+              hi = any ? std::max(hi, v) : v;
+              any = true;
             }
           }
-          if (any)
-          {
-            // Normalised like the texture; infinities clamp to [0, 1].
-            const size_t b = static_cast<size_t>(row) * blocks[0] + bi;
-            blockMin[b] = static_cast<float>(std::min(1.0, std::max(0.0, normalize(lo))));
-            blockMax[b] = static_cast<float>(std::min(1.0, std::max(0.0, normalize(hi))));
-          }
+        }
+        if (any)
+        {
+          // Normalised like the texture; infinities clamp to [0, 1].
+          const size_t b = row * blocks[0] + bi;
+          blockMin[b] = static_cast<float>(std::min(1.0, std::max(0.0, normalize(lo))));
+          blockMax[b] = static_cast<float>(std::min(1.0, std::max(0.0, normalize(hi))));
         }
       }
     });

@@ -29,44 +29,37 @@ void BlockMeans(const T* values, const int dims[3], const int blocks[3],
 {
   const int f = vtkDOExtinctionVolume::Factor;
   const int n = static_cast<int>(depth.size());
-  const double voxelsPerRow =
-    static_cast<double>(dims[0]) * dims[1] * dims[2] / (static_cast<double>(blocks[1]) * blocks[2]);
-  vtkDOUploadProgress::For(progress, static_cast<vtkIdType>(blocks[1]) * blocks[2],
-    unitsPerVoxel * voxelsPerRow,
-    [&](vtkIdType firstRow, vtkIdType endRow)
+  vtkDOUploadProgress::ForBlockRows(progress, dims, blocks, unitsPerVoxel,
+    [&](int bj, int bk)
     {
-      for (vtkIdType row = firstRow; row < endRow; ++row)
+      const size_t row = static_cast<size_t>(bk) * blocks[1] + bj;
+      const int k1 = std::min(dims[2], f * bk + f);
+      const int j1 = std::min(dims[1], f * bj + f);
+      for (int bi = 0; bi < blocks[0]; ++bi)
       {
-        const int bk = static_cast<int>(row / blocks[1]), bj = static_cast<int>(row % blocks[1]);
-        const int k1 = std::min(dims[2], f * bk + f);
-        const int j1 = std::min(dims[1], f * bj + f);
-        for (int bi = 0; bi < blocks[0]; ++bi)
+        const int i1 = std::min(dims[0], f * bi + f);
+        double sum = 0.0;
+        int count = 0;
+        for (int k = f * bk; k < k1; ++k)
         {
-          const int i1 = std::min(dims[0], f * bi + f);
-          double sum = 0.0;
-          int count = 0;
-          for (int k = f * bk; k < k1; ++k)
+          for (int j = f * bj; j < j1; ++j)
           {
-            for (int j = f * bj; j < j1; ++j)
+            const T* line = values + (static_cast<size_t>(k) * dims[1] + j) * dims[0];
+            for (int i = f * bi; i < i1; ++i, ++count)
             {
-              const T* line = values + (static_cast<size_t>(k) * dims[1] + j) * dims[0];
-              for (int i = f * bi; i < i1; ++i, ++count)
+              const double v = static_cast<double>(line[i]);
+              if (std::isnan(v))
               {
-                const double v = static_cast<double>(line[i]);
-                if (std::isnan(v))
-                {
-                  continue;
-                }
-                const double x = std::min<double>(n - 1, std::max(0.0, normalize(v) * (n - 1)));
-                const int e = std::min(n - 2, static_cast<int>(x));
-                const double t = x - e;
-                sum += (1.0 - t) * depth[e] + t * depth[e + 1];
+                continue;
               }
+              const double x = std::min<double>(n - 1, std::max(0.0, normalize(v) * (n - 1)));
+              const int e = std::min(n - 2, static_cast<int>(x));
+              const double t = x - e;
+              sum += (1.0 - t) * depth[e] + t * depth[e + 1];
             }
           }
-          mean[static_cast<size_t>(row) * blocks[0] + bi] =
-            count ? static_cast<float>(sum / count) : 0.0f;
         }
+        mean[row * blocks[0] + bi] = count ? static_cast<float>(sum / count) : 0.0f;
       }
     });
 }

@@ -113,6 +113,27 @@ public:
     }
   }
 
+  /**
+   * For over the rows (along x) of a grid of blocks[0] x blocks[1] x
+   * blocks[2] blocks covering a volume of dims voxels, each voxel costing
+   * `unitsPerVoxel`: body(bj, bk) for the row of blocks (., bj, bk).
+   */
+  template<typename Functor>
+  static void ForBlockRows(vtkDOUploadProgress* progress, const int dims[3], const int blocks[3],
+    double unitsPerVoxel, Functor&& body)
+  {
+    const double voxelsPerRow = static_cast<double>(dims[0]) * dims[1] * dims[2] /
+      (static_cast<double>(blocks[1]) * blocks[2]);
+    For(progress, static_cast<vtkIdType>(blocks[1]) * blocks[2], unitsPerVoxel * voxelsPerRow,
+      [&](vtkIdType firstRow, vtkIdType endRow)
+      {
+        for (vtkIdType row = firstRow; row < endRow; ++row)
+        {
+          body(static_cast<int>(row % blocks[1]), static_cast<int>(row / blocks[1]));
+        }
+      });
+  }
+
   /// Smallest rise between two reports.
   static constexpr double MinimumStep = 0.01;
 

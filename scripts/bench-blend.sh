@@ -40,7 +40,6 @@ export DOVR_DATA_DIR
 out="$(mktemp -d)"
 trap 'rm -rf "${out}"' EXIT
 
-median_of() { tr ' ' '\n' <<<"$1" | sed '/^$/d' | sort -g | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR+1)/2] : (a[NR/2] + a[NR/2+1]) / 2}'; }
 
 # RMSE of two PNGs (RGB in [0, 1]), with the Python that has VTK's modules.
 rmse() {

@@ -48,7 +48,6 @@ for ((r = 0; r < rounds; ++r)); do
   done
 done
 
-median_of() { tr ' ' '\n' <<<"$1" | sed '/^$/d' | sort -g | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR+1)/2] : (a[NR/2] + a[NR/2+1]) / 2}'; }
 do_ms="$(median_of "${times[do]}")"
 old_ms="$(median_of "${times[do-old]}")"
 rc_ms="$(median_of "${times[raycast]}")"

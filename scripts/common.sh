@@ -69,3 +69,6 @@ dovr_build_dir() {
 # with parallel tests one test's exit made another's XOpenDisplay fail.
 # shellcheck disable=SC2034 # used by the scripts that source this file
 DOVR_XVFB_SERVER_ARGS="-screen 0 1280x1024x24 -noreset"
+
+# The median of the whitespace-separated numbers in $1.
+median_of() { tr ' ' '\n' <<<"$1" | sed '/^$/d' | sort -g | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR+1)/2] : (a[NR/2] + a[NR/2+1]) / 2}'; }

@@ -5,8 +5,9 @@
 # distance and camera path. Each round runs the two in turn (alternating the
 # order); the script prints per mode the median ms/frame over rounds of each,
 # their ratio, and the RMSE (RGB in [0, 1]) between the two mappers' last
-# frames; for composite the do mapper adds directional occlusion, so that
-# RMSE measures the model's difference, not an error.
+# frames. Composite and iso carry directional occlusion in the do mapper, so
+# their RMSE measures the model's difference; MODE-plain runs the do mapper
+# with --no-occlusion, where the two must agree.
 #
 # Usage: scripts/bench-blend.sh [--rounds R] [--frames N] [--size W H]
 #          [--modes "composite mip ..."] [-- dovr-render args]
@@ -18,7 +19,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 rounds=3
 frames=10
 size=(512 512)
-modes=(composite mip minip average additive iso slice)
+modes=(composite composite-plain mip minip average additive iso iso-plain slice)
 extra=()
 while [[ $# -gt 0 ]]; do
   case "$1" in
@@ -69,8 +70,10 @@ for mode in "${modes[@]}"; do
   for ((r = 0; r < rounds; ++r)); do
     for k in 0 1; do
       m=$([[ $(((k + r) % 2)) -eq 0 ]] && echo do || echo raycast)
-      line="$(xvfb-run -a -s "${DOVR_XVFB_SERVER_ARGS}" "${renderer}" --mapper "${m}" \
-        --blend "${mode}" --frames "${frames}" --size "${size[0]}" "${size[1]}" \
+      args=(--mapper "${m}" --blend "${mode%-plain}")
+      [[ "${mode}" == *-plain && "${m}" == do ]] && args+=(--no-occlusion)
+      line="$(xvfb-run -a -s "${DOVR_XVFB_SERVER_ARGS}" "${renderer}" "${args[@]}" \
+        --frames "${frames}" --size "${size[0]}" "${size[1]}" \
         -o "${out}/${mode}-${m}.png" "${extra[@]}" 2>/dev/null | tail -n 1)"
       median="$(sed -n 's/^ms\/frame median=\([0-9.]*\) .*/\1/p' <<<"${line}")"
       [[ -n "${median}" ]] || die "unexpected output from dovr-render (${mode}, ${m}): ${line}"

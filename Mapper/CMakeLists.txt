@@ -3,6 +3,7 @@ set(private_classes
   vtkDOConeKernel
   vtkDOEmptySpaceGrid
   vtkDOExtinctionVolume
+  vtkDOInputAdaptor
   vtkDOOcclusionBuffers
   vtkDOShaderPrograms
   vtkDOShaderSource

@@ -5,6 +5,7 @@
 #include "vtkContourValues.h"
 #include "vtkDOBlendParameters.h"
 #include "vtkDOEmptySpaceGrid.h"
+#include "vtkDOInputAdaptor.h"
 #include "vtkDOOcclusionBuffers.h"
 #include "vtkDOShaderPrograms.h"
 #include "vtkDOSliceGeometry.h"
@@ -251,6 +252,12 @@ int vtkDirectionalOcclusionVolumeMapper::FillInputPortInformation(int port, vtkI
   return 1;
 }
 
+int vtkDirectionalOcclusionVolumeMapper::IsRenderSupported(
+  vtkRenderWindow* window, vtkVolumeProperty* vtkNotUsed(property))
+{
+  return vtkOpenGLRenderWindow::SafeDownCast(window) ? 1 : 0;
+}
+
 bool vtkDirectionalOcclusionVolumeMapper::GetBoundsFromPort(int port, double bounds[6])
 {
   if (port < 0 || port >= this->GetNumberOfInputPorts() ||
@@ -302,7 +309,15 @@ bool vtkDirectionalOcclusionVolumeMapper::CollectVolumes(vtkVolume* vol)
     int cellFlag = 0;
     vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
       input, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
-    this->VolumeInputs[port]->SetInput(port, input, scalars, member);
+    // Cell scalars and ghost arrays become point scalars to sample.
+    vtkDOInputAdaptor* adaptor = this->Adaptors[port];
+    std::string error;
+    if (!adaptor->Update(input, scalars, cellFlag != 0, error))
+    {
+      vtkErrorMacro(<< error);
+      return false;
+    }
+    this->VolumeInputs[port]->SetInput(port, adaptor->GetImage(), adaptor->GetScalars(), member);
     this->Inputs.push_back(this->VolumeInputs[port]);
   }
   return true;
@@ -338,17 +353,17 @@ bool vtkDirectionalOcclusionVolumeMapper::ValidateInput(
   int cellFlag = 0;
   vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
     input, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
-  if (!scalars || cellFlag)
+  if (!scalars)
   {
-    vtkErrorMacro("The input" << on << " has no point scalars to render"
-                              << (cellFlag ? " (cell scalars are not supported)." : "."));
+    vtkErrorMacro("The input" << on << " has no scalars to render.");
     return false;
   }
-  if (scalars->GetNumberOfTuples() != input->GetNumberOfPoints())
+  const vtkIdType expected = cellFlag ? input->GetNumberOfCells() : input->GetNumberOfPoints();
+  if (scalars->GetNumberOfTuples() != expected)
   {
     vtkErrorMacro("The input scalars" << on << " have " << scalars->GetNumberOfTuples()
-                                      << " tuples for " << input->GetNumberOfPoints()
-                                      << " points.");
+                                      << " tuples for " << expected
+                                      << (cellFlag ? " cells." : " points."));
     return false;
   }
   const int components = scalars->GetNumberOfComponents();
@@ -877,6 +892,10 @@ void vtkDirectionalOcclusionVolumeMapper::PrintSelf(ostream& os, vtkIndent inden
   os << indent << "EarlyRayTermination: " << this->EarlyRayTermination << "\n";
   os << indent << "AutoAdjustSampleDistances: " << this->AutoAdjustSampleDistances << "\n";
   os << indent << "MaximumLODFactor: " << this->MaximumLODFactor << "\n";
+  os << indent << "GlobalIlluminationReach: " << this->GlobalIlluminationReach
+     << " (accepted, unused)\n";
+  os << indent << "VolumetricScatteringBlending: " << this->VolumetricScatteringBlending
+     << " (accepted, unused)\n";
   os << indent << "VolumesOfLastFrame: " << this->Inputs.size() << "\n";
   const vtkDORenderStatistics& s = this->Statistics;
   os << indent << "LastRenderStatistics:\n";

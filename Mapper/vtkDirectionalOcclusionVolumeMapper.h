@@ -14,7 +14,11 @@
  * TimeToDraw holds the last render's seconds, as VTK's level-of-detail
  * machinery expects.
  *
- * The mapper honours what VTK pipelines already set: vtkVolumeProperty colour,
+ * The mapper honours what VTK pipelines already set: point or cell scalars
+ * (cell values sit at the cells' centres, over the box of those centres),
+ * ghost arrays and vtkUniformGrid blanking (as VTK's mapper, a voxel with a
+ * ghost flag on its point or first cell is not drawn; vtkDOInputAdaptor),
+ * vtkVolumeProperty colour,
  * scalar opacity (with ScalarOpacityUnitDistance) and gradient opacity transfer
  * functions, 2D transfer functions (TF_2D, scalar against gradient magnitude,
  * for single-component input), 1 to 4 components with IndependentComponents
@@ -72,6 +76,7 @@
 #include <vector> // for std::vector
 
 class vtkDOBlendParameters;
+class vtkDOInputAdaptor;
 class vtkDOOcclusionBuffers;
 class vtkDOShaderPrograms;
 class vtkDOSliceGeometry;
@@ -80,6 +85,8 @@ class vtkDOVolumeInput;
 class vtkImageData;
 class vtkInformation;
 class vtkOpenGLRenderWindow;
+class vtkRenderWindow;
+class vtkVolumeProperty;
 
 class DOVRDIRECTIONALOCCLUSION_EXPORT vtkDirectionalOcclusionVolumeMapper : public vtkVolumeMapper
 {
@@ -372,6 +379,28 @@ public:
   vtkGetMacro(MaximumLODFactor, double);
   ///@}
 
+  /**
+   * As vtkGPUVolumeRayCastMapper's: 1 when `window` is an OpenGL render
+   * window (the mapper needs OpenGL 3.2, which VTK's OpenGL2 backend
+   * requires anyway), else 0. The property is not needed to decide.
+   */
+  int IsRenderSupported(vtkRenderWindow* window, vtkVolumeProperty* property);
+
+  ///@{
+  /**
+   * vtkGPUVolumeRayCastMapper's volumetric-shadow knobs, accepted so that
+   * code written for it runs unchanged; they do not change the picture.
+   * This mapper's shadows are its directional occlusion toward the viewer
+   * (DirectionalOcclusion, ConeAngle), which has no reach or scattering
+   * blend to set. GlobalIlluminationReach: range [0, 1], default 0;
+   * VolumetricScatteringBlending: range [0, 2], default 0.
+   */
+  vtkSetClampMacro(GlobalIlluminationReach, float, 0.0f, 1.0f);
+  vtkGetMacro(GlobalIlluminationReach, float);
+  vtkSetClampMacro(VolumetricScatteringBlending, float, 0.0f, 2.0f);
+  vtkGetMacro(VolumetricScatteringBlending, float);
+  ///@}
+
   /// Opacity at which a ray stops when EarlyRayTermination is on.
   static constexpr double TerminationOpacity = vtkDOLimits::TerminationOpacity;
 
@@ -417,6 +446,8 @@ protected:
   bool EarlyRayTermination = true;
   bool AutoAdjustSampleDistances = true;
   double MaximumLODFactor = 4.0;
+  float GlobalIlluminationReach = 0.0f;
+  float VolumetricScatteringBlending = 0.0f;
 
 private:
   vtkDirectionalOcclusionVolumeMapper(const vtkDirectionalOcclusionVolumeMapper&) = delete;
@@ -466,6 +497,7 @@ private:
   // of the previous window when it changes).
   void WatchContext(vtkOpenGLRenderWindow* context);
 
+  std::array<vtkNew<vtkDOInputAdaptor>, MaximumNumberOfVolumes> Adaptors;
   std::array<vtkNew<vtkDOVolumeInput>, MaximumNumberOfVolumes> VolumeInputs;
   std::vector<vtkDOVolumeInput*> Inputs; // this frame's, VolumeInputs[0 .. count - 1]
   vtkNew<vtkDOOcclusionBuffers> Buffers;

@@ -60,6 +60,7 @@ vtk_add_test_cxx(dovrCxxTests tests
   TestDOContracts.cxx
   TestDOPrefilterSwitch.cxx
   TestDOBlendModes.cxx
+  TestDOCellAndGhostData.cxx
   TestDOUploadProgress.cxx
   ${dovr_reference_tests}
   ${dovr_viewer_tests})

@@ -164,7 +164,7 @@ int TestDOBadInput(int, char*[])
 
   vtkNew<vtkImageData> noScalars;
   noScalars->SetDimensions(8, 8, 8);
-  failures += Expect("no scalars", noScalars, "no point scalars");
+  failures += Expect("no scalars", noScalars, "no scalars to render");
 
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -15,12 +15,44 @@
 
 vtkStandardNewMacro(vtkDOInputAdaptor);
 
+namespace
+{
+// Whether the mask (on an n[0] x n[1] x n[2] grid) is 0 at (i, j, k) and at
+// every neighbour, so that no interpolated mask value there is above 0.
+bool MaskedOut(vtkDataArray* mask, const int n[3], int i, int j, int k)
+{
+  for (int z = std::max(0, k - 1); z <= std::min(n[2] - 1, k + 1); ++z)
+  {
+    for (int y = std::max(0, j - 1); y <= std::min(n[1] - 1, j + 1); ++y)
+    {
+      for (int x = std::max(0, i - 1); x <= std::min(n[0] - 1, i + 1); ++x)
+      {
+        if (mask->GetComponent((static_cast<vtkIdType>(z) * n[1] + y) * n[0] + x, 0) != 0.0)
+        {
+          return false;
+        }
+      }
+    }
+  }
+  return true;
+}
+}
+
 vtkDOInputAdaptor::vtkDOInputAdaptor() = default;
 vtkDOInputAdaptor::~vtkDOInputAdaptor() = default;
 
-vtkMTimeType vtkDOInputAdaptor::SourceTime(vtkImageData* input, vtkDataArray* scalars)
+vtkMTimeType vtkDOInputAdaptor::SourceTime(
+  vtkImageData* input, vtkDataArray* scalars, vtkImageData* mask)
 {
   vtkMTimeType time = std::max(input->GetMTime(), scalars->GetMTime());
+  if (mask)
+  {
+    time = std::max(time, mask->GetMTime());
+    if (vtkDataArray* values = mask->GetPointData()->GetScalars())
+    {
+      time = std::max(time, values->GetMTime());
+    }
+  }
   if (vtkUnsignedCharArray* ghosts = input->GetPointGhostArray())
   {
     time = std::max(time, ghosts->GetMTime());
@@ -33,17 +65,40 @@ vtkMTimeType vtkDOInputAdaptor::SourceTime(vtkImageData* input, vtkDataArray* sc
 }
 
 bool vtkDOInputAdaptor::Update(
-  vtkImageData* input, vtkDataArray* scalars, bool cellData, std::string& error)
+  vtkImageData* input, vtkDataArray* scalars, bool cellData, vtkImageData* mask, std::string& error)
 {
   vtkUnsignedCharArray* pointGhosts = input->GetPointGhostArray();
   vtkUnsignedCharArray* cellGhosts = input->GetCellGhostArray();
-  if (!cellData && !pointGhosts && !cellGhosts)
+  vtkDataArray* maskValues = mask ? mask->GetPointData()->GetScalars() : nullptr;
+  if (mask)
+  {
+    int maskDims[3], dims[3];
+    mask->GetDimensions(maskDims);
+    input->GetDimensions(dims);
+    for (int a = 0; a < 3; ++a)
+    {
+      dims[a] -= cellData ? 1 : 0;
+    }
+    if (!maskValues || !std::equal(dims, dims + 3, maskDims))
+    {
+      error = "The mask input needs point scalars on the volume's grid (" +
+        std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" + std::to_string(dims[2]) +
+        " values); it has " +
+        (maskValues ? std::to_string(maskDims[0]) + "x" + std::to_string(maskDims[1]) + "x" +
+              std::to_string(maskDims[2])
+                    : std::string("no scalars")) +
+        ".";
+      return false;
+    }
+  }
+  if (!cellData && !pointGhosts && !cellGhosts && !mask)
   {
     this->Image = input;
     this->Scalars = scalars;
     this->Blanked = false;
     this->BlankedScalars = nullptr;
     this->LastInput = nullptr;
+    this->LastMask = nullptr;
     return true;
   }
   int dims[3];
@@ -56,7 +111,7 @@ bool vtkDOInputAdaptor::Update(
     return false;
   }
   if (input == this->LastInput && scalars == this->LastScalars && cellData == this->LastCellData &&
-    SourceTime(input, scalars) <= this->BuildTime)
+    mask == this->LastMask && SourceTime(input, scalars, mask) <= this->BuildTime)
   {
     return true; // unchanged since it was adapted
   }
@@ -90,7 +145,7 @@ bool vtkDOInputAdaptor::Update(
   // last layer of points takes the last cells' flags), as VTK 9.2's blanking.
   vtkDataArray* values = scalars;
   this->Blanked = false;
-  if (pointGhosts || cellGhosts)
+  if (pointGhosts || cellGhosts || mask)
   {
     vtkSmartPointer<vtkDataArray> copy;
     if (scalars->GetDataType() == VTK_DOUBLE)
@@ -124,9 +179,10 @@ bool vtkDOInputAdaptor::Update(
                                      std::min(j, cells[1] - 1)) *
                 cells[0] +
               std::min(i, cells[0] - 1);
-            const bool blank =
-              (pointFlags && pointFlags[point] != 0) || (cellFlags && cellFlags[cell] != 0);
             const vtkIdType out = (static_cast<vtkIdType>(k) * n[1] + j) * n[0] + i;
+            const bool blank = (pointFlags && pointFlags[point] != 0) ||
+              (cellFlags && cellFlags[cell] != 0) ||
+              (maskValues && MaskedOut(maskValues, n, i, j, k));
             const vtkIdType in = cellData ? cell : point;
             for (int c = 0; c < components; ++c)
             {
@@ -156,7 +212,8 @@ bool vtkDOInputAdaptor::Update(
   this->LastInput = input;
   this->LastScalars = scalars;
   this->LastCellData = cellData;
-  this->BuildTime = SourceTime(input, scalars);
+  this->LastMask = mask;
+  this->BuildTime = SourceTime(input, scalars, mask);
   return true;
 }
 

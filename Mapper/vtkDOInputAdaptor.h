@@ -12,7 +12,12 @@
  *   vtkUniformGrid's blanking sets too): as VTK 9.2's mapper, a voxel whose
  *   point, or the cell it is the first corner of, has any ghost flag is not
  *   drawn; its value becomes NaN, which every pass treats as empty space (a
- *   float copy of the scalars, double for double input).
+ *   float copy of the scalars, double for double input);
+ * - a binary mask (vtkGPUVolumeRayCastMapper::SetMaskInput with
+ *   SetMaskTypeToBinary): voxels whose mask is 0 and has no non-zero
+ *   neighbour are not drawn (VTK interpolates the mask and skips a sample
+ *   where it is 0; the neighbour rule makes the NaN's one-voxel reach
+ *   match that).
  * Anything else passes through untouched. The adapted image is kept while
  * the input, its scalars and its ghost arrays are unchanged, so a frame
  * without changes re-uploads nothing.
@@ -43,7 +48,8 @@ public:
    * `cellData`) cell data. False, with `error` set, when it cannot be drawn
    * (cell data with fewer than 2 cells along an axis).
    */
-  bool Update(vtkImageData* input, vtkDataArray* scalars, bool cellData, std::string& error);
+  bool Update(vtkImageData* input, vtkDataArray* scalars, bool cellData, vtkImageData* mask,
+    std::string& error);
 
   ///@{
   /// The image and its point scalars to sample (the input's own when nothing
@@ -64,7 +70,7 @@ private:
   void operator=(const vtkDOInputAdaptor&) = delete;
 
   // The newest modification time of what the adapted image is made from.
-  static vtkMTimeType SourceTime(vtkImageData* input, vtkDataArray* scalars);
+  static vtkMTimeType SourceTime(vtkImageData* input, vtkDataArray* scalars, vtkImageData* mask);
 
   vtkImageData* Image = nullptr;
   vtkDataArray* Scalars = nullptr;
@@ -72,6 +78,7 @@ private:
   vtkSmartPointer<vtkDataArray> BlankedScalars;
   vtkImageData* LastInput = nullptr;
   vtkDataArray* LastScalars = nullptr;
+  vtkImageData* LastMask = nullptr;
   bool LastCellData = false;
   vtkMTimeType BuildTime = 0;
   bool Blanked = false;

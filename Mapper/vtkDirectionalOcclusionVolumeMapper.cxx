@@ -252,6 +252,20 @@ int vtkDirectionalOcclusionVolumeMapper::FillInputPortInformation(int port, vtkI
   return 1;
 }
 
+void vtkDirectionalOcclusionVolumeMapper::SetMaskInput(vtkImageData* mask)
+{
+  if (this->MaskInput != mask)
+  {
+    this->MaskInput = mask;
+    this->Modified();
+  }
+}
+
+vtkImageData* vtkDirectionalOcclusionVolumeMapper::GetMaskInput()
+{
+  return this->MaskInput;
+}
+
 int vtkDirectionalOcclusionVolumeMapper::IsRenderSupported(
   vtkRenderWindow* window, vtkVolumeProperty* vtkNotUsed(property))
 {
@@ -312,7 +326,13 @@ bool vtkDirectionalOcclusionVolumeMapper::CollectVolumes(vtkVolume* vol)
     // Cell scalars and ghost arrays become point scalars to sample.
     vtkDOInputAdaptor* adaptor = this->Adaptors[port];
     std::string error;
-    if (!adaptor->Update(input, scalars, cellFlag != 0, error))
+    if (port == 0 && this->MaskInput && this->MaskType == LABEL_MAP_MASK)
+    {
+      vtkErrorMacro("Label-map masks are not supported; a binary mask is (SetMaskTypeToBinary).");
+      return false;
+    }
+    vtkImageData* mask = port == 0 ? this->MaskInput.Get() : nullptr;
+    if (!adaptor->Update(input, scalars, cellFlag != 0, mask, error))
     {
       vtkErrorMacro(<< error);
       return false;
@@ -892,6 +912,10 @@ void vtkDirectionalOcclusionVolumeMapper::PrintSelf(ostream& os, vtkIndent inden
   os << indent << "EarlyRayTermination: " << this->EarlyRayTermination << "\n";
   os << indent << "AutoAdjustSampleDistances: " << this->AutoAdjustSampleDistances << "\n";
   os << indent << "MaximumLODFactor: " << this->MaximumLODFactor << "\n";
+  os << indent << "MaskInput: " << this->MaskInput.Get() << "\n";
+  os << indent << "MaskType: " << (this->MaskType == BINARY_MASK ? "BINARY_MASK" : "LABEL_MAP_MASK")
+     << "\n";
+  os << indent << "MaskBlendFactor: " << this->MaskBlendFactor << " (accepted, unused)\n";
   os << indent << "GlobalIlluminationReach: " << this->GlobalIlluminationReach
      << " (accepted, unused)\n";
   os << indent << "VolumetricScatteringBlending: " << this->VolumetricScatteringBlending

@@ -67,6 +67,7 @@
 #include "vtkDOLimits.h"                    // for the limits
 #include "vtkDORenderStatistics.h"          // for vtkDORenderStatistics
 #include "vtkNew.h"                         // for vtkNew
+#include "vtkSmartPointer.h"                // for vtkSmartPointer
 #include "vtkWeakPointer.h"                 // for vtkWeakPointer
 
 #include "vtkVolumeMapper.h"
@@ -379,6 +380,48 @@ public:
   vtkGetMacro(MaximumLODFactor, double);
   ///@}
 
+  ///@{
+  /**
+   * A mask on the volume's grid (port 0), as vtkGPUVolumeRayCastMapper's.
+   * With MaskType BINARY_MASK the volume is drawn only where the mask is not
+   * 0 (its first component; VTK's convention is 255 inside, 0 outside); a
+   * sample is left out where no mask voxel around it is non-zero, as VTK's
+   * interpolated mask test does. LABEL_MAP_MASK (VTK's default type) is not
+   * supported: a render with a label-map mask set gives an error. The mask
+   * must have the volume's dimensions (its cell dimensions for cell
+   * scalars).
+   */
+  void SetMaskInput(vtkImageData* mask);
+  vtkImageData* GetMaskInput();
+  ///@}
+
+  /// Mask types (SetMaskType), numbered as vtkGPUVolumeRayCastMapper's.
+  enum MaskTypes
+  {
+    BINARY_MASK = 0,
+    LABEL_MAP_MASK = 1
+  };
+
+  ///@{
+  /**
+   * The mask's type, BINARY_MASK or LABEL_MAP_MASK (default, as VTK's; not
+   * supported). Range [0, 1].
+   */
+  vtkSetClampMacro(MaskType, int, BINARY_MASK, LABEL_MAP_MASK);
+  vtkGetMacro(MaskType, int);
+  void SetMaskTypeToBinary() { this->SetMaskType(BINARY_MASK); }
+  void SetMaskTypeToLabelMap() { this->SetMaskType(LABEL_MAP_MASK); }
+  ///@}
+
+  ///@{
+  /**
+   * vtkGPUVolumeRayCastMapper's weight of a label map's colours; accepted,
+   * unused while label maps are not supported. Range [0, 1]; default 1.
+   */
+  vtkSetClampMacro(MaskBlendFactor, float, 0.0f, 1.0f);
+  vtkGetMacro(MaskBlendFactor, float);
+  ///@}
+
   /**
    * As vtkGPUVolumeRayCastMapper's: 1 when `window` is an OpenGL render
    * window (the mapper needs OpenGL 3.2, which VTK's OpenGL2 backend
@@ -448,6 +491,8 @@ protected:
   double MaximumLODFactor = 4.0;
   float GlobalIlluminationReach = 0.0f;
   float VolumetricScatteringBlending = 0.0f;
+  int MaskType = LABEL_MAP_MASK;
+  float MaskBlendFactor = 1.0f;
 
 private:
   vtkDirectionalOcclusionVolumeMapper(const vtkDirectionalOcclusionVolumeMapper&) = delete;
@@ -507,6 +552,7 @@ private:
   vtkWeakPointer<vtkOpenGLRenderWindow> Context;
   unsigned long ContextObserver = 0;
   vtkNew<vtkImageData> FloatImage;
+  vtkSmartPointer<vtkImageData> MaskInput;
   vtkDORenderStatistics Statistics;
   double LastRenderSeconds = 0.0;
   bool WarnedSliceLimit = false;

@@ -7,6 +7,7 @@
 // - ghost arrays (hidden cells and points, as VTK's own ghost-array test sets
 //   them) and vtkUniformGrid::BlankCell: those voxels are not drawn, as in
 //   VTK's picture, and a render without changes uploads nothing again;
+// - a binary mask confines the volume as VTK's does; a label map is refused;
 // - IsRenderSupported says yes for the OpenGL window, and VTK's shadow knobs
 //   are accepted and clamped.
 #include "dovrTestScene.h"
@@ -227,6 +228,47 @@ int TestDOCellAndGhostData(int, char*[])
     // Measured 0.0054 on llvmpipe.
     Check("vtkUniformGrid blanking against VTK", errors.Count == 0 && RMSE(blanked, vtk) < 0.015,
       std::to_string(errors.Count) + " errors, RMSE " + Number(RMSE(blanked, vtk)));
+  }
+
+  // A binary mask: a cylinder, as VTK's TestGPURayCastCompositeBinaryMask1.
+  {
+    const int n = cells + 1;
+    auto image = PointImage(n, -1.0, h);
+    vtkNew<vtkImageData> mask;
+    mask->SetDimensions(n, n, n);
+    mask->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+    auto* inside = static_cast<unsigned char*>(mask->GetScalarPointer());
+    for (int k = 0; k < n; ++k)
+    {
+      for (int j = 0; j < n; ++j)
+      {
+        for (int i = 0; i < n; ++i)
+        {
+          const double x = i - 0.5 * (n - 1), y = j - 0.5 * (n - 1);
+          inside[(static_cast<vtkIdType>(k) * n + j) * n + i] =
+            std::sqrt(x * x + y * y) < 0.35 * n ? 255 : 0;
+        }
+      }
+    }
+    dovrTest::ErrorCatcher errors(m);
+    m->SetInputData(image);
+    const std::vector<float> whole = scene.RenderRGB();
+    m->SetMaskInput(mask);
+    m->SetMaskTypeToBinary();
+    const std::vector<float> masked = scene.RenderRGB();
+    ray->SetMaskInput(mask);
+    ray->SetMaskTypeToBinary();
+    const std::vector<float> vtk = renderRay(image);
+    ray->SetMaskInput(nullptr);
+    // Measured 0.0117 on llvmpipe (0.0946 without the mask).
+    Check("binary mask against VTK",
+      errors.Count == 0 && RMSE(masked, vtk) < 0.02 && RMSE(masked, whole) > 0.02,
+      std::to_string(errors.Count) + " errors, RMSE " + Number(RMSE(masked, vtk)) +
+        " (without the mask " + Number(RMSE(whole, vtk)) + ")");
+    m->SetMaskTypeToLabelMap();
+    scene.Window->Render();
+    Check("label-map mask refused", errors.Count == 1, errors.Last);
+    m->SetMaskInput(nullptr);
   }
 
   Check("IsRenderSupported", m->IsRenderSupported(scene.Window, scene.Property) == 1,

@@ -40,6 +40,8 @@ def public_section(text):
 
 def number(token, cls):
     token = token.strip()
+    if re.match(r"^-?[0-9.]+f$", token):
+        token = token[:-1]  # a float literal such as 1.0f
     try:
         return float(token)
     except ValueError:
@@ -53,7 +55,7 @@ def main():
 
     public, protected = public_section(strip_comments(open(mapper_header).read()))
     defaults = {name: value for _, name, value in
-                re.findall(r"^\s*(int|double|bool)\s+(\w+)\s*=\s*([^;]+);", protected, re.M)}
+                re.findall(r"^\s*(int|double|float|bool)\s+(\w+)\s*=\s*([^;]+);", protected, re.M)}
 
     settings = {}  # name -> (type, low, high)
     for name, kind, low, high in re.findall(
@@ -73,7 +75,7 @@ def main():
         if setter is None or getter is None:
             check(False, "%s: Set%s/Get%s missing in Python" % (name, name, name))
             continue
-        cast = {"int": int, "double": float, "bool": bool}.get(kind)
+        cast = {"int": int, "double": float, "float": float, "bool": bool}.get(kind)
         if cast is None:
             check(False, "%s: no check for type %s" % (name, kind))
             continue
@@ -110,7 +112,8 @@ def main():
     plain -= {"Set" + n for n in settings} | {"Get" + n for n in settings}
     checked = {"SetOcclusionModeToDiskBlur", "SetOcclusionModeToStraightLines",
                "GetFloatImage", "GetLastRenderStatistic", "GetNumberOfLastRenderStatistics",
-               "GetLastRenderStatisticName", "GetBoundsFromPort"}
+               "GetLastRenderStatisticName", "GetBoundsFromPort", "SetMaskInput",
+               "GetMaskInput", "SetMaskTypeToBinary", "SetMaskTypeToLabelMap"}
     cxx_only = {"GetLastRenderStatistics"}  # the struct; Python has GetLastRenderStatistic
     check(plain <= checked | cxx_only, "no Python check for %s" % sorted(plain - checked - cxx_only))
     for name in sorted(plain & checked):
@@ -119,6 +122,16 @@ def main():
     check(mapper.GetOcclusionMode() == M.DISK_BLUR, "SetOcclusionModeToDiskBlur")
     mapper.SetOcclusionModeToStraightLines()
     check(mapper.GetOcclusionMode() == M.STRAIGHT_LINES, "SetOcclusionModeToStraightLines")
+    mapper.SetMaskTypeToBinary()
+    check(mapper.GetMaskType() == M.BINARY_MASK, "SetMaskTypeToBinary")
+    mapper.SetMaskTypeToLabelMap()
+    check(mapper.GetMaskType() == M.LABEL_MAP_MASK, "SetMaskTypeToLabelMap")
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    mask = vtkImageData()
+    mapper.SetMaskInput(mask)
+    check(mapper.GetMaskInput() is mask, "SetMaskInput/GetMaskInput")
+    mapper.SetMaskInput(None)
+    check(mapper.GetMaskInput() is None, "SetMaskInput(None)")
 
     # Statistics: the names are the struct's fields, in order.
     fields = re.findall(r"^\s*(?:int|double|bool)\s+(\w+)\s*=",

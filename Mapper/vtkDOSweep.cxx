@@ -181,10 +181,22 @@ void vtkDOSweep::SetShadingUniforms(vtkRenderer* renderer, vtkShaderProgram* pro
   vtkVolumeProperty* property = this->Volumes->front()->GetVolume()->GetProperty();
   SetMat3(program, "gradientToEye", this->Geometry->GetIndexGradientToEye());
   program->SetUniformf("gradientThreshold", vtkDOLimits::ShadingGradientThreshold);
-  program->SetUniformf("ambient", static_cast<float>(property->GetAmbient(0)));
-  program->SetUniformf("diffuse", static_cast<float>(property->GetDiffuse(0)));
-  program->SetUniformf("specular", static_cast<float>(property->GetSpecular(0)));
-  program->SetUniformf("specularPower", static_cast<float>(property->GetSpecularPower(0)));
+  // Each independent component's coefficients (the first's for all else).
+  const int components = this->Features.Volumes.front().Components;
+  const bool independent = components > 1 && this->Features.Volumes.front().Independent;
+  float ambient[4], diffuse[4], specular[4], power[4];
+  for (int c = 0; c < 4; ++c)
+  {
+    const int k = independent ? std::min(c, components - 1) : 0;
+    ambient[c] = static_cast<float>(property->GetAmbient(k));
+    diffuse[c] = static_cast<float>(property->GetDiffuse(k));
+    specular[c] = static_cast<float>(property->GetSpecular(k));
+    power[c] = static_cast<float>(property->GetSpecularPower(k));
+  }
+  program->SetUniform4f("ambient", ambient);
+  program->SetUniform4f("diffuse", diffuse);
+  program->SetUniform4f("specular", specular);
+  program->SetUniform4f("specularPower", power);
 
   // Lights as directions toward them, in eye space.
   constexpr int most = vtkDOLimits::MaximumNumberOfLights;

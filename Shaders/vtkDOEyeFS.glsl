@@ -82,17 +82,28 @@ float slabEmission(float x, float transmitted, float lit, float s)
 #ifdef DOVR_SHADE
 uniform mat3 gradientToEye;
 uniform float gradientThreshold;
-uniform float ambient;
-uniform float diffuse;
-uniform float specular;
-uniform float specularPower;
+// Phong coefficients per independent component (all four the same else);
+// a sample of several components mixes them by their extinction shares.
+uniform vec4 ambient;
+uniform vec4 diffuse;
+uniform vec4 specular;
+uniform vec4 specularPower;
 uniform int numberOfLights;
 uniform vec3 lightDirection[DOVR_MAX_LIGHTS]; // eye space, toward the light
 uniform vec3 lightColor[DOVR_MAX_LIGHTS];
 
 vec3 shade(vec3 color, vec3 g, vec3 toViewer)
 {
-  vec3 lit = ambient * color;
+#if defined(DOVR_INDEPENDENT_0) && DOVR_VOLUMES == 1
+  vec4 share = classShares0;
+#else
+  vec4 share = vec4(1.0, 0.0, 0.0, 0.0);
+#endif
+  float ka = dot(share, ambient);
+  float kd = dot(share, diffuse);
+  float ks = dot(share, specular);
+  float shininess = dot(share, specularPower);
+  vec3 lit = ka * color;
   if (length(g) > gradientThreshold)
   {
     vec3 n = normalize(gradientToEye * g);
@@ -107,7 +118,7 @@ vec3 shade(vec3 color, vec3 g, vec3 toViewer)
       {
         vec3 h = normalize(lightDirection[l] + toViewer);
         lit += lightColor[l] *
-          (diffuse * nDotL * color + specular * pow(max(dot(n, h), 0.0), specularPower));
+          (kd * nDotL * color + ks * pow(max(dot(n, h), 0.0), shininess));
       }
     }
   }
@@ -373,6 +384,10 @@ vec4 compositeCrossings(vec4 eye, float a, float b, float ta, float tb, vec3 tex
     vec4 tf = transferFunction0(vec4(v), isoComponent);
     vec3 color = tf.rgb;
 #ifdef DOVR_SHADE
+#ifdef DOVR_INDEPENDENT_0
+    classShares0 = vec4(0.0);
+    classShares0[isoComponent] = 1.0; // the surfaces' component's coefficients
+#endif
     vec4 gx, gy, gz;
     indexGradients0(p, gx, gy, gz);
     color = shade(

@@ -142,6 +142,13 @@ vec4 transferFunction@V@(vec4 s, int c)
 #endif
 }
 
+#if defined(DOVR_INDEPENDENT_@V@) && @V@ == 0
+// The share of each independent component in the extinction of the last
+// sample classify0 took: the shading mixes the components' Phong
+// coefficients by it.
+vec4 classShares0 = vec4(1.0, 0.0, 0.0, 0.0);
+#endif
+
 // Colour and extinction (optical depth per world unit) of volume @V@ at
 // frame texture position p; g gets the gradient that shades it, in the frame
 // volume's index units (zero when none is computed).
@@ -170,6 +177,9 @@ vec4 classify@V@(vec3 p, out vec3 g)
   // component, or the one dependent sample).
   vec4 tf[4];
   bool visible = false;
+#if defined(DOVR_INDEPENDENT_@V@) && @V@ == 0
+  classShares0 = vec4(0.0);
+#endif
   for (int c = 0; c < classes; ++c)
   {
     tf[c] = transferFunction@V@(s, c);
@@ -209,7 +219,13 @@ vec4 classify@V@(vec3 p, out vec3 g)
     extinction += e;
     color += e * tf[c].rgb;
     g += e * gc;
+#if defined(DOVR_INDEPENDENT_@V@) && @V@ == 0
+    classShares0[c] = e;
+#endif
   }
+#if defined(DOVR_INDEPENDENT_@V@) && @V@ == 0
+  classShares0 = extinction > 0.0 ? classShares0 / extinction : vec4(1.0, 0.0, 0.0, 0.0);
+#endif
   if (extinction <= 0.0)
   {
     g = vec3(0.0);

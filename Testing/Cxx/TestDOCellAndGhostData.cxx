@@ -30,22 +30,8 @@ void Check(const char* what, bool ok, const std::string& detail)
   dovrTest::Check(failures, what, ok, detail);
 }
 
-std::string Number(double v)
-{
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.4f", v);
-  return text;
-}
-
-double RMSE(const std::vector<float>& a, const std::vector<float>& b)
-{
-  double sum = 0.0;
-  for (size_t i = 0; i < a.size() && i < b.size(); ++i)
-  {
-    sum += double(a[i] - b[i]) * double(a[i] - b[i]);
-  }
-  return a.size() == b.size() && !a.empty() ? std::sqrt(sum / a.size()) : 1e9;
-}
+using dovrTest::Number;
+using dovrTest::RMSE;
 
 // A smooth field at p in [-1, 1]^3.
 double Field(double x, double y, double z)

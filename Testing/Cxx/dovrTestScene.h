@@ -26,6 +26,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -335,6 +336,25 @@ inline double MaxDifference(const std::vector<float>& a, const std::vector<float
     worst = std::max(worst, double(std::abs(a[i] - b[i])));
   }
   return worst;
+}
+
+/// Root mean square difference of two images of the same size (1e9 if not).
+inline double RMSE(const std::vector<float>& a, const std::vector<float>& b)
+{
+  double sum = 0.0;
+  for (size_t i = 0; i < a.size() && i < b.size(); ++i)
+  {
+    sum += double(a[i] - b[i]) * double(a[i] - b[i]);
+  }
+  return a.size() == b.size() && !a.empty() ? std::sqrt(sum / a.size()) : 1e9;
+}
+
+/// `v` with four decimals, for the tests' report lines.
+inline std::string Number(double v)
+{
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.4f", v);
+  return text;
 }
 
 /// Prints one line "ok" or "FAILED" with `what` and `detail`; a failure also

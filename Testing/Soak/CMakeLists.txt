@@ -18,3 +18,11 @@ vtk_module_autoinit(TARGETS dovr-soak MODULES VTK::RenderingOpenGL2)
 add_test(NAME dovr-soak
   COMMAND dovr-soak --frames 600 --warmup 128 --every 50 --size 32)
 set_tests_properties(dovr-soak PROPERTIES TIMEOUT 300 LABELS soak)
+# Under ASan, once in three sanitized suites on 2026-12-18 (ctest -j2, not in
+# runs alone), LeakSanitizer reported two 56-byte blocks calloc'ed from an
+# address past the end of every loaded library (llvmpipe's JIT code, which
+# has no frame pointers): Mesa's, not ours, but no suppression can name it.
+# The soak runs alone in the sanitized tree, where that was not seen.
+if (DOVR_SANITIZE)
+  set_tests_properties(dovr-soak PROPERTIES RUN_SERIAL ON)
+endif ()

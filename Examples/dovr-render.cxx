@@ -321,9 +321,10 @@ double HalfOpacityScalar(const dovr::TransferFunction& tf, const double range[2]
   return 0.5 * (range[0] + range[1]);
 }
 
-// --blend, --iso and --average-range on either mapper.
-void SetUpBlendMode(const Options& opt, const dovr::TransferFunction& tf, vtkVolumeMapper* mapper,
-  vtkVolumeProperty* property)
+// --blend, --iso and --average-range on either mapper; `range` is the input's
+// scalar range.
+void SetUpBlendMode(const Options& opt, const dovr::TransferFunction& tf, const double range[2],
+  vtkVolumeMapper* mapper, vtkVolumeProperty* property)
 {
   int mode = vtkVolumeMapper::COMPOSITE_BLEND;
   dovr::BlendModeFromName(opt.Blend, &mode);
@@ -334,8 +335,6 @@ void SetUpBlendMode(const Options& opt, const dovr::TransferFunction& tf, vtkVol
   }
   if (mode == vtkVolumeMapper::ISOSURFACE_BLEND)
   {
-    double range[2];
-    dovr::ScalarRange(mapper->GetInput()->GetPointData()->GetScalars(), range);
     const std::vector<double> values =
       opt.IsoValues.empty() ? std::vector<double>{ HalfOpacityScalar(tf, range) } : opt.IsoValues;
     property->GetIsoSurfaceValues()->SetNumberOfContours(static_cast<int>(values.size()));
@@ -448,7 +447,7 @@ int Run(const Options& opt)
     mapper = m;
   }
   mapper->SetInputData(image);
-  SetUpBlendMode(opt, tf, mapper, property);
+  SetUpBlendMode(opt, tf, range, mapper, property);
   for (const auto& c : opt.Clips)
   {
     vtkNew<vtkPlane> plane;

@@ -12,29 +12,35 @@
 #include <algorithm>
 #include <atomic>
 #include <limits>
+#include <vector>
 
 vtkStandardNewMacro(vtkDOInputAdaptor);
 
 namespace
 {
-// Whether the mask (on an n[0] x n[1] x n[2] grid) is 0 at (i, j, k) and at
-// every neighbour, so that no interpolated mask value there is above 0.
-bool MaskedOut(vtkDataArray* mask, const int n[3], int i, int j, int k)
+// Per voxel of an n[0] x n[1] x n[2] grid, whether the mask is non-zero
+// there or at a neighbour (its 3^3 block), so that an interpolated mask value
+// there can be above 0: the mask, then a one-voxel dilation along each axis.
+std::vector<unsigned char> KeptByMask(vtkDataArray* mask, const int n[3])
 {
-  for (int z = std::max(0, k - 1); z <= std::min(n[2] - 1, k + 1); ++z)
+  const vtkIdType count = static_cast<vtkIdType>(n[0]) * n[1] * n[2];
+  std::vector<unsigned char> kept(count), next(count);
+  for (vtkIdType v = 0; v < count; ++v)
   {
-    for (int y = std::max(0, j - 1); y <= std::min(n[1] - 1, j + 1); ++y)
-    {
-      for (int x = std::max(0, i - 1); x <= std::min(n[0] - 1, i + 1); ++x)
-      {
-        if (mask->GetComponent((static_cast<vtkIdType>(z) * n[1] + y) * n[0] + x, 0) != 0.0)
-        {
-          return false;
-        }
-      }
-    }
+    kept[v] = mask->GetComponent(v, 0) != 0.0 ? 1 : 0;
   }
-  return true;
+  const vtkIdType strides[3] = { 1, n[0], static_cast<vtkIdType>(n[0]) * n[1] };
+  for (int a = 0; a < 3; ++a)
+  {
+    for (vtkIdType v = 0; v < count; ++v)
+    {
+      const int index = static_cast<int>((v / strides[a]) % n[a]);
+      next[v] = kept[v] | (index > 0 ? kept[v - strides[a]] : 0) |
+        (index + 1 < n[a] ? kept[v + strides[a]] : 0);
+    }
+    kept.swap(next);
+  }
+  return kept;
 }
 }
 
@@ -163,6 +169,8 @@ bool vtkDOInputAdaptor::Update(
     const unsigned char* pointFlags = pointGhosts ? pointGhosts->GetPointer(0) : nullptr;
     const unsigned char* cellFlags = cellGhosts ? cellGhosts->GetPointer(0) : nullptr;
     const int cells[3] = { dims[0] - 1, dims[1] - 1, dims[2] - 1 };
+    const std::vector<unsigned char> keptByMask =
+      maskValues ? KeptByMask(maskValues, n) : std::vector<unsigned char>();
     std::atomic<bool> anyBlank(false);
     vtkSMPTools::For(0, static_cast<vtkIdType>(n[1]) * n[2],
       [&](vtkIdType firstRow, vtkIdType endRow)
@@ -181,8 +189,7 @@ bool vtkDOInputAdaptor::Update(
               std::min(i, cells[0] - 1);
             const vtkIdType out = (static_cast<vtkIdType>(k) * n[1] + j) * n[0] + i;
             const bool blank = (pointFlags && pointFlags[point] != 0) ||
-              (cellFlags && cellFlags[cell] != 0) ||
-              (maskValues && MaskedOut(maskValues, n, i, j, k));
+              (cellFlags && cellFlags[cell] != 0) || (!keptByMask.empty() && !keptByMask[out]);
             const vtkIdType in = cellData ? cell : point;
             for (int c = 0; c < components; ++c)
             {

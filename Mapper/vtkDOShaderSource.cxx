@@ -217,6 +217,10 @@ std::string vtkDOShaderSource::Defines(const SliceFeatures& f)
     if (volume.Independent && volume.Components > 1)
     {
       d << "#define DOVR_INDEPENDENT_" << v << "\n";
+      if (volume.OpacityWeighted)
+      {
+        d << "#define DOVR_OPACITY_WEIGHTED_" << v << "\n";
+      }
     }
     if (volume.GradientOpacity)
     {

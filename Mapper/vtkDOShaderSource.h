@@ -33,8 +33,9 @@ public:
   /// How one volume of the sweep is classified (vtkDOVolume.glsl).
   struct VolumeFeatures
   {
-    int Components = 1;       // 1 to 4
-    bool Independent = false; // components classified apart
+    int Components = 1;           // 1 to 4
+    bool Independent = false;     // components classified apart
+    bool OpacityWeighted = false; // independent components mixed as VTK's ray caster does
     bool GradientOpacity = false;
     bool TransferFunction2D = false;
     bool Preintegrated = false; // slabs classified from the scalars at both ends

@@ -53,6 +53,7 @@ bool vtkDOSweep::SelectFeatures(vtkVolumeProperty* property)
   for (const vtkDOVolumeInput* volume : *this->Volumes)
   {
     f.Volumes.push_back(volume->GetFeatures());
+    f.Volumes.back().OpacityWeighted = f.Volumes.back().Independent && s.OpacityWeightedComponents;
   }
   f.Volumes.front().Preintegrated = s.Preintegration && this->Volumes->size() == 1 &&
     this->Volumes->front()->GetTables()->SupportsPreintegration();

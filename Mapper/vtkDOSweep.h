@@ -62,6 +62,9 @@ public:
     bool EarlyRayTermination = true;
     bool EmptySpaceSkipping = true; ///< rays jump over empty blocks
     bool AlignedVolumes = false;
+    /// Independent components mixed as vtkGPUVolumeRayCastMapper does (else
+    /// by extinction).
+    bool OpacityWeightedComponents = true;
     bool Jitter = true;
     vtkPlaneCollection* ClippingPlanes = nullptr;
     bool Cropping = false;

@@ -149,6 +149,7 @@ bool vtkDOTransferFunctionTables::Update(
     const double weight = independent ? property->GetComponentWeight(k) : 1.0;
     const double unit = std::max(property->GetScalarOpacityUnitDistance(k), 1e-12);
     this->ExtinctionScales[c] = static_cast<float>(weight / unit);
+    this->ClassWeights[c] = static_cast<float>(weight);
   }
   this->BuiltComponents = components;
   if (this->SupportsPreintegration())
@@ -433,7 +434,8 @@ void vtkDOTransferFunctionTables::PrintSelf(ostream& os, vtkIndent indent)
   {
     os << indent << "Class " << c << ": range " << this->Ranges[c][0] << " " << this->Ranges[c][1]
        << ", gradient range " << this->GradientRanges[c][0] << " " << this->GradientRanges[c][1]
-       << ", extinction scale " << this->ExtinctionScales[c] << "\n";
+       << ", extinction scale " << this->ExtinctionScales[c] << ", weight " << this->ClassWeights[c]
+       << "\n";
   }
   os << indent << "UsesGradientOpacity: " << this->UsesGradientOpacity << "\n";
   os << indent << "UsesTransferFunction2D: " << this->UsesTransferFunction2D << "\n";

@@ -126,6 +126,9 @@ public:
   /// Per class, ComponentWeight / ScalarOpacityUnitDistance at the last build.
   const std::array<float, 4>& GetExtinctionScales() const { return this->ExtinctionScales; }
 
+  /// Per class, ComponentWeight at the last build (1 for dependent input).
+  const std::array<float, 4>& GetClassWeights() const { return this->ClassWeights; }
+
   /// Number of rebuilds so far (for tests of the caching).
   vtkGetMacro(BuildCount, int);
 
@@ -162,6 +165,7 @@ private:
   int BuiltComponents = 0;
   bool BuiltIndependent = false;
   std::array<float, 4> ExtinctionScales = { { 1.0f, 1.0f, 1.0f, 1.0f } };
+  std::array<float, 4> ClassWeights = { { 1.0f, 1.0f, 1.0f, 1.0f } };
   std::array<int, 2> Transfer2DSize = { { 1, 1 } };
   int NumberOfClasses = 1;
   bool UsesGradientOpacity = false;

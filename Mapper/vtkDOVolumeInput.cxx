@@ -374,6 +374,11 @@ void vtkDOVolumeInput::SetUniforms(vtkShaderProgram* program, vtkDOSliceGeometry
   program->SetUniform2f(Indexed("scalarToTable", v).c_str(), scalarToTable);
   program->SetUniform4f(
     Indexed("extinctionScale", v).c_str(), this->Tables->GetExtinctionScales().data());
+  if (this->Tables->GetNumberOfClasses() > 1)
+  {
+    program->SetUniform4f(
+      Indexed("classWeight", v).c_str(), this->Tables->GetClassWeights().data());
+  }
   program->SetUniformi(
     Indexed("occupancyTexture", v).c_str(), this->EmptySpace->GetTexture()->GetTextureUnit());
   float blockScale[3], inverseBlocks[3];

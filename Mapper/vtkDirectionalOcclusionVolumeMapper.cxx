@@ -773,6 +773,7 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(vtkRenderer* ren, vtkDOSliceGeome
   // rotated heads). On one grid and placement (a segmentation of the CT's
   // grid) they share the blocks: rays jump where no volume has anything.
   s.AlignedVolumes = this->Inputs.size() > 1 && this->VolumesAligned();
+  s.OpacityWeightedComponents = this->IndependentComponentMixing == OPACITY_WEIGHTED_MIXING;
   // A transparent sample changes no composite, additive or isosurface
   // result, but does count for the maximum, minimum and average.
   s.EmptySpaceSkipping = this->EmptySpaceSkipping &&
@@ -916,6 +917,10 @@ void vtkDirectionalOcclusionVolumeMapper::PrintSelf(ostream& os, vtkIndent inden
   os << indent << "MaskType: " << (this->MaskType == BINARY_MASK ? "BINARY_MASK" : "LABEL_MAP_MASK")
      << "\n";
   os << indent << "MaskBlendFactor: " << this->MaskBlendFactor << " (accepted, unused)\n";
+  os << indent << "IndependentComponentMixing: "
+     << (this->IndependentComponentMixing == OPACITY_WEIGHTED_MIXING ? "opacity-weighted"
+                                                                     : "extinction")
+     << "\n";
   os << indent << "GlobalIlluminationReach: " << this->GlobalIlluminationReach
      << " (accepted, unused)\n";
   os << indent << "VolumetricScatteringBlending: " << this->VolumetricScatteringBlending

@@ -444,6 +444,39 @@ public:
   vtkGetMacro(VolumetricScatteringBlending, float);
   ///@}
 
+  /// How independent components mix at one sample (SetIndependentComponentMixing).
+  enum IndependentComponentMixings
+  {
+    OPACITY_WEIGHTED_MIXING = 0,
+    EXTINCTION_MIXING = 1
+  };
+
+  ///@{
+  /**
+   * How the components of input with IndependentComponents on mix where
+   * several are visible at one sample (docs/multivolume.md).
+   * OPACITY_WEIGHTED_MIXING (default) is vtkGPUVolumeRayCastMapper's: from
+   * each component's opacity a over one sample distance and its weight w,
+   * opacity sum(a^2) / sum(w a) and opacity-weighted colour sum(w a colour),
+   * each component lit apart with its own Phong coefficients; pictures match
+   * VTK's. EXTINCTION_MIXING mixes them as absorbers in one medium, as
+   * overlapping volumes mix: the extinctions add and the colour is their
+   * extinction-weighted mean (independent of the sample distance; two equal
+   * components at half the opacity per unit distance look like one).
+   * Range [0, 1].
+   */
+  vtkSetClampMacro(IndependentComponentMixing, int, OPACITY_WEIGHTED_MIXING, EXTINCTION_MIXING);
+  vtkGetMacro(IndependentComponentMixing, int);
+  void SetIndependentComponentMixingToOpacityWeighted()
+  {
+    this->SetIndependentComponentMixing(OPACITY_WEIGHTED_MIXING);
+  }
+  void SetIndependentComponentMixingToExtinction()
+  {
+    this->SetIndependentComponentMixing(EXTINCTION_MIXING);
+  }
+  ///@}
+
   /// Opacity at which a ray stops when EarlyRayTermination is on.
   static constexpr double TerminationOpacity = vtkDOLimits::TerminationOpacity;
 
@@ -493,6 +526,7 @@ protected:
   float VolumetricScatteringBlending = 0.0f;
   int MaskType = LABEL_MAP_MASK;
   float MaskBlendFactor = 1.0f;
+  int IndependentComponentMixing = OPACITY_WEIGHTED_MIXING;
 
 private:
   vtkDirectionalOcclusionVolumeMapper(const vtkDirectionalOcclusionVolumeMapper&) = delete;

@@ -82,8 +82,7 @@ float slabEmission(float x, float transmitted, float lit, float s)
 #ifdef DOVR_SHADE
 uniform mat3 gradientToEye;
 uniform float gradientThreshold;
-// Phong coefficients per independent component (all four the same else);
-// a sample of several components mixes them by their extinction shares.
+// Phong coefficients per independent component (all four the same else).
 uniform vec4 ambient;
 uniform vec4 diffuse;
 uniform vec4 specular;
@@ -92,18 +91,11 @@ uniform int numberOfLights;
 uniform vec3 lightDirection[DOVR_MAX_LIGHTS]; // eye space, toward the light
 uniform vec3 lightColor[DOVR_MAX_LIGHTS];
 
-vec3 shade(vec3 color, vec3 g, vec3 toViewer)
+// Phong lighting of colour with gradient g and coefficients k (ambient,
+// diffuse, specular, specular power).
+vec3 phong(vec3 color, vec3 g, vec3 toViewer, vec4 k)
 {
-#if defined(DOVR_INDEPENDENT_0) && DOVR_VOLUMES == 1
-  vec4 share = classShares0;
-#else
-  vec4 share = vec4(1.0, 0.0, 0.0, 0.0);
-#endif
-  float ka = dot(share, ambient);
-  float kd = dot(share, diffuse);
-  float ks = dot(share, specular);
-  float shininess = dot(share, specularPower);
-  vec3 lit = ka * color;
+  vec3 lit = k.x * color;
   if (length(g) > gradientThreshold)
   {
     vec3 n = normalize(gradientToEye * g);
@@ -117,13 +109,49 @@ vec3 shade(vec3 color, vec3 g, vec3 toViewer)
       if (nDotL > 0.0)
       {
         vec3 h = normalize(lightDirection[l] + toViewer);
-        lit += lightColor[l] *
-          (kd * nDotL * color + ks * pow(max(dot(n, h), 0.0), shininess));
+        lit += lightColor[l] * (k.y * nDotL * color + k.z * pow(max(dot(n, h), 0.0), k.w));
       }
     }
   }
   return lit;
 }
+
+// The coefficients of independent component c (all four the same else).
+vec4 phongCoefficients(int c)
+{
+  return vec4(ambient[c], diffuse[c], specular[c], specularPower[c]);
+}
+
+// Shading of one colour and gradient; with independent components, the
+// components' coefficients mixed by classShares0 (an isosurface's component).
+vec3 shade(vec3 color, vec3 g, vec3 toViewer)
+{
+#if defined(DOVR_INDEPENDENT_0) && DOVR_VOLUMES == 1
+  vec4 share = classShares0;
+#else
+  vec4 share = vec4(1.0, 0.0, 0.0, 0.0);
+#endif
+  return phong(color, g, toViewer,
+    vec4(dot(share, ambient), dot(share, diffuse), dot(share, specular), dot(share, specularPower)));
+}
+
+#if defined(DOVR_INDEPENDENT_0) && DOVR_VOLUMES == 1
+// The last classified sample, each independent component lit apart (its own
+// colour, gradient and coefficients, as VTK's ray caster does) and mixed by
+// its share of the sample's colour.
+vec3 shadeComponents(vec3 toViewer)
+{
+  vec3 lit = vec3(0.0);
+  for (int c = 0; c < DOVR_COMPONENTS_0; ++c)
+  {
+    if (classShares0[c] > 0.0)
+    {
+      lit += classShares0[c] * phong(classColors0[c], classGradients0[c], toViewer, phongCoefficients(c));
+    }
+  }
+  return lit;
+}
+#endif
 #endif
 
 // Narrow [lo, hi] to the steps j where f0 + j * df >= 0.
@@ -572,7 +600,9 @@ vec4 compositeSlices(vec4 eye, int first, int last, float lo, float hi, vec3 tex
         float alpha = oneMinusExp(depth);
         float emission = alpha; // without occlusion, the slab's own alpha
         vec3 color = tf.rgb;
-#ifdef DOVR_SHADE
+#if defined(DOVR_SHADE) && defined(DOVR_INDEPENDENT_0) && DOVR_VOLUMES == 1
+        color = shadeComponents(toViewer);
+#elif defined(DOVR_SHADE)
         color = shade(color, g, toViewer);
 #endif
 #ifdef DOVR_OCCLUSION

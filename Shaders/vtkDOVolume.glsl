@@ -5,6 +5,8 @@
 //   DOVR_INDEPENDENT_@V@       components classified apart, each with its own
 //                               transfer functions and weight (else dependent:
 //                               2 components colour + opacity, 4 RGB + opacity)
+//   DOVR_OPACITY_WEIGHTED_@V@  independent components mixed as
+//                               vtkGPUVolumeRayCastMapper does (else by extinction)
 //   DOVR_TF2D_@V@              2D transfer function, scalar x gradient magnitude
 //   DOVR_GRADIENT_OPACITY_@V@  gradient opacity tables
 //   DOVR_PREINTEGRATED_@V@     slabs classified by their two end scalars
@@ -18,6 +20,9 @@ uniform sampler3D volumeTexture@V@; // the volume, or its first brick
 uniform sampler2D colorOpacityTable@V@; // one row per independent component
 uniform vec2 scalarToTable@V@;    // table coordinate = s * x + y
 uniform vec4 extinctionScale@V@;  // per component: weight / ScalarOpacityUnitDistance
+#ifdef DOVR_INDEPENDENT_@V@
+uniform vec4 classWeight@V@;      // per component: ComponentWeight
+#endif
 
 #ifdef DOVR_MULTI
 uniform mat4 frameToVolume@V@;  // frame texture coordinates -> this volume's
@@ -143,10 +148,13 @@ vec4 transferFunction@V@(vec4 s, int c)
 }
 
 #if defined(DOVR_INDEPENDENT_@V@) && @V@ == 0
-// The share of each independent component in the extinction of the last
-// sample classify0 took: the shading mixes the components' Phong
-// coefficients by it.
+// The last sample classify0 took, per independent component: its colour, its
+// shading gradient and its share of the sample's colour (colour = the sum of
+// share * component colour). The shading lights each component apart, with
+// its own gradient and Phong coefficients, and mixes the results by share.
 vec4 classShares0 = vec4(1.0, 0.0, 0.0, 0.0);
+vec3 classColors0[4];
+vec3 classGradients0[4];
 #endif
 
 // Colour and extinction (optical depth per world unit) of volume @V@ at
@@ -198,6 +206,13 @@ vec4 classify@V@(vec3 p, out vec3 g)
 #endif
   float extinction = 0.0;
   vec3 color = vec3(0.0);
+#ifdef DOVR_OPACITY_WEIGHTED_@V@
+  // vtkGPUVolumeRayCastMapper's mixing, from each component's opacity over
+  // one slice spacing a[c] and weight w[c]: opacity sum(a^2) / sum(w a),
+  // opacity-weighted colour sum(w a colour) (docs/multivolume.md).
+  float weightedSum = 0.0;
+  float squareSum = 0.0;
+#endif
   for (int c = 0; c < classes; ++c)
   {
     vec3 gc = vec3(0.0);
@@ -215,25 +230,50 @@ vec4 classify@V@(vec3 p, out vec3 g)
     tf[c].a *= texture(gradientOpacityTable@V@,
       vec2(magnitude * gradientToTableScale@V@[c] + gradientToTableShift@V@[c], tableRow@V@(c))).r;
 #endif
+#ifdef DOVR_OPACITY_WEIGHTED_@V@
+    float w = classWeight@V@[c];
+    float e = 0.0;
+    if (w > 0.0)
+    {
+      float a = oneMinusExp(opticalDepth(tf[c].a) * (extinctionScale@V@[c] / w) * sliceSpacing);
+      weightedSum += w * a;
+      squareSum += a * a;
+      e = w * a; // the component's weight in the colour, normalised below
+    }
+#else
     float e = opticalDepth(tf[c].a) * extinctionScale@V@[c];
     extinction += e;
+#endif
     color += e * tf[c].rgb;
     g += e * gc;
 #if defined(DOVR_INDEPENDENT_@V@) && @V@ == 0
     classShares0[c] = e;
+    classColors0[c] = tf[c].rgb;
+    classGradients0[c] = gc;
 #endif
   }
-#if defined(DOVR_INDEPENDENT_@V@) && @V@ == 0
-  classShares0 = extinction > 0.0 ? classShares0 / extinction : vec4(1.0, 0.0, 0.0, 0.0);
+#ifdef DOVR_OPACITY_WEIGHTED_@V@
+  float alpha = weightedSum > 0.0 ? min(squareSum / weightedSum, 0.999999) : 0.0;
+  // The colour is sum(w a colour) / alpha, brighter than any component where
+  // they overlap, as VTK's.
+  float norm = alpha;
+  extinction = opticalDepth(alpha) / sliceSpacing;
+  float gradientNorm = weightedSum;
+#else
+  float norm = extinction;
+  float gradientNorm = extinction;
 #endif
-  if (extinction <= 0.0)
+#if defined(DOVR_INDEPENDENT_@V@) && @V@ == 0
+  classShares0 = norm > 0.0 ? classShares0 / norm : vec4(1.0, 0.0, 0.0, 0.0);
+#endif
+  if (extinction <= 0.0 || norm <= 0.0)
   {
     g = vec3(0.0);
     return vec4(0.0);
   }
-  // Mixed by extinction: colour and shading normal of what absorbs most.
-  color /= extinction;
-  g /= extinction;
+  // Colour mixed by the shares; the normal of what weighs most.
+  color /= norm;
+  g /= gradientNorm;
 #if defined(DOVR_MULTI) && @V@ > 0
   g = gradientToFrame@V@ * g;
 #endif

@@ -4,8 +4,10 @@
 //   - two dependent components (colour, opacity) equal one component when
 //     both are the same data, and draw nothing when the opacity one is zero;
 //   - four dependent components (direct RGB, opacity) equal one white component;
-//   - independent components: weight 0 drops a component, and two copies at
-//     half the extinction each add up to one copy (extinctions add);
+//   - independent components: weight 0 drops a component; with extinction
+//     mixing two copies at half the extinction each add up to one copy
+//     (extinctions add); with VTK's opacity-weighted mixing two equal copies
+//     keep one's opacity and double its colour;
 //   - a 2D transfer function with the same row at every gradient equals the
 //     1D function; rows for low and high gradients pick other samples;
 //   - two copies of a volume at half the extinction on ports 0 and 1 of a
@@ -162,9 +164,11 @@ int TestDOComponentsAndVolumes(int, char*[])
   }
   dovrTest::Check(failures, "reference visible", MaxAlpha(reference) > 0.3,
     "max alpha " + Describe(MaxAlpha(reference)));
-  auto render = [&](vtkImageData* image, const std::function<void(vtkVolumeProperty*)>& set)
+  auto render = [&](vtkImageData* image, const std::function<void(vtkVolumeProperty*)>& set,
+                  int mixing = vtkDirectionalOcclusionVolumeMapper::EXTINCTION_MIXING)
   {
     dovrTest::Scene scene(image, Size, Size);
+    scene.Mapper->SetIndependentComponentMixing(mixing);
     scene.Mapper->SetOcclusionImageSampleDistance(1);
     scene.Mapper->PreIntegrationOff();
     set(scene.Property);
@@ -251,6 +255,53 @@ int TestDOComponentsAndVolumes(int, char*[])
       });
     d = dovrTest::MaxDifference(halves, reference);
     dovrTest::Check(failures, "two independent copies at half extinction = one", d < 2e-3,
+      "max difference " + Describe(d));
+
+    // vtkGPUVolumeRayCastMapper's mixing (the default): two equal copies keep
+    // one copy's opacity, sum(a^2) / sum(a) = a, and add their colours, so
+    // every pixel has the reference's alpha and twice its colour (the
+    // occlusion follows the opacity, which is unchanged).
+    const auto setCopies = [](vtkVolumeProperty* p)
+    {
+      ApplyRamp(p, 0, 0.5, 0.05);
+      ApplyRamp(p, 1, 0.5, 0.05);
+    };
+    auto doubled =
+      render(copies, setCopies, vtkDirectionalOcclusionVolumeMapper::OPACITY_WEIGHTED_MIXING);
+    double alphaDifference = 0.0;
+    double colorDifference = 0.0;
+    for (size_t i = 0; i < reference.size(); i += 4)
+    {
+      alphaDifference =
+        std::max(alphaDifference, std::abs(double(doubled[i + 3] - reference[i + 3])));
+      for (int c = 0; c < 3; ++c)
+      {
+        colorDifference =
+          std::max(colorDifference, std::abs(double(doubled[i + c] - 2.0f * reference[i + c])));
+      }
+    }
+    dovrTest::Check(failures, "opacity-weighted: two equal copies keep one's opacity",
+      alphaDifference < 2e-3, "max alpha difference " + Describe(alphaDifference));
+    dovrTest::Check(failures, "opacity-weighted: two equal copies add their colours",
+      colorDifference < 4e-3, "max difference from twice the colour " + Describe(colorDifference));
+    {
+      dovrTest::Scene scene(copies, Size, Size);
+      dovrTest::Check(failures, "opacity-weighted mixing is the default",
+        scene.Mapper->GetIndependentComponentMixing() ==
+          vtkDirectionalOcclusionVolumeMapper::OPACITY_WEIGHTED_MIXING,
+        "mixing " + std::to_string(scene.Mapper->GetIndependentComponentMixing()));
+    }
+    auto weightlessVTK = render(
+      pair,
+      [](vtkVolumeProperty* p)
+      {
+        ApplyRamp(p, 0, 0.5, 0.05);
+        ApplyRamp(p, 1, 0.9, 0.05, 0.5);
+        p->SetComponentWeight(1, 0.0);
+      },
+      vtkDirectionalOcclusionVolumeMapper::OPACITY_WEIGHTED_MIXING);
+    d = dovrTest::MaxDifference(weightlessVTK, reference);
+    dovrTest::Check(failures, "opacity-weighted: a component of weight 0 drops out", d < 1e-4,
       "max difference " + Describe(d));
   }
 

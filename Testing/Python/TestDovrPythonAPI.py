@@ -113,7 +113,9 @@ def main():
     checked = {"SetOcclusionModeToDiskBlur", "SetOcclusionModeToStraightLines",
                "GetFloatImage", "GetLastRenderStatistic", "GetNumberOfLastRenderStatistics",
                "GetLastRenderStatisticName", "GetBoundsFromPort", "SetMaskInput",
-               "GetMaskInput", "SetMaskTypeToBinary", "SetMaskTypeToLabelMap"}
+               "GetMaskInput", "SetMaskTypeToBinary", "SetMaskTypeToLabelMap",
+               "SetIndependentComponentMixingToExtinction",
+               "SetIndependentComponentMixingToOpacityWeighted"}
     cxx_only = {"GetLastRenderStatistics"}  # the struct; Python has GetLastRenderStatistic
     check(plain <= checked | cxx_only, "no Python check for %s" % sorted(plain - checked - cxx_only))
     for name in sorted(plain & checked):
@@ -126,6 +128,12 @@ def main():
     check(mapper.GetMaskType() == M.BINARY_MASK, "SetMaskTypeToBinary")
     mapper.SetMaskTypeToLabelMap()
     check(mapper.GetMaskType() == M.LABEL_MAP_MASK, "SetMaskTypeToLabelMap")
+    mapper.SetIndependentComponentMixingToExtinction()
+    check(mapper.GetIndependentComponentMixing() == M.EXTINCTION_MIXING,
+          "SetIndependentComponentMixingToExtinction")
+    mapper.SetIndependentComponentMixingToOpacityWeighted()
+    check(mapper.GetIndependentComponentMixing() == M.OPACITY_WEIGHTED_MIXING,
+          "SetIndependentComponentMixingToOpacityWeighted")
     from vtkmodules.vtkCommonDataModel import vtkImageData
     mask = vtkImageData()
     mapper.SetMaskInput(mask)

@@ -842,6 +842,7 @@ const std::set<std::string> Matching = {
   "BlendModes (maximum)",
   "BlendModes (minimum)",
   "BlendModes (average)",
+  "BlendModes", // the four modes as VTK's one window
   "CompositeToMIP",
   "MIPToComposite",
   "PerspectiveParallel",
@@ -978,6 +979,26 @@ Comparison Compare(const std::vector<float>& a, const std::vector<float>& b)
   return c;
 }
 
+/// A VTK test whose scenes are rendered apart ("BlendModes (maximum)", ...):
+/// its one window of equal viewports, compared as a whole.
+struct Group
+{
+  std::string Name; // the part before " ("
+  int Parts = 0;
+  int Width = 0, Height = 0;
+  double SquareSum = 0.0, FineSquareSum = 0.0, Max = 0.0, Off = 0.0;
+  double MeanVTK = 0.0, MeanOurs = 0.0;
+  int Errors = 0, Warnings = 0, OccludedErrors = 0;
+};
+
+std::string GroupName(const std::string& scene)
+{
+  const size_t open = scene.find(" (");
+  return open == std::string::npos ? std::string() : scene.substr(0, open);
+}
+
+std::string Fixed(double v, int digits);
+
 std::string Fixed(double v, int digits)
 {
   char text[32];
@@ -1028,8 +1049,37 @@ int main(int argc, char* argv[])
         << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::cout << table.str() << std::flush;
   int failures = 0;
+  Group group;
+  // The row of the group of parts that ends before `next` (or at the end).
+  const auto closeGroup = [&](const std::string& next)
+  {
+    if (group.Parts == 0 || GroupName(next) == group.Name)
+    {
+      return;
+    }
+    const double n = group.Parts;
+    const double rmse = std::sqrt(group.SquareSum / n);
+    const bool matching = Matching.count(group.Name) > 0;
+    std::string status = matching ? "matching" : "differs";
+    if (matching && !(rmse < MatchingBound))
+    {
+      status = "FAILED: RMSE over " + Fixed(MatchingBound, 2);
+      ++failures;
+    }
+    std::ostringstream row;
+    row << "| " << group.Name << " (the " << group.Parts << " as one window) | " << group.Parts
+        << "x" << group.Width << "x" << group.Height << " | " << Fixed(rmse, 4) << " | "
+        << Fixed(std::sqrt(group.FineSquareSum / n), 4) << " | " << Fixed(group.Max, 3) << " | "
+        << Fixed(100.0 * group.Off / n, 1) << "% | " << group.Errors << " | " << group.Warnings
+        << " | " << group.OccludedErrors << " | " << Fixed(group.MeanVTK / n, 3) << " / "
+        << Fixed(group.MeanOurs / n, 3) << " | " << status << " |\n";
+    std::cout << row.str() << std::flush;
+    table << row.str();
+    group = Group();
+  };
   for (const SceneInfo& info : Scenes)
   {
+    closeGroup(info.Name);
     std::ostringstream row;
     if (info.Missing)
     {
@@ -1153,6 +1203,22 @@ int main(int argc, char* argv[])
         << status << " |\n";
     std::cout << row.str() << std::flush;
     table << row.str();
+    if (!GroupName(info.Name).empty())
+    {
+      group.Name = GroupName(info.Name);
+      ++group.Parts;
+      group.Width = s.Width;
+      group.Height = s.Height;
+      group.SquareSum += c.RMSE * c.RMSE;
+      group.FineSquareSum += fineRMSE * fineRMSE;
+      group.Max = std::max(group.Max, c.Max);
+      group.Off += c.Off;
+      group.MeanVTK += Mean(vtk);
+      group.MeanOurs += Mean(plain);
+      group.Errors += errors;
+      group.Warnings += warnings;
+      group.OccludedErrors += occludedErrors;
+    }
 
     ray->ReleaseGraphicsResources(window);
     ours->ReleaseGraphicsResources(window);
@@ -1160,6 +1226,7 @@ int main(int argc, char* argv[])
     window->RemoveRenderer(renderer);
   }
 
+  closeGroup(std::string());
   if (!tableFile.empty())
   {
     std::ofstream out(tableFile);

@@ -71,12 +71,14 @@ namespace dovr
 namespace
 {
 // Bump when the algorithm changes what it computes: old cache entries then miss.
-const char* const AlgorithmVersion = "dovrReferenceRenderer 2";
+const char* const AlgorithmVersion =
+  "dovrReferenceRenderer 3"; // 3: Phong (r.v) specular, positional lights
 
-constexpr int TableSize = 65536;        // entries of the scalar and gradient tables
-constexpr int BlockSize = 4;            // cells per empty-space block along each axis
-constexpr int MaximumLights = 6;        // as the GPU path
-constexpr double OpacityMax = 0.999999; // as the GPU path's slabOpacity()
+constexpr int TableSize = 65536;                  // entries of the scalar and gradient tables
+constexpr int BlockSize = 4;                      // cells per empty-space block along each axis
+constexpr int MaximumLights = 6;                  // as the GPU path
+constexpr double OpacityGradientThreshold = 1e-4; // as the GPU path (opacity per voxel)
+constexpr double OpacityMax = 0.999999;           // as the GPU path's slabOpacity()
 constexpr double StopTransmittance = 1e-7;
 constexpr double StopShadowDepth = 30.0;
 
@@ -168,8 +170,14 @@ inline void KeepNonNegative(double f0, double df, double& lo, double& hi)
 
 struct LightDir
 {
-  Vec3 Direction; // world, unit, toward the light
+  Vec3 Direction; // world, unit, toward the light (a directional light's)
   Vec3 Color;     // diffuse colour times intensity
+  Vec3 Specular;  // specular colour times intensity
+  bool Positional = false;
+  Vec3 Position;       // world (positional)
+  Vec3 Attenuation;    // constant, linear, quadratic (positional)
+  double CosCone = -2; // spot cone's cosine; -2: no cone (ConeAngle > 90)
+  double Exponent = 1; // spot exponent
 };
 
 /// Everything a render reads, gathered once; read-only while rendering.
@@ -210,6 +218,8 @@ struct Scene
   bool Shade = false;
   double Ambient = 0, Diffuse = 0, Specular = 0, SpecularPower = 1;
   double GradientThreshold = 0;
+  bool TwoSidedLighting = true;
+  bool NormalFromOpacity = false; // vtkVolumeMapper::ComputeNormalFromOpacity
   std::vector<LightDir> Lights;
 
   // Camera
@@ -242,6 +252,8 @@ struct Scene
   template<typename F>
   void March(const Vec3& p0, const Vec3& dp, double lo, double hi, double h, F&& sample) const;
   Vec3 IndexGradient(const Vec3& p) const;
+  Vec3 OpacityGradient(const Vec3& p) const;
+  double ScalarOpacity(double s) const;
   double Extinction(const Vec3& p, double* rgb, Vec3* gradient) const;
   void Interval(const Vec3& p0, const Vec3& dp, bool shadow, double& lo, double& hi) const;
   double Transmittance(const Vec3& p0, const Vec3& direction) const;
@@ -478,6 +490,26 @@ Vec3 Scene::IndexGradient(const Vec3& p) const
   return g;
 }
 
+double Scene::ScalarOpacity(double s) const
+{
+  const double u = std::clamp((s - this->Range[0]) * this->TableScale, 0.0, TableSize - 1.0);
+  const int i = std::min(static_cast<int>(u), TableSize - 2);
+  return this->Opacity[i] + (u - i) * (this->Opacity[i + 1] - this->Opacity[i]);
+}
+
+Vec3 Scene::OpacityGradient(const Vec3& p) const
+{
+  Vec3 g;
+  for (int a = 0; a < 3; ++a)
+  {
+    Vec3 q0 = p, q1 = p;
+    q0[a] -= 1.0;
+    q1[a] += 1.0;
+    g[a] = 0.5 * (this->ScalarOpacity(this->Sample(q1)) - this->ScalarOpacity(this->Sample(q0)));
+  }
+  return g;
+}
+
 inline Vec3 ApplyRows(const double m[3][3], const Vec3& v)
 {
   return { m[0][0] * v[0] + m[0][1] * v[1] + m[0][2] * v[2],
@@ -606,33 +638,53 @@ double Scene::Visibility(const Vec3& p, const Vec3& x) const
   return sum / static_cast<double>(k);
 }
 
-/// Emission with Shade on (docs/shading.md): ambient, plus diffuse and specular
-/// of each light where the two-sided normal faces it.
+/// Emission with Shade on (docs/shading.md): ambient, plus each light's
+/// diffuse and Phong specular where the normal (-gradient, turned toward the
+/// viewer with two-sided lighting) faces it; positional lights attenuated and
+/// cut to their spot cone.
 void Scene::ShadeSample(const double c[3], const Vec3& g, const Vec3& x, double E[3]) const
 {
   for (int i = 0; i < 3; ++i)
   {
     E[i] = this->Ambient * c[i];
   }
-  if (Length(g) > this->GradientThreshold)
+  // The threshold is in the gradient's units: scalars', or opacity's.
+  if (Length(g) > (this->NormalFromOpacity ? OpacityGradientThreshold : this->GradientThreshold))
   {
-    Vec3 n = Normalized(ApplyRows(this->GradientToWorld, g));
+    Vec3 n = Scale(Normalized(ApplyRows(this->GradientToWorld, g)), -1.0);
     const Vec3 v = this->Parallel ? this->TowardViewer : Normalized(Sub(this->CameraPosition, x));
-    if (Dot(n, v) < 0.0)
+    if (this->TwoSidedLighting && Dot(n, v) < 0.0)
     {
-      n = Scale(n, -1.0); // two-sided lighting
+      n = Scale(n, -1.0);
     }
     for (const LightDir& l : this->Lights)
     {
-      const double nl = Dot(n, l.Direction);
-      if (nl > 0.0)
+      Vec3 toLight = l.Direction;
+      double attenuation = 1.0;
+      if (l.Positional)
       {
-        const Vec3 hv = Normalized(Add(l.Direction, v));
+        const Vec3 d = Sub(l.Position, x);
+        const double distance = Length(d);
+        toLight = distance > 0.0 ? Scale(d, 1.0 / distance) : l.Direction;
+        attenuation = 1.0 /
+          std::max(
+            l.Attenuation[0] + distance * (l.Attenuation[1] + distance * l.Attenuation[2]), 1e-30);
+        if (l.CosCone > -1.5)
+        {
+          const double coneDot = Dot(toLight, l.Direction); // both toward the light
+          attenuation =
+            coneDot >= l.CosCone ? attenuation * std::pow(std::max(coneDot, 0.0), l.Exponent) : 0.0;
+        }
+      }
+      const double nDotL = Dot(n, toLight);
+      if (nDotL > 0.0 && attenuation > 0.0)
+      {
+        const Vec3 r = Sub(Scale(n, 2.0 * nDotL), toLight);
         const double spec =
-          this->Specular * std::pow(std::max(Dot(n, hv), 0.0), this->SpecularPower);
+          this->Specular * std::pow(std::max(Dot(r, v), 0.0), this->SpecularPower);
         for (int i = 0; i < 3; ++i)
         {
-          E[i] += l.Color[i] * (this->Diffuse * nl * c[i] + spec);
+          E[i] += attenuation * (l.Color[i] * this->Diffuse * nDotL * c[i] + l.Specular[i] * spec);
         }
       }
     }
@@ -687,7 +739,7 @@ void Scene::RenderPixel(int px, int py, float* out) const
       double E[3] = { c[0], c[1], c[2] };
       if (this->Shade)
       {
-        this->ShadeSample(c, g, x, E);
+        this->ShadeSample(c, this->NormalFromOpacity ? this->OpacityGradient(q) : g, x, E);
       }
       const double V = occlusion ? this->Visibility(q, x) : 1.0;
       const double weight = T * alpha * V;
@@ -1113,6 +1165,8 @@ bool Prepare(vtkRenderer* renderer, vtkVolume* volume, int width, int height,
   scene.Specular = property->GetSpecular(0);
   scene.SpecularPower = property->GetSpecularPower(0);
   scene.GradientThreshold = 1e-4 * (dataRange[1] - dataRange[0]);
+  scene.TwoSidedLighting = renderer->GetTwoSidedLighting() != 0;
+  scene.NormalFromOpacity = mapper->GetComputeNormalFromOpacity();
   if (scene.Shade)
   {
     vtkLightCollection* lights = renderer->GetLights();
@@ -1164,9 +1218,24 @@ bool Prepare(vtkRenderer* renderer, vtkVolume* volume, int width, int height,
         continue;
       }
       const double* color = light->GetDiffuseColor();
+      const double* specular = light->GetSpecularColor();
       const double intensity = light->GetIntensity();
-      scene.Lights.push_back(
-        { Normalized(dir), { color[0] * intensity, color[1] * intensity, color[2] * intensity } });
+      LightDir l;
+      l.Direction = Normalized(dir);
+      l.Color = { color[0] * intensity, color[1] * intensity, color[2] * intensity };
+      l.Specular = { specular[0] * intensity, specular[1] * intensity, specular[2] * intensity };
+      if (light->GetPositional())
+      {
+        l.Positional = true;
+        l.Position = { p[0], p[1], p[2] };
+        const double* a = light->GetAttenuationValues();
+        l.Attenuation = { a[0], a[1], a[2] };
+        l.CosCone = light->GetConeAngle() <= 90.0
+          ? std::cos(vtkMath::RadiansFromDegrees(light->GetConeAngle()))
+          : -2.0;
+        l.Exponent = light->GetExponent();
+      }
+      scene.Lights.push_back(l);
     }
     if (on == 0 && renderer->GetAutomaticLightCreation())
     {
@@ -1180,8 +1249,12 @@ bool Prepare(vtkRenderer* renderer, vtkVolume* volume, int width, int height,
       const Vec3 dir = { p[0] - f[0], p[1] - f[1], p[2] - f[2] };
       if (Length(dir) > 0.0)
       {
-        scene.Lights.push_back({ Normalized(dir),
-          { color[0] * intensity, color[1] * intensity, color[2] * intensity } });
+        const double* specular = headlight->GetSpecularColor();
+        LightDir l;
+        l.Direction = Normalized(dir);
+        l.Color = { color[0] * intensity, color[1] * intensity, color[2] * intensity };
+        l.Specular = { specular[0] * intensity, specular[1] * intensity, specular[2] * intensity };
+        scene.Lights.push_back(l);
       }
     }
   }
@@ -1243,7 +1316,18 @@ bool Prepare(vtkRenderer* renderer, vtkVolume* volume, int width, int height,
     {
       h.Doubles(l.Direction.data(), 3);
       h.Doubles(l.Color.data(), 3);
+      h.Doubles(l.Specular.data(), 3);
+      h.Int(l.Positional);
+      if (l.Positional)
+      {
+        h.Doubles(l.Position.data(), 3);
+        h.Doubles(l.Attenuation.data(), 3);
+        h.Double(l.CosCone);
+        h.Double(l.Exponent);
+      }
     }
+    h.Int(scene.TwoSidedLighting);
+    h.Int(scene.NormalFromOpacity);
     h.Int(static_cast<long long>(planeKey.size()));
     h.Doubles(planeKey.data(), planeKey.size());
     h.Int(scene.Cropping);

@@ -199,6 +199,14 @@ std::string vtkDOShaderSource::Defines(const SliceFeatures& f)
   {
     d << "#define DOVR_SHADE\n#define DOVR_MAX_LIGHTS " << vtkDOLimits::MaximumNumberOfLights
       << "\n";
+    if (f.PositionalLights)
+    {
+      d << "#define DOVR_POSITIONAL_LIGHTS\n";
+    }
+    if (f.NormalFromOpacity)
+    {
+      d << "#define DOVR_NORMAL_FROM_OPACITY\n";
+    }
   }
   const int volumes = static_cast<int>(f.Volumes.size());
   d << "#define DOVR_VOLUMES " << volumes << "\n";

@@ -53,6 +53,8 @@ public:
     int LineDirections = 0; // > 0: straight-line occlusion with this many directions
     bool PrefilteredExtinction = false;
     bool Shade = false;
+    bool PositionalLights = false;  // Shade: some light is positional (per-sample direction)
+    bool NormalFromOpacity = false; // Shade: normals from the opacity's gradient
     int ClipPlanes = 0;
     bool Cropping = false;
     bool ViewOcclusion = false; // ConeAngle 0: V from the eye pass's own opacity

@@ -37,7 +37,7 @@ using vtkDOUniforms::SetVec3;
 vtkDOSweep::vtkDOSweep() = default;
 vtkDOSweep::~vtkDOSweep() = default;
 
-bool vtkDOSweep::SelectFeatures(vtkVolumeProperty* property)
+bool vtkDOSweep::SelectFeatures(vtkRenderer* renderer, vtkVolumeProperty* property)
 {
   const Settings& s = this->Frame;
   vtkDOShaderSource::SliceFeatures& f = this->Features;
@@ -49,6 +49,16 @@ bool vtkDOSweep::SelectFeatures(vtkVolumeProperty* property)
   f.PrefilteredExtinction = s.PrefilteredExtinction;
   f.NearField = s.Occlusion ? s.NearField : 0;
   f.Shade = property->GetShade(0) != 0;
+  if (f.Shade)
+  {
+    f.NormalFromOpacity = s.NormalFromOpacity;
+    vtkCollectionSimpleIterator it;
+    renderer->GetLights()->InitTraversal(it);
+    while (vtkLight* light = renderer->GetLights()->GetNextLight(it))
+    {
+      f.PositionalLights = f.PositionalLights || (light->GetSwitch() && light->GetPositional());
+    }
+  }
   f.Volumes.clear();
   for (const vtkDOVolumeInput* volume : *this->Volumes)
   {
@@ -199,11 +209,29 @@ void vtkDOSweep::SetShadingUniforms(vtkRenderer* renderer, vtkShaderProgram* pro
   program->SetUniform4f("specular", specular);
   program->SetUniform4f("specularPower", power);
 
-  // Lights as directions toward them, in eye space.
+  // The lights in eye space, as vtkOpenGLGPUVolumeRayCastMapper reads them:
+  // the direction toward each, its diffuse and specular colours times its
+  // intensity and, for a positional light, its position, attenuation and
+  // spot cone (ConeAngle < 90 degrees).
   constexpr int most = vtkDOLimits::MaximumNumberOfLights;
   vtkMatrix4x4* view = renderer->GetActiveCamera()->GetModelViewTransformMatrix();
+  const auto toEye = [view](const double in[3], double w, double out[3])
+  {
+    for (int r = 0; r < 3; ++r)
+    {
+      out[r] = w * view->GetElement(r, 3);
+      for (int c = 0; c < 3; ++c)
+      {
+        out[r] += view->GetElement(r, c) * in[c];
+      }
+    }
+  };
   float directions[most][3] = {};
   float colors[most][3] = {};
+  float speculars[most][3] = {};
+  float positions[most][4] = {};
+  float spots[most][4] = {};
+  float attenuations[most][4] = {};
   int count = 0;
   vtkCollectionSimpleIterator it;
   renderer->GetLights()->InitTraversal(it);
@@ -213,32 +241,57 @@ void vtkDOSweep::SetShadingUniforms(vtkRenderer* renderer, vtkShaderProgram* pro
     {
       continue;
     }
-    double p[3], f[3], d[3];
+    double p[3], f[3], d[3], e[3];
     light->GetTransformedPosition(p);
     light->GetTransformedFocalPoint(f);
-    for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
     {
-      d[r] = 0.0;
-      for (int c = 0; c < 3; ++c)
-      {
-        d[r] += view->GetElement(r, c) * (p[c] - f[c]);
-      }
+      d[c] = p[c] - f[c];
     }
-    if (vtkMath::Normalize(d) == 0.0)
+    toEye(d, 0.0, e);
+    if (vtkMath::Normalize(e) == 0.0)
     {
       continue;
     }
     const double* color = light->GetDiffuseColor();
+    const double* specularColor = light->GetSpecularColor();
     for (int c = 0; c < 3; ++c)
     {
-      directions[count][c] = static_cast<float>(d[c]);
+      directions[count][c] = static_cast<float>(e[c]);
       colors[count][c] = static_cast<float>(color[c] * light->GetIntensity());
+      speculars[count][c] = static_cast<float>(specularColor[c] * light->GetIntensity());
+    }
+    if (light->GetPositional())
+    {
+      double eyePoint[3];
+      toEye(p, 1.0, eyePoint);
+      const double* a = light->GetAttenuationValues();
+      for (int c = 0; c < 3; ++c)
+      {
+        positions[count][c] = static_cast<float>(eyePoint[c]);
+        spots[count][c] = -directions[count][c]; // the spot's axis, from the light
+        attenuations[count][c] = static_cast<float>(a[c]);
+      }
+      positions[count][3] = 1.0f;
+      // As VTK's: a cone only up to 90 degrees, wider lights shine everywhere.
+      spots[count][3] = light->GetConeAngle() <= 90.0
+        ? static_cast<float>(std::cos(vtkMath::RadiansFromDegrees(light->GetConeAngle())))
+        : -2.0f;
+      attenuations[count][3] = static_cast<float>(light->GetExponent());
     }
     ++count;
   }
   program->SetUniformi("numberOfLights", count);
   program->SetUniform3fv("lightDirection", most, directions);
   program->SetUniform3fv("lightColor", most, colors);
+  program->SetUniform3fv("lightSpecularColor", most, speculars);
+  program->SetUniformi("twoSidedLighting", renderer->GetTwoSidedLighting() ? 1 : 0);
+  if (this->Features.PositionalLights)
+  {
+    program->SetUniform4fv("lightPosition", most, positions);
+    program->SetUniform4fv("lightSpot", most, spots);
+    program->SetUniform4fv("lightAttenuation", most, attenuations);
+  }
 }
 
 void vtkDOSweep::SetOcclusionUniforms(vtkShaderProgram* program, bool gradient)
@@ -491,7 +544,7 @@ int vtkDOSweep::Run(vtkRenderer* renderer, vtkOpenGLRenderWindow* context,
     }
   }
   vtkVolumeProperty* property = volumes.front()->GetVolume()->GetProperty();
-  if (!this->SelectFeatures(property))
+  if (!this->SelectFeatures(renderer, property))
   {
     return -1;
   }

@@ -65,6 +65,9 @@ public:
     /// Independent components mixed as vtkGPUVolumeRayCastMapper does (else
     /// by extinction).
     bool OpacityWeightedComponents = true;
+    /// Shading normals from the gradient of the opacity, not of the scalars
+    /// (vtkVolumeMapper::ComputeNormalFromOpacity).
+    bool NormalFromOpacity = false;
     bool Jitter = true;
     vtkPlaneCollection* ClippingPlanes = nullptr;
     bool Cropping = false;
@@ -102,7 +105,7 @@ private:
 
   using Quad = vtkDOShaderPrograms::Quad;
 
-  bool SelectFeatures(vtkVolumeProperty* property);
+  bool SelectFeatures(vtkRenderer* renderer, vtkVolumeProperty* property);
   bool BindTextures();
   void SetCommonUniforms(vtkShaderProgram* program, bool gradient);
   void SetEyeUniforms(vtkShaderProgram* program, bool gradient);

@@ -774,6 +774,7 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(vtkRenderer* ren, vtkDOSliceGeome
   // grid) they share the blocks: rays jump where no volume has anything.
   s.AlignedVolumes = this->Inputs.size() > 1 && this->VolumesAligned();
   s.OpacityWeightedComponents = this->IndependentComponentMixing == OPACITY_WEIGHTED_MIXING;
+  s.NormalFromOpacity = this->ComputeNormalFromOpacity;
   // A transparent sample changes no composite, additive or isosurface
   // result, but does count for the maximum, minimum and average.
   s.EmptySpaceSkipping = this->EmptySpaceSkipping &&

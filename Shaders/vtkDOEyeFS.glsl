@@ -89,27 +89,57 @@ uniform vec4 specular;
 uniform vec4 specularPower;
 uniform int numberOfLights;
 uniform vec3 lightDirection[DOVR_MAX_LIGHTS]; // eye space, toward the light
-uniform vec3 lightColor[DOVR_MAX_LIGHTS];
+uniform vec3 lightColor[DOVR_MAX_LIGHTS];     // diffuse colour * intensity
+uniform vec3 lightSpecularColor[DOVR_MAX_LIGHTS];
+uniform bool twoSidedLighting; // the renderer's: lit from either side
+#ifdef DOVR_POSITIONAL_LIGHTS
+uniform vec4 lightPosition[DOVR_MAX_LIGHTS];    // eye space; w 1: positional, 0: directional
+uniform vec4 lightSpot[DOVR_MAX_LIGHTS];        // axis from the light; w: cos(cone), -2 none
+uniform vec4 lightAttenuation[DOVR_MAX_LIGHTS]; // constant, linear, quadratic; w: exponent
+vec3 sampleEye;  // eye-space position of the sample being shaded
+vec3 rayEyeStep; // eye-space step from slice to slice along the pixel's ray
+#endif
 
 // Phong lighting of colour with gradient g and coefficients k (ambient,
-// diffuse, specular, specular power).
+// diffuse, specular, specular power), specular from the reflected light
+// direction r, (r.v)^p, as VTK's ray caster. The normal is -g normalised,
+// VTK's orientation (toward lower values: out of dense material); with
+// twoSidedLighting it is turned toward the viewer, as OpenGL's two-sided
+// lighting turns a back face's.
 vec3 phong(vec3 color, vec3 g, vec3 toViewer, vec4 k)
 {
   vec3 lit = k.x * color;
   if (length(g) > gradientThreshold)
   {
-    vec3 n = normalize(gradientToEye * g);
-    if (dot(n, toViewer) < 0.0)
+    vec3 n = -normalize(gradientToEye * g);
+    if (twoSidedLighting && dot(n, toViewer) < 0.0)
     {
-      n = -n; // two-sided lighting
+      n = -n;
     }
     for (int l = 0; l < numberOfLights; ++l)
     {
-      float nDotL = dot(n, lightDirection[l]);
-      if (nDotL > 0.0)
+      vec3 toLight = lightDirection[l];
+      float attenuation = 1.0;
+#ifdef DOVR_POSITIONAL_LIGHTS
+      if (lightPosition[l].w > 0.0)
       {
-        vec3 h = normalize(lightDirection[l] + toViewer);
-        lit += lightColor[l] * (k.y * nDotL * color + k.z * pow(max(dot(n, h), 0.0), k.w));
+        vec3 d = lightPosition[l].xyz - sampleEye;
+        float distance = length(d);
+        toLight = distance > 0.0 ? d / distance : lightDirection[l];
+        attenuation = 1.0 / max(dot(lightAttenuation[l].xyz, vec3(1.0, distance, distance * distance)), 1.0e-30);
+        if (lightSpot[l].w > -1.5)
+        {
+          float coneDot = dot(-toLight, lightSpot[l].xyz);
+          attenuation = coneDot >= lightSpot[l].w ? attenuation * pow(max(coneDot, 0.0), lightAttenuation[l].w) : 0.0;
+        }
+      }
+#endif
+      float nDotL = dot(n, toLight);
+      if (nDotL > 0.0 && attenuation > 0.0)
+      {
+        vec3 r = 2.0 * nDotL * n - toLight;
+        lit += attenuation * (lightColor[l] * (k.y * nDotL) * color +
+          lightSpecularColor[l] * (k.z * pow(max(dot(r, toViewer), 0.0), k.w)));
       }
     }
   }
@@ -418,6 +448,9 @@ vec4 compositeCrossings(vec4 eye, float a, float b, float ta, float tb, vec3 tex
 #endif
     vec4 gx, gy, gz;
     indexGradients0(p, gx, gy, gz);
+#ifdef DOVR_POSITIONAL_LIGHTS
+    sampleEye = eyePosition + tc * rayEyeStep;
+#endif
     color = shade(
       color, finiteGradient(vec3(gx[isoComponent], gy[isoComponent], gz[isoComponent])), toViewer);
 #endif
@@ -600,6 +633,9 @@ vec4 compositeSlices(vec4 eye, int first, int last, float lo, float hi, vec3 tex
         float alpha = oneMinusExp(depth);
         float emission = alpha; // without occlusion, the slab's own alpha
         vec3 color = tf.rgb;
+#ifdef DOVR_POSITIONAL_LIGHTS
+        sampleEye = eyePosition + 0.5 * (t0 + t1) * rayEyeStep;
+#endif
 #if defined(DOVR_SHADE) && defined(DOVR_INDEPENDENT_0) && DOVR_VOLUMES == 1
         color = shadeComponents(toViewer);
 #elif defined(DOVR_SHADE)
@@ -658,6 +694,9 @@ void main()
   }
 
   vec3 eyeStep = perspective ? eyePosition * (sliceSpacing / firstSliceDepth) : vec3(0.0, 0.0, -sliceSpacing);
+#ifdef DOVR_POSITIONAL_LIGHTS
+  rayEyeStep = eyeStep;
+#endif
   vec3 toViewer = perspective ? -normalize(eyePosition) : vec3(0.0, 0.0, 1.0);
   float rayLength = length(eyeStep);
   vec3 texStep = eyeToTexture * eyeStep;

@@ -157,6 +157,24 @@ vec3 classColors0[4];
 vec3 classGradients0[4];
 #endif
 
+#if defined(DOVR_NORMAL_FROM_OPACITY) && defined(DOVR_GRADIENT)
+// Central differences of class c's scalar opacity, in opacity per voxel
+// along each index axis (vtkVolumeMapper::ComputeNormalFromOpacity).
+vec3 opacityGradient@V@(vec3 p, int c)
+{
+  vec3 h = texelSize@V@;
+  vec3 g;
+  for (int a = 0; a < 3; ++a)
+  {
+    vec3 o = vec3(0.0);
+    o[a] = h[a];
+    g[a] = 0.5 * (transferFunction@V@(sampleVolume@V@(p + o), c).a -
+      transferFunction@V@(sampleVolume@V@(p - o), c).a);
+  }
+  return finiteGradient(g);
+}
+#endif
+
 // Colour and extinction (optical depth per world unit) of volume @V@ at
 // frame texture position p; g gets the gradient that shades it, in the frame
 // volume's index units (zero when none is computed).
@@ -229,6 +247,9 @@ vec4 classify@V@(vec3 p, out vec3 g)
     float magnitude = length(gradientToWorld@V@ * gc);
     tf[c].a *= texture(gradientOpacityTable@V@,
       vec2(magnitude * gradientToTableScale@V@[c] + gradientToTableShift@V@[c], tableRow@V@(c))).r;
+#endif
+#if defined(DOVR_NORMAL_FROM_OPACITY) && !defined(DOVR_TF2D_@V@)
+    gc = opacityGradient@V@(p, c); // shading only: the classification above took the scalars'
 #endif
 #ifdef DOVR_OPACITY_WEIGHTED_@V@
     float w = classWeight@V@[c];
@@ -308,9 +329,13 @@ vec4 classifySlab@V@(float sf, float sb)
 // The shading gradient at p, in index units.
 vec3 shadingGradient@V@(vec3 p)
 {
+#ifdef DOVR_NORMAL_FROM_OPACITY
+  return opacityGradient@V@(p, 0);
+#else
   vec4 gx, gy, gz;
   indexGradients@V@(p, gx, gy, gz);
   return finiteGradient(vec3(gx.x, gy.x, gz.x));
+#endif
 }
 #endif
 #endif

@@ -93,6 +93,7 @@ std::vector<Volume> Classifications()
       Volume v;
       v.Components = components;
       v.Independent = (bits & 1) != 0;
+      v.OpacityWeighted = v.Independent; // the default mixing
       v.GradientOpacity = (bits & 2) != 0;
       v.TransferFunction2D = (bits & 4) != 0;
       // What the mapper refuses or never asks for.
@@ -123,6 +124,8 @@ Features Base(bool on)
   f.LineDirections = 0;
   f.PrefilteredExtinction = on;
   f.Shade = on;
+  f.PositionalLights = on;
+  f.NormalFromOpacity = on;
   f.ClipPlanes = on ? vtkDOLimits::MaximumNumberOfClippingPlanes : 0;
   f.Cropping = on;
   f.EmptySpaceSkipping = on;
@@ -130,6 +133,7 @@ Features Base(bool on)
   Volume v;
   v.Components = on ? 4 : 1;
   v.Independent = on;
+  v.OpacityWeighted = on;
   v.GradientOpacity = on;
   f.Volumes = { v };
   return f;
@@ -176,11 +180,12 @@ int main(int argc, char* argv[])
       f.Volumes = { v };
       ok = ok && out.Add(f);
     }
-    for (int bit = 0; bit < 6; ++bit)
+    for (int bit = 0; bit < 9; ++bit)
     {
       Features f = base;
       bool* flags[] = { &f.Occlusion, &f.PrefilteredExtinction, &f.Shade, &f.Cropping,
-        &f.EmptySpaceSkipping, &f.ViewOcclusion };
+        &f.EmptySpaceSkipping, &f.ViewOcclusion, &f.PositionalLights, &f.NormalFromOpacity,
+        &f.Volumes.front().OpacityWeighted };
       *flags[bit] = !*flags[bit];
       if (!f.Occlusion)
       {
@@ -294,6 +299,8 @@ int main(int argc, char* argv[])
     f.OcclusionStride = pick(1, MostStride(f.LineDirections));
     f.PrefilteredExtinction = chance();
     f.Shade = chance();
+    f.PositionalLights = chance();
+    f.NormalFromOpacity = chance();
     f.ClipPlanes = pick(0, vtkDOLimits::MaximumNumberOfClippingPlanes);
     f.Cropping = chance();
     f.EmptySpaceSkipping = chance();
@@ -302,6 +309,7 @@ int main(int argc, char* argv[])
     for (int v = 0; v < volumes; ++v)
     {
       f.Volumes.push_back(classes[pick(0, static_cast<int>(classes.size()) - 1)]);
+      f.Volumes.back().OpacityWeighted = f.Volumes.back().Independent && chance();
     }
     f.AlignedVolumes = volumes > 1 && chance();
     f.Bricks = chance() ? 1 : pick(1, vtkDOLimits::MaximumNumberOfBricks);

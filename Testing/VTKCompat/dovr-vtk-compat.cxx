@@ -539,6 +539,7 @@ void ComputeNormalFromOpacity(Stage& s)
   s.Property->SetScalarOpacityUnitDistance(0.005);
   s.Width = s.Height = 200;
   s.Background[0] = s.Background[1] = s.Background[2] = 0.4;
+  s.Configure = [](vtkVolumeMapper* m) { m->ComputeNormalFromOpacityOn(); };
   const double lightAt[3] = { 2.0, 2.0, 2.0 }, origin[3] = { 0.0, 0.0, 0.0 };
   SceneLight(s.Renderer, lightAt, origin);
   s.Camera = [](vtkRenderer* r)

@@ -71,8 +71,10 @@ namespace dovr
 namespace
 {
 // Bump when the algorithm changes what it computes: old cache entries then miss.
-const char* const AlgorithmVersion =
-  "dovrReferenceRenderer 3"; // 3: Phong (r.v) specular, positional lights
+const char* const AlgorithmVersion = "dovrReferenceRenderer 2";
+// Hashed only with Shade on: unshaded references stay valid. 2: Phong (r.v)
+// specular, positional and spot lights, one-sided lighting.
+const char* const ShadingVersion = "shading 2";
 
 constexpr int TableSize = 65536;                  // entries of the scalar and gradient tables
 constexpr int BlockSize = 4;                      // cells per empty-space block along each axis
@@ -1305,6 +1307,10 @@ bool Prepare(vtkRenderer* renderer, vtkVolume* volume, int width, int height,
     h.Double(scene.UnitDistance);
     h.Int(scene.Nearest);
     h.Int(scene.Shade);
+    if (scene.Shade)
+    {
+      h.String(ShadingVersion);
+    }
     const double shading[4] = { scene.Ambient, scene.Diffuse, scene.Specular, scene.SpecularPower };
     h.Doubles(shading, 4);
     h.Doubles(volumeMatrix->GetData(), 16);

@@ -48,10 +48,10 @@ void DrawBuffers(vtkOpenGLState* state, int count)
 
 bool vtkDOOcclusionBuffers::Allocate(vtkOpenGLRenderWindow* context, int width, int height,
   bool occlusion, int occlusionFactor, int stackDepth, int stateTargets, int stateComponents,
-  int stackComponents)
+  int stackComponents, bool firstHit)
 {
   const bool same = context == this->Context && width == this->Width && height == this->Height &&
-    occlusion == this->HasOcclusion &&
+    occlusion == this->HasOcclusion && firstHit == this->HasFirstHit &&
     (!occlusion ||
       (occlusionFactor == this->OcclusionFactor && stackDepth == this->StackDepth &&
         stateTargets == this->StateTargets && stateComponents == this->StateComponents &&
@@ -69,6 +69,7 @@ bool vtkDOOcclusionBuffers::Allocate(vtkOpenGLRenderWindow* context, int width, 
   this->Width = width;
   this->Height = height;
   this->HasOcclusion = occlusion;
+  this->HasFirstHit = firstHit;
   this->OcclusionFactor = occlusionFactor;
   this->OcclusionWidth = (width + occlusionFactor - 1) / occlusionFactor;
   this->OcclusionHeight = (height + occlusionFactor - 1) / occlusionFactor;
@@ -83,13 +84,18 @@ bool vtkDOOcclusionBuffers::Allocate(vtkOpenGLRenderWindow* context, int width, 
   bool ok = true;
   for (int k = 0; k < 2 && ok; ++k)
   {
-    ok = vtkDOTextures::Allocate2D(this->Eye[k], context, width, height, 4, false);
+    ok = vtkDOTextures::Allocate2D(this->Eye[k], context, width, height, 4, false) &&
+      (!firstHit || vtkDOTextures::Allocate2D(this->Hit[k], context, width, height, 1, false));
     if (ok)
     {
       this->EyeTargets[k]->SetContext(context);
       this->EyeTargets[k]->Bind(GL_DRAW_FRAMEBUFFER);
       this->EyeTargets[k]->AddColorAttachment(0, this->Eye[k]);
-      DrawBuffers(state, 1);
+      if (firstHit)
+      {
+        this->EyeTargets[k]->AddColorAttachment(1, this->Hit[k]);
+      }
+      DrawBuffers(state, firstHit ? 2 : 1);
       ok = Complete(status);
     }
   }
@@ -247,10 +253,15 @@ void vtkDOOcclusionBuffers::Clear()
   const float transparent[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
   // Nothing in front yet: zero occlusion (disk) or optical depth (lines).
   const float unoccluded[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
+  const float noHit[4] = { 2.0f, 2.0f, 2.0f, 2.0f };
   for (int k = 0; k < 2; ++k)
   {
     this->BindEyeTarget(k);
     glClearBufferfv(GL_COLOR, 0, transparent);
+    if (this->HasFirstHit)
+    {
+      glClearBufferfv(GL_COLOR, 1, noHit);
+    }
   }
   if (this->HasOcclusion)
   {
@@ -268,7 +279,7 @@ void vtkDOOcclusionBuffers::Clear()
 void vtkDOOcclusionBuffers::BindEyeTarget(int k)
 {
   this->EyeTargets[k]->Bind(GL_DRAW_FRAMEBUFFER);
-  DrawBuffers(this->Context->GetState(), 1);
+  DrawBuffers(this->Context->GetState(), this->HasFirstHit ? 2 : 1);
 }
 
 void vtkDOOcclusionBuffers::BindOcclusionTarget(int k, int firstLayer, int layers)
@@ -289,12 +300,44 @@ void vtkDOOcclusionBuffers::BindOcclusionTarget(int k, int firstLayer, int layer
   DrawBuffers(this->Context->GetState(), this->StateTargets + layers);
 }
 
+void vtkDOOcclusionBuffers::ReadEye(int k, std::vector<float>& rgba)
+{
+  rgba.resize(4 * static_cast<size_t>(this->Width) * this->Height);
+  this->EyeTargets[k]->Bind(GL_READ_FRAMEBUFFER);
+  this->EyeTargets[k]->ActivateReadBuffer(0);
+  this->Context->GetState()->vtkglPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, this->Width, this->Height, GL_RGBA, GL_FLOAT, rgba.data());
+}
+
+void vtkDOOcclusionBuffers::ReadFirstHit(int k, std::vector<float>& depths)
+{
+  depths.assign(static_cast<size_t>(this->Width) * this->Height, 2.0f);
+  if (!this->HasFirstHit)
+  {
+    return;
+  }
+  this->EyeTargets[k]->Bind(GL_READ_FRAMEBUFFER);
+  this->EyeTargets[k]->ActivateReadBuffer(1);
+  this->Context->GetState()->vtkglPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, this->Width, this->Height, GL_RED, GL_FLOAT, depths.data());
+  this->EyeTargets[k]->ActivateReadBuffer(0);
+}
+
+void vtkDOOcclusionBuffers::ReadSceneDepth(std::vector<float>& depths)
+{
+  depths.resize(static_cast<size_t>(this->Width) * this->Height);
+  this->DepthTarget->Bind(GL_READ_FRAMEBUFFER);
+  this->Context->GetState()->vtkglPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, this->Width, this->Height, GL_DEPTH_COMPONENT, GL_FLOAT, depths.data());
+}
+
 void vtkDOOcclusionBuffers::ReleaseGraphicsResources(vtkWindow* window)
 {
   for (int k = 0; k < 2; ++k)
   {
     this->EyeTargets[k]->ReleaseGraphicsResources(window);
     this->Eye[k]->ReleaseGraphicsResources(window);
+    this->Hit[k]->ReleaseGraphicsResources(window);
     this->OcclusionTargets[k]->ReleaseGraphicsResources(window);
     for (auto& texture : this->Occlusion[k])
     {
@@ -306,6 +349,7 @@ void vtkDOOcclusionBuffers::ReleaseGraphicsResources(vtkWindow* window)
   this->Depth->ReleaseGraphicsResources(window);
   this->DepthColor->ReleaseGraphicsResources(window);
   this->Width = this->Height = 0;
+  this->HasFirstHit = false;
   this->Context = nullptr;
 }
 
@@ -317,4 +361,5 @@ void vtkDOOcclusionBuffers::PrintSelf(ostream& os, vtkIndent indent)
      << this->OcclusionWidth << "x" << this->OcclusionHeight << " (factor " << this->OcclusionFactor
      << ")\n";
   os << indent << "StackDepth: " << this->StackDepth << "\n";
+  os << indent << "FirstHit: " << (this->HasFirstHit ? "on" : "off") << "\n";
 }

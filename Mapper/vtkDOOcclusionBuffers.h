@@ -3,7 +3,9 @@
  * @brief Float render targets of the slice sweep.
  *
  * - Eye buffers (full viewport, RGBA32F, premultiplied colour and alpha), two
- *   for ping-pong: each eye pass reads one and writes the other.
+ *   for ping-pong: each eye pass reads one and writes the other. For
+ *   RenderToImage each has a second target (R32F): the window depth of the
+ *   ray's first sample with opacity, 2 where there is none yet.
  * - Occlusion state (the viewport divided by the occlusion sample distance),
  *   two sets for ping-pong: what occludes the view toward the viewer, carried
  *   from slice to slice, one R32F target of occlusion 1 - V for the disk blur,
@@ -27,6 +29,8 @@
 #include "vtkNew.h"                         // for vtkNew
 #include "vtkObject.h"
 
+#include <vector> // for std::vector
+
 class vtkOpenGLFramebufferObject;
 class vtkOpenGLRenderWindow;
 class vtkTextureObject;
@@ -44,12 +48,13 @@ public:
    * ceil(size / occlusionFactor) in `stateTargets` (1 to 4) targets of
    * `stateComponents` (1 or 4) floats, and a stack of `stackDepth` layers of
    * `stackComponents` floats (2 with a near field: the far field at an
-   * update's start and end), or none when `occlusion` is off. Does nothing
-   * when nothing changed.
+   * update's start and end), or none when `occlusion` is off; the eye
+   * buffers' first-hit targets when `firstHit`. Does nothing when nothing
+   * changed.
    */
   bool Allocate(vtkOpenGLRenderWindow* context, int width, int height, bool occlusion,
     int occlusionFactor, int stackDepth, int stateTargets = 1, int stateComponents = 1,
-    int stackComponents = 1);
+    int stackComponents = 1, bool firstHit = false);
 
   /**
    * Copy the depth of the framebuffer bound for drawing now, from the
@@ -58,10 +63,10 @@ public:
    */
   bool CaptureSceneDepth(int x, int y);
 
-  /// Eye buffers to 0; occlusion buffers and the stack to 1 (fully visible).
+  /// Eye buffers to 0, first hits to 2 (none); occlusion buffers and the stack to 1 (fully visible).
   void Clear();
 
-  /// Bind eye buffer k for drawing.
+  /// Bind eye buffer k (and its first-hit target) for drawing.
   void BindEyeTarget(int k);
 
   /**
@@ -71,6 +76,11 @@ public:
   void BindOcclusionTarget(int k, int firstLayer, int layers);
 
   vtkTextureObject* GetEyeTexture(int k) { return this->Eye[k]; }
+  /// Eye buffer k's first-hit target; null without one.
+  vtkTextureObject* GetFirstHitTexture(int k)
+  {
+    return this->HasFirstHit ? this->Hit[k].Get() : nullptr;
+  }
   vtkTextureObject* GetOcclusionTexture(int k, int target = 0)
   {
     return this->Occlusion[k][target];
@@ -85,6 +95,18 @@ public:
   int GetOcclusionWidth() const { return this->OcclusionWidth; }
   int GetOcclusionHeight() const { return this->OcclusionHeight; }
   int GetStackDepth() const { return this->StackDepth; }
+
+  ///@{
+  /**
+   * Read back, rows bottom to top: eye buffer k (premultiplied RGBA), its
+   * first-hit target (one float a pixel; needs them allocated) and the
+   * captured scene depth (window depth). The caller saves the framebuffer
+   * bindings.
+   */
+  void ReadEye(int k, std::vector<float>& rgba);
+  void ReadFirstHit(int k, std::vector<float>& depths);
+  void ReadSceneDepth(std::vector<float>& depths);
+  ///@}
 
   void ReleaseGraphicsResources(vtkWindow* window);
 
@@ -106,6 +128,7 @@ private:
 
   vtkNew<vtkOpenGLFramebufferObject> EyeTargets[2];
   vtkNew<vtkTextureObject> Eye[2];
+  vtkNew<vtkTextureObject> Hit[2];
   vtkNew<vtkOpenGLFramebufferObject> OcclusionTargets[2];
   vtkNew<vtkTextureObject> Occlusion[2][vtkDOLimits::MaximumNumberOfLineTargets];
   vtkNew<vtkTextureObject> Stack;
@@ -116,6 +139,7 @@ private:
   int Width = 0;
   int Height = 0;
   bool HasOcclusion = false;
+  bool HasFirstHit = false;
   int OcclusionFactor = 1;
   int OcclusionWidth = 0;
   int OcclusionHeight = 0;

@@ -282,6 +282,10 @@ std::string vtkDOShaderSource::Defines(const SliceFeatures& f)
   {
     d << "#define DOVR_OPEN_RAY_TEST\n";
   }
+  if (f.FirstHit)
+  {
+    d << "#define DOVR_FIRST_HIT\n";
+  }
   if (f.Bricks > 1)
   {
     d << "#define DOVR_BRICKS " << f.Bricks << "\n";
@@ -331,6 +335,7 @@ vtkDOShaderSource::Program vtkDOShaderSource::Build(const Request& request)
     { 'B', { 1, f.Bricks } },
     { 'L', { 0, f.LineDirections / vtkDOLimits::LineDirectionsPerTarget } },
     { 'O', { 0, f.KernelTaps > 0 ? f.StateTargets() + f.OcclusionStride : 1 } },
+    { 'H', { 1, f.FirstHit ? 2 : 1 } },
   };
   program.Fragment = ExpandRepeats(fs, ranges);
   program.Vertex = vtkDOSliceVS;
@@ -351,6 +356,7 @@ vtkDOShaderSource::Request vtkDOShaderSource::OcclusionRequest(const SliceFeatur
   f.Shade = false;
   f.ViewOcclusion = false;
   f.OpenRayTest = false;
+  f.FirstHit = false;
   f.NearField = 0; // a uniform of the update: how far behind its slabs lag
   for (VolumeFeatures& v : f.Volumes)
   {
@@ -369,7 +375,7 @@ vtkDOShaderSource::Request vtkDOShaderSource::EyeRequest(const SliceFeatures& fe
   f.OcclusionStride = 1;
   if (f.OpenRayTest)
   {
-    f.Occlusion = f.Shade = f.ViewOcclusion = false;
+    f.Occlusion = f.Shade = f.ViewOcclusion = f.FirstHit = false;
     for (VolumeFeatures& v : f.Volumes)
     {
       v.Preintegrated = false;

@@ -14,7 +14,7 @@
  *
  * which becomes one copy of the text per index, over a range set here from
  * vtkDOLimits (X is V: volumes, B: bricks after the first, L: line-state
- * targets, O: draw buffers). The sources come out final, with the version
+ * targets, O: draw buffers, H: the eye pass's first-hit output). The sources come out final, with the version
  * line and the fragment outputs VTK's shader cache would add, so what a test
  * hands to a GLSL validator is what the mapper compiles. No OpenGL needed.
  */
@@ -62,6 +62,8 @@ public:
     int NearField = 0;           // eye pass: slabs of full-resolution near field (0: none)
     int Blend = 0;               // vtkVolumeMapper's blend mode: composite, maximum ... isosurface
     int IsoValues = 0; // isosurface blend: how many values (1 to MaximumNumberOfIsoValues)
+    bool FirstHit =
+      false; // eye pass: also the depth of the ray's first opaque sample (RenderToImage)
 
     /// Whether some volume needs gradients for its classification.
     bool ClassifiesByGradient() const;

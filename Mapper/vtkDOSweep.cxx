@@ -48,6 +48,7 @@ bool vtkDOSweep::SelectFeatures(vtkVolumeProperty* property)
   f.OcclusionStride = s.OcclusionStride;
   f.PrefilteredExtinction = s.PrefilteredExtinction;
   f.NearField = s.Occlusion ? s.NearField : 0;
+  f.FirstHit = s.FirstHit;
   f.Shade = property->GetShade(0) != 0;
   f.Volumes.clear();
   for (const vtkDOVolumeInput* volume : *this->Volumes)
@@ -81,6 +82,11 @@ bool vtkDOSweep::BindTextures()
   vtkDOOcclusionBuffers* buffers = this->Buffers;
   std::vector<vtkTextureObject*>& textures = this->Textures;
   textures = { buffers->GetDepthTexture(), buffers->GetEyeTexture(0), buffers->GetEyeTexture(1) };
+  if (this->Frame.FirstHit)
+  {
+    textures.push_back(buffers->GetFirstHitTexture(0));
+    textures.push_back(buffers->GetFirstHitTexture(1));
+  }
   for (const vtkDOVolumeInput* volume : *this->Volumes)
   {
     volume->AddTextures(
@@ -405,6 +411,11 @@ void vtkDOSweep::RunEyePass(int first, int count)
   program->SetUniformi("sliceCount", count);
   program->SetUniformi(
     "previousEye", this->Buffers->GetEyeTexture(this->EyeRead)->GetTextureUnit());
+  if (this->Frame.FirstHit)
+  {
+    program->SetUniformi(
+      "previousHit", this->Buffers->GetFirstHitTexture(this->EyeRead)->GetTextureUnit());
+  }
   if (this->Features.NearField > 0)
   {
     const int stride = this->Frame.OcclusionStride;

@@ -76,6 +76,9 @@ public:
     /// The blend mode and what it needs (composite when null); any other
     /// mode runs no occlusion passes and one eye pass over all slices.
     const vtkDOBlendParameters* Blend = nullptr;
+    /// RenderToImage: the eye passes also record each ray's first sample
+    /// with opacity (the buffers need their first-hit targets).
+    bool FirstHit = false;
   };
 
   /**

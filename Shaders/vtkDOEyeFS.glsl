@@ -34,6 +34,14 @@ uniform int sliceCount;         // slices in this group
 uniform float terminationOpacity;
 uniform float jitterScale;      // 1: jittered slab offsets, 0: none
 
+#ifdef DOVR_FIRST_HIT
+// RenderToImage's depth image: the window depth of the ray's first sample
+// with opacity, carried from group to group (2: none yet).
+uniform sampler2D previousHit;
+bool hitFound = false;
+float hitSlice = 0.0; // in slices from the group's first
+#endif
+
 #ifdef DOVR_OCCLUSION
 uniform sampler3D visibilityStack;
 uniform vec2 stackScale; // fragment coordinate -> stack texture coordinate
@@ -383,6 +391,10 @@ vec4 compositeCrossings(vec4 eye, float a, float b, float ta, float tb, vec3 tex
     }
     vec4 tf = transferFunction0(vec4(v), isoComponent);
     vec3 color = tf.rgb;
+#ifdef DOVR_FIRST_HIT
+    hitSlice = hitFound || tf.a <= 0.0 ? hitSlice : tc;
+    hitFound = hitFound || tf.a > 0.0;
+#endif
 #ifdef DOVR_SHADE
 #ifdef DOVR_INDEPENDENT_0
     classShares0 = vec4(0.0);
@@ -569,6 +581,10 @@ vec4 compositeSlices(vec4 eye, int first, int last, float lo, float hi, vec3 tex
 #endif
       if (tf.a > 0.0 && j >= 0)
       {
+#ifdef DOVR_FIRST_HIT
+        hitSlice = hitFound ? hitSlice : 0.5 * (t0 + t1);
+        hitFound = true;
+#endif
         float alpha = oneMinusExp(depth);
         float emission = alpha; // without occlusion, the slab's own alpha
         vec3 color = tf.rgb;
@@ -623,6 +639,7 @@ void main()
     discard;
 #else
     gl_FragData[0] = eye;
+    //DOVR::Repeat<H> gl_FragData[@H@] = texelFetch(previousHit, pixel, 0);
     return;
 #endif
   }
@@ -665,4 +682,14 @@ void main()
 #else
   gl_FragData[0] = compositeSlices(eye, first, last, lo, hi, texStep, rayLength, offset, toViewer);
 #endif
+#ifdef DOVR_FIRST_HIT
+  float hit = texelFetch(previousHit, pixel, 0).r;
+  if (hit > 1.5 && hitFound)
+  {
+    float z = eyePosition.z + hitSlice * eyeStep.z;
+    vec4 dc = depthCoefficients;
+    hit = 0.5 * (dc.x * z + dc.y) / (dc.z * z + dc.w) + 0.5;
+  }
+#endif
+  //DOVR::Repeat<H> gl_FragData[@H@] = vec4(hit);
 }

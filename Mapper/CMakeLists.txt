@@ -41,8 +41,9 @@ vtk_module_add_module(DOVR::DirectionalOcclusion
   # statistics through GetLastRenderStatistic(name)).
   NOWRAP_HEADERS   vtkDOLimits.h vtkDORenderStatistics.h
   SOURCES          ${shader_sources} vtkDOTextures.cxx vtkDOBlendParameters.cxx
+                   vtkDORenderToImage.cxx
   PRIVATE_HEADERS  ${shader_headers} vtkDOTextures.h vtkDOBlendParameters.h vtkDOScalarNormalization.h vtkDOUniforms.h
-                   vtkDOUploadProgress.h)
+                   vtkDOUploadProgress.h vtkDORenderToImage.h)
 vtk_module_link(DOVR::DirectionalOcclusion PRIVATE glm::glm)
 vtk_module_compile_options(DOVR::DirectionalOcclusion PRIVATE ${DOVR_WARNING_FLAGS})
 # GetLastRenderStatistic(name): the statistics struct field by field, for Python.

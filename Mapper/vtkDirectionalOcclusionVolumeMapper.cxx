@@ -7,6 +7,7 @@
 #include "vtkDOEmptySpaceGrid.h"
 #include "vtkDOInputAdaptor.h"
 #include "vtkDOOcclusionBuffers.h"
+#include "vtkDORenderToImage.h"
 #include "vtkDOShaderPrograms.h"
 #include "vtkDOSliceGeometry.h"
 #include "vtkDOSweep.h"
@@ -133,6 +134,101 @@ vtkImageData* vtkDirectionalOcclusionVolumeMapper::GetFloatImage()
   return this->FloatImage;
 }
 
+void vtkDirectionalOcclusionVolumeMapper::SetDepthImageScalarType(int type)
+{
+  if (type != VTK_FLOAT && type != VTK_UNSIGNED_CHAR && type != VTK_UNSIGNED_SHORT)
+  {
+    vtkErrorMacro("Depth image scalar type "
+      << type
+      << " is not VTK_FLOAT, VTK_UNSIGNED_CHAR or "
+         "VTK_UNSIGNED_SHORT; it stays "
+      << vtkImageScalarTypeNameMacro(this->DepthImageScalarType) << ".");
+    return;
+  }
+  if (this->DepthImageScalarType != type)
+  {
+    this->DepthImageScalarType = type;
+    this->Modified();
+  }
+}
+
+void vtkDirectionalOcclusionVolumeMapper::SetDepthImageScalarTypeToUnsignedChar()
+{
+  this->SetDepthImageScalarType(VTK_UNSIGNED_CHAR);
+}
+
+void vtkDirectionalOcclusionVolumeMapper::SetDepthImageScalarTypeToUnsignedShort()
+{
+  this->SetDepthImageScalarType(VTK_UNSIGNED_SHORT);
+}
+
+void vtkDirectionalOcclusionVolumeMapper::SetDepthImageScalarTypeToFloat()
+{
+  this->SetDepthImageScalarType(VTK_FLOAT);
+}
+
+void vtkDirectionalOcclusionVolumeMapper::GetColorImage(vtkImageData* image)
+{
+  if (!image)
+  {
+    vtkErrorMacro("GetColorImage needs an image to fill, not nullptr.");
+    return;
+  }
+  if (!this->HasImages)
+  {
+    vtkErrorMacro("No colour image: render with RenderToImage on first.");
+    return;
+  }
+  image->DeepCopy(this->ColorImage);
+}
+
+void vtkDirectionalOcclusionVolumeMapper::GetDepthImage(vtkImageData* image)
+{
+  if (!image)
+  {
+    vtkErrorMacro("GetDepthImage needs an image to fill, not nullptr.");
+    return;
+  }
+  if (!this->HasImages)
+  {
+    vtkErrorMacro("No depth image: render with RenderToImage on first.");
+    return;
+  }
+  image->DeepCopy(this->DepthImage);
+}
+
+void vtkDirectionalOcclusionVolumeMapper::MakeImages(vtkRenderer* ren, int target)
+{
+  const int width = this->Buffers->GetWidth();
+  const int height = this->Buffers->GetHeight();
+  std::vector<float> rgba, hits, entries;
+  this->Buffers->ReadEye(target, rgba);
+  this->Buffers->ReadFirstHit(target, hits);
+  if (this->ClampDepthToBackface)
+  {
+    std::vector<float> scene;
+    this->Buffers->ReadSceneDepth(scene);
+    std::vector<vtkDORenderToImage::Box> boxes;
+    for (size_t port = 0; port < this->Inputs.size(); ++port)
+    {
+      vtkImageData* image =
+        vtkImageData::SafeDownCast(this->GetInputDataObject(static_cast<int>(port), 0));
+      vtkDORenderToImage::Box box;
+      image->GetBounds(box.Bounds.data());
+      box.DataToWorld = this->Inputs[port]->GetVolume()->GetMatrix();
+      boxes.push_back(box);
+    }
+    vtkMatrix4x4* worldToNdc = ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
+      ren->GetTiledAspectRatio(), -1.0, 1.0);
+    entries = vtkDORenderToImage::EntryDepths(worldToNdc, width, height, boxes,
+      this->ClippingPlanes, this->Statistics.SampleDistance, scene);
+  }
+  vtkDORenderToImage::MakeColorImage(rgba, width, height, this->ColorImage);
+  vtkDORenderToImage::MakeDepthImage(
+    hits, entries, width, height, this->DepthImageScalarType, this->DepthImage);
+  this->HasImages = true;
+}
+
 int vtkDirectionalOcclusionVolumeMapper::LineDirections() const
 {
   if (this->OcclusionMode != STRAIGHT_LINES)
@@ -218,7 +314,8 @@ bool vtkDirectionalOcclusionVolumeMapper::UpdateResources(
   return this->Buffers->Allocate(context, size[0], size[1], this->RunsOcclusionPasses(),
     occlusionFactor, this->StackDepth(size, occlusionFactor),
     std::max(1, lines / vtkDOLimits::LineDirectionsPerTarget),
-    lines > 0 ? vtkDOLimits::LineDirectionsPerTarget : 1, this->FrameNearField > 0 ? 2 : 1);
+    lines > 0 ? vtkDOLimits::LineDirectionsPerTarget : 1, this->FrameNearField > 0 ? 2 : 1,
+    this->RenderToImage != 0);
 }
 
 bool vtkDirectionalOcclusionVolumeMapper::UsesPreIntegration() const
@@ -716,9 +813,14 @@ void vtkDirectionalOcclusionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vo
   {
     this->ReadFloatImage(finalTarget);
   }
+  if (this->RenderToImage)
+  {
+    this->MakeImages(ren, finalTarget);
+  }
   state->PopFramebufferBindings();
 
-  if (visible)
+  // RenderToImage leaves the window as it was.
+  if (visible && !this->RenderToImage)
   {
     this->Composite(origin, geometry, finalTarget);
   }
@@ -786,6 +888,7 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(vtkRenderer* ren, vtkDOSliceGeome
   s.CroppingPlanes = this->CroppingRegionPlanes;
   s.CroppingFlags = this->CroppingRegionFlags;
   s.TextureUnits = this->Context->GetTextureUnitManager()->GetNumberOfTextureUnits();
+  s.FirstHit = this->RenderToImage != 0;
   // The slices some occupied block reaches: the others need no straight-line
   // occlusion update and, in groups, no eye pass.
   std::vector<unsigned char> occupied;
@@ -906,6 +1009,10 @@ void vtkDirectionalOcclusionVolumeMapper::PrintSelf(ostream& os, vtkIndent inden
   os << indent << "DirectionalOcclusion: " << this->DirectionalOcclusion << "\n";
   os << indent << "UseJittering: " << this->UseJittering << "\n";
   os << indent << "CaptureFloatImage: " << this->CaptureFloatImage << "\n";
+  os << indent << "RenderToImage: " << this->RenderToImage << "\n";
+  os << indent
+     << "DepthImageScalarType: " << vtkImageScalarTypeNameMacro(this->DepthImageScalarType) << "\n";
+  os << indent << "ClampDepthToBackface: " << this->ClampDepthToBackface << "\n";
   os << indent << "BrickMemoryLimit: " << this->BrickMemoryLimit << " MiB\n";
   os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
   os << indent << "TightSlicing: " << this->TightSlicing << "\n";

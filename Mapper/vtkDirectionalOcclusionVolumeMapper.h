@@ -295,6 +295,68 @@ public:
    */
   vtkImageData* GetFloatImage();
 
+  ///@{
+  /**
+   * vtkGPUVolumeRayCastMapper's RenderToImage: when on, a render draws
+   * nothing into the render window (the scene's depth is still read, so
+   * the volume stops at opaque geometry) and instead makes a colour and a
+   * depth image of the renderer's viewport, fetched with GetColorImage()
+   * and GetDepthImage(). Off by default. The images ignore the other props
+   * and the background, as VTK's: the colour image is the volume over a
+   * transparent white background. Each render with it on reads both
+   * images back, which stalls the pipeline.
+   */
+  vtkSetMacro(RenderToImage, vtkTypeBool);
+  vtkGetMacro(RenderToImage, vtkTypeBool);
+  vtkBooleanMacro(RenderToImage, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * The scalar type of the depth image: VTK_FLOAT (default), or
+   * VTK_UNSIGNED_CHAR or VTK_UNSIGNED_SHORT, the depth scaled to their
+   * whole range (as a normalised texture of that type holds it). Other
+   * types are refused with an error. Applies from the next render.
+   */
+  void SetDepthImageScalarType(int type);
+  vtkGetMacro(DepthImageScalarType, int);
+  void SetDepthImageScalarTypeToUnsignedChar();
+  void SetDepthImageScalarTypeToUnsignedShort();
+  void SetDepthImageScalarTypeToFloat();
+  ///@}
+
+  ///@{
+  /**
+   * RenderToImage: where no sample of a pixel's ray has opacity, the depth
+   * image holds 1 when off (default), or when on, where the ray meets the
+   * volume's box (in front of opaque geometry), the depth of its first
+   * sample there, SampleDistance behind the box's face toward the viewer
+   * (vtkOpenGLGPUVolumeRayCastMapper's shader records its first sample,
+   * though its documentation speaks of the back face).
+   */
+  vtkSetMacro(ClampDepthToBackface, vtkTypeBool);
+  vtkGetMacro(ClampDepthToBackface, vtkTypeBool);
+  vtkBooleanMacro(ClampDepthToBackface, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * The images of the last render with RenderToImage on, deep-copied into
+   * `image`: extent [0, width - 1] x [0, height - 1] x [0, 0] of the
+   * renderer's viewport in pixels, origin 0, spacing 1, rows bottom to top.
+   * GetColorImage: 4 unsigned chars a pixel, the premultiplied colour C and
+   * opacity A of the volume as C + (1 - A) (over white) and A.
+   * GetDepthImage: one component of DepthImageScalarType, the window depth
+   * (in [0, 1], as the depth buffer's) of the ray's first sample with
+   * opacity above 0 (composite: a slab's; isosurfaces: the first crossing
+   * with opacity; the projections and the slice record none), else as
+   * ClampDepthToBackface says. A null `image`, or no such render yet, is an
+   * error and leaves `image` as it is.
+   */
+  void GetColorImage(vtkImageData* image);
+  void GetDepthImage(vtkImageData* image);
+  ///@}
+
   /**
    * What the last render did: slices, passes, skipped work, the level of
    * detail, programs compiled, uploads and table builds so far (each
@@ -482,6 +544,9 @@ protected:
   int OcclusionMode = STRAIGHT_LINES;
   bool DirectionalOcclusion = true;
   bool CaptureFloatImage = false;
+  vtkTypeBool RenderToImage = 0;
+  int DepthImageScalarType = VTK_FLOAT;
+  vtkTypeBool ClampDepthToBackface = 0;
   bool UseJittering = true;
   int BrickMemoryLimit = 512;
   bool EmptySpaceSkipping = true;
@@ -536,6 +601,8 @@ private:
   // Draws the slices into the buffers; the eye buffer of the result, -1 on failure.
   int Sweep(vtkRenderer* ren, vtkDOSliceGeometry* geometry);
   void ReadFloatImage(int target);
+  // RenderToImage: ColorImage and DepthImage from eye buffer `target`.
+  void MakeImages(vtkRenderer* ren, int target);
   void Composite(const int origin[2], vtkDOSliceGeometry* geometry, int target);
   void FinishStatistics(double seconds);
   // Frees this mapper's OpenGL objects when `context` goes away (and those
@@ -552,6 +619,9 @@ private:
   vtkWeakPointer<vtkOpenGLRenderWindow> Context;
   unsigned long ContextObserver = 0;
   vtkNew<vtkImageData> FloatImage;
+  vtkNew<vtkImageData> ColorImage; // RenderToImage's, empty until its first render
+  vtkNew<vtkImageData> DepthImage;
+  bool HasImages = false;
   vtkSmartPointer<vtkImageData> MaskInput;
   vtkDORenderStatistics Statistics;
   double LastRenderSeconds = 0.0;

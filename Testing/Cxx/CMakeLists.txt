@@ -62,6 +62,7 @@ vtk_add_test_cxx(dovrCxxTests tests
   TestDOBlendModes.cxx
   TestDOCellAndGhostData.cxx
   TestDOUploadProgress.cxx
+  TestDORenderToImage.cxx
   ${dovr_reference_tests}
   ${dovr_viewer_tests})
 

@@ -5,9 +5,10 @@
 // (same volume, property and camera; jittering and automatic sample distances
 // off in both), compared in RGB, then rendered by ours with occlusion on.
 //
-// Usage: dovr-vtk-compat [table.md] [--images DIR]
+// Usage: dovr-vtk-compat [table.md] [--images DIR] [--scene NAME]
 // Prints one markdown table row per scene (and writes the table to table.md);
-// with --images, writes DIR/<scene>-vtk.png, -ours.png and -occlusion.png.
+// with --images, writes DIR/<scene>-vtk.png, -ours.png and -occlusion.png;
+// with --scene, renders only the scene of that name.
 // Exit status 1 if our mapper reports an error in any scene, or if a scene of
 // the "matching" list exceeds an RMSE of 0.02.
 #include "vtkActor.h"
@@ -19,8 +20,12 @@
 #include "vtkDataSetAttributes.h"
 #include "vtkDirectionalOcclusionVolumeMapper.h"
 #include "vtkFloatArray.h"
+#include "vtkImageActor.h"
 #include "vtkImageData.h"
+#include "vtkImageMapToColors.h"
+#include "vtkImageMapper3D.h"
 #include "vtkLight.h"
+#include "vtkLookupTable.h"
 #include "vtkNew.h"
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
 #include "vtkPNGWriter.h"
@@ -79,6 +84,10 @@ struct Stage
   int Height = 150;
   double Background[3] = { 0.1, 0.4, 0.2 };
   std::vector<vtkSmartPointer<vtkProp>> Props;
+  /// Set: makes the picture to compare instead of a plain render of the
+  /// window, with the volume's mapper as it is (vtkGPUVolumeRayCastMapper's
+  /// or ours); it must leave the renderer and camera as it found them.
+  std::function<std::vector<float>(vtkRenderWindow*, vtkRenderer*, vtkVolume*)> Picture;
 };
 
 struct SceneInfo
@@ -799,6 +808,72 @@ void CompositeBinaryMask1(Stage& s)
   s.Background[0] = s.Background[1] = s.Background[2] = 0.0;
 }
 
+std::vector<float> RenderRGB(vtkRenderWindow* window);
+
+/// TestGPURayCastRenderDepthToImage2's picture: the mapper renders to
+/// images (ClampDepthToBackface on), and its depth image is shown through a
+/// grey lookup table on an image actor, the volume removed, the camera reset.
+std::vector<float> DepthImagePicture(
+  vtkRenderWindow* window, vtkRenderer* renderer, vtkVolume* volume)
+{
+  auto* gpu = vtkGPUVolumeRayCastMapper::SafeDownCast(volume->GetMapper());
+  auto* ours = vtkDirectionalOcclusionVolumeMapper::SafeDownCast(volume->GetMapper());
+  vtkNew<vtkCamera> camera;
+  camera->DeepCopy(renderer->GetActiveCamera());
+  vtkNew<vtkImageData> image;
+  if (gpu)
+  {
+    gpu->RenderToImageOn();
+    gpu->SetClampDepthToBackface(1);
+    window->Render();
+    gpu->GetColorImage(image);
+    gpu->GetDepthImage(image);
+  }
+  else
+  {
+    ours->RenderToImageOn();
+    ours->SetClampDepthToBackface(1);
+    window->Render();
+    ours->GetColorImage(image);
+    ours->GetDepthImage(image);
+  }
+  vtkNew<vtkLookupTable> grey;
+  grey->SetRange(0.0, 1.0);
+  grey->SetValueRange(0.0, 1.0);
+  grey->SetSaturationRange(0.0, 0.0);
+  grey->SetRampToLinear();
+  grey->Build();
+  vtkNew<vtkImageMapToColors> colors;
+  colors->SetInputData(image);
+  colors->SetLookupTable(grey);
+  vtkNew<vtkImageActor> actor;
+  actor->GetMapper()->SetInputConnection(colors->GetOutputPort());
+  renderer->AddActor(actor);
+  renderer->RemoveVolume(volume);
+  renderer->ResetCamera();
+  const std::vector<float> rgb = RenderRGB(window);
+  renderer->RemoveActor(actor);
+  renderer->AddVolume(volume);
+  renderer->GetActiveCamera()->DeepCopy(camera);
+  return rgb;
+}
+
+void RenderDepthToImage2(Stage& s)
+{
+  s.Input = Wavelet(-10, 10, -10, 10, -10, 10);
+  s.Property->SetColor(Colors({ { 37.35310363769531, 0.231373, 0.298039, 0.752941 },
+    { 157.0909652709961, 0.865003, 0.865003, 0.865003 },
+    { 276.8288269042969, 0.705882, 0.0156863, 0.14902 } }));
+  const double low = 37.3, high = 276.8;
+  s.Property->SetScalarOpacity(Ramp({ { 0.5 * (low + high), 0.0 }, { high, 0.4 } }));
+  s.Property->ShadeOn();
+  s.Property->SetInterpolationTypeToLinear();
+  s.Width = 401; // odd and not a power of two, as VTK's
+  s.Height = 399;
+  s.Background[0] = s.Background[1] = s.Background[2] = 0.0;
+  s.Picture = DepthImagePicture;
+}
+
 // The scenes in VTK's order (the list of the brief); those that need an API
 // our mapper lacks name it and are not rendered.
 const SceneInfo Scenes[] = {
@@ -824,7 +899,7 @@ const SceneInfo Scenes[] = {
   { "CompositeBinaryMask1", CompositeBinaryMask1, nullptr },
   { "LabelMap1Label", nullptr,
     "needs a label-map mask (LABEL_MAP_MASK is refused): not substitutable yet" },
-  { "RenderDepthToImage2", nullptr, "needs RenderToImage: not substitutable yet" },
+  { "RenderDepthToImage2", RenderDepthToImage2, nullptr },
   { "ComputeNormalFromOpacity", ComputeNormalFromOpacity, nullptr },
   { "IndependentComponentsLightParameters", IndependentComponentsLightParameters, nullptr },
   { "MapperBenchmark", MapperBenchmark, nullptr },
@@ -851,6 +926,7 @@ const std::set<std::string> Matching = {
   "TwoComponentsDependentGradient",
   "VolumePlane",
   "MapperBenchmark",
+  "RenderDepthToImage2",
   "VolumeGhostArrays",
   "VolumeGhostArraysCellData",
   "VolumeUniformGridBlanking",
@@ -1001,13 +1077,17 @@ double SmallestSpacing(vtkImageData* image)
 
 int main(int argc, char* argv[])
 {
-  std::string tableFile, imageDir;
+  std::string tableFile, imageDir, only;
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
     if (arg == "--images" && i + 1 < argc)
     {
       imageDir = argv[++i];
+    }
+    else if (arg == "--scene" && i + 1 < argc)
+    {
+      only = argv[++i];
     }
     else
     {
@@ -1027,6 +1107,10 @@ int main(int argc, char* argv[])
   int failures = 0;
   for (const SceneInfo& info : Scenes)
   {
+    if (!only.empty() && only != info.Name)
+    {
+      continue;
+    }
     std::ostringstream row;
     if (info.Missing)
     {
@@ -1090,7 +1174,9 @@ int main(int argc, char* argv[])
     {
       renderer->ResetCamera();
     }
-    const std::vector<float> vtk = RenderRGB(window);
+    auto picture = [&]()
+    { return s.Picture ? s.Picture(window, renderer, volume) : RenderRGB(window); };
+    const std::vector<float> vtk = picture();
 
     volume->SetMapper(ours);
     // VTK's tests render only where the mapper says it can.
@@ -1099,14 +1185,14 @@ int main(int argc, char* argv[])
     int errors = 0, warnings = 0, occludedErrors = 0;
     {
       EventCounter events(ours);
-      plain = RenderRGB(window);
+      plain = picture();
       errors = events.Errors;
       warnings = events.Warnings;
     }
     {
       EventCounter events(ours);
       ours->DirectionalOcclusionOn();
-      const std::vector<float> occluded = RenderRGB(window);
+      const std::vector<float> occluded = picture();
       if (!imageDir.empty())
       {
         const std::string base = imageDir + "/" + FileName(info.Name);
@@ -1123,9 +1209,9 @@ int main(int argc, char* argv[])
     ours->DirectionalOcclusionOff();
     ours->SetSampleDistance(0.5 * sampleDistance);
     ray->SetSampleDistance(static_cast<float>(0.5 * sampleDistance));
-    const std::vector<float> oursFine = RenderRGB(window);
+    const std::vector<float> oursFine = picture();
     volume->SetMapper(ray);
-    const double fineRMSE = Compare(oursFine, RenderRGB(window)).RMSE;
+    const double fineRMSE = Compare(oursFine, picture()).RMSE;
     const bool matching = Matching.count(info.Name) > 0;
     std::string status = matching ? "matching" : "differs";
     if (errors + occludedErrors > 0)

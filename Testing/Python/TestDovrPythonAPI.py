@@ -55,7 +55,8 @@ def main():
 
     public, protected = public_section(strip_comments(open(mapper_header).read()))
     defaults = {name: value for _, name, value in
-                re.findall(r"^\s*(int|double|float|bool)\s+(\w+)\s*=\s*([^;]+);", protected, re.M)}
+                re.findall(r"^\s*(int|double|float|bool|vtkTypeBool)\s+(\w+)\s*=\s*([^;]+);",
+                           protected, re.M)}
 
     settings = {}  # name -> (type, low, high)
     for name, kind, low, high in re.findall(
@@ -66,8 +67,11 @@ def main():
     getters = dict(re.findall(r"vtkGetMacro\(\s*(\w+)\s*,\s*(\w+)\s*\)", public))
     booleans = set(re.findall(r"vtkBooleanMacro\(\s*(\w+)\s*,", public))
     check(len(settings) >= 20, "only %d settings found in %s" % (len(settings), mapper_header))
-    check(set(settings) == set(getters), "settings without a getter or the reverse: %s"
-          % sorted(set(settings) ^ set(getters)))
+    # Getters whose setter is a plain method (it validates), checked below.
+    plain_setters = {"DepthImageScalarType"}
+    check(set(settings) == set(getters) - plain_setters,
+          "settings without a getter or the reverse: %s"
+          % sorted(set(settings) ^ (set(getters) - plain_setters)))
 
     mapper = M()
     for name, (kind, low, high) in sorted(settings.items()):
@@ -75,7 +79,8 @@ def main():
         if setter is None or getter is None:
             check(False, "%s: Set%s/Get%s missing in Python" % (name, name, name))
             continue
-        cast = {"int": int, "double": float, "float": float, "bool": bool}.get(kind)
+        cast = {"int": int, "double": float, "float": float, "bool": bool,
+                "vtkTypeBool": bool}.get(kind)
         if cast is None:
             check(False, "%s: no check for type %s" % (name, kind))
             continue
@@ -88,7 +93,7 @@ def main():
                   "%s: default %r, header says %r" % (name, getter(), expected))
         else:
             check(False, "%s: no default in the header's protected section" % name)
-        if kind == "bool":
+        if kind in ("bool", "vtkTypeBool"):
             for value in (True, False, True):
                 setter(value)
                 check(bool(getter()) == value, "%s: set %r, got %r" % (name, value, getter()))
@@ -109,11 +114,14 @@ def main():
 
     # The plain methods of the public section: each needs a check below.
     plain = set(re.findall(r"\b((?:Set|Get)\w+)\s*\(", public))
-    plain -= {"Set" + n for n in settings} | {"Get" + n for n in settings}
+    plain -= {"Set" + n for n in settings} | {"Get" + n for n in getters}
     checked = {"SetOcclusionModeToDiskBlur", "SetOcclusionModeToStraightLines",
                "GetFloatImage", "GetLastRenderStatistic", "GetNumberOfLastRenderStatistics",
                "GetLastRenderStatisticName", "GetBoundsFromPort", "SetMaskInput",
-               "GetMaskInput", "SetMaskTypeToBinary", "SetMaskTypeToLabelMap"}
+               "GetMaskInput", "SetMaskTypeToBinary", "SetMaskTypeToLabelMap",
+               "SetDepthImageScalarType", "SetDepthImageScalarTypeToUnsignedChar",
+               "SetDepthImageScalarTypeToUnsignedShort", "SetDepthImageScalarTypeToFloat",
+               "GetColorImage", "GetDepthImage"}
     cxx_only = {"GetLastRenderStatistics"}  # the struct; Python has GetLastRenderStatistic
     check(plain <= checked | cxx_only, "no Python check for %s" % sorted(plain - checked - cxx_only))
     for name in sorted(plain & checked):
@@ -132,6 +140,29 @@ def main():
     check(mapper.GetMaskInput() is mask, "SetMaskInput/GetMaskInput")
     mapper.SetMaskInput(None)
     check(mapper.GetMaskInput() is None, "SetMaskInput(None)")
+    from vtkmodules.vtkCommonCore import VTK_DOUBLE, VTK_FLOAT, VTK_UNSIGNED_CHAR, VTK_UNSIGNED_SHORT
+    check(mapper.GetDepthImageScalarType() == VTK_FLOAT, "DepthImageScalarType: default float")
+    mapper.SetDepthImageScalarTypeToUnsignedChar()
+    check(mapper.GetDepthImageScalarType() == VTK_UNSIGNED_CHAR, "SetDepthImageScalarTypeToUnsignedChar")
+    mapper.SetDepthImageScalarTypeToUnsignedShort()
+    check(mapper.GetDepthImageScalarType() == VTK_UNSIGNED_SHORT,
+          "SetDepthImageScalarTypeToUnsignedShort")
+    mapper.SetDepthImageScalarTypeToFloat()
+    check(mapper.GetDepthImageScalarType() == VTK_FLOAT, "SetDepthImageScalarTypeToFloat")
+    type_errors = []
+    tag = mapper.AddObserver(vtkCommand.ErrorEvent, lambda *_: type_errors.append(1))
+    mapper.SetDepthImageScalarType(VTK_DOUBLE)
+    check(mapper.GetDepthImageScalarType() == VTK_FLOAT and len(type_errors) == 1,
+          "SetDepthImageScalarType(VTK_DOUBLE): refused with an error")
+    mapper.SetDepthImageScalarType(VTK_UNSIGNED_SHORT)
+    check(mapper.GetDepthImageScalarType() == VTK_UNSIGNED_SHORT, "SetDepthImageScalarType")
+    mapper.SetDepthImageScalarTypeToFloat()
+    before = vtkImageData()
+    mapper.GetColorImage(before)
+    mapper.GetDepthImage(before)
+    check(len(type_errors) == 3 and before.GetNumberOfPoints() == 0,
+          "GetColorImage/GetDepthImage before a RenderToImage render: errors, image untouched")
+    mapper.RemoveObserver(tag)
 
     # Statistics: the names are the struct's fields, in order.
     fields = re.findall(r"^\s*(?:int|double|bool)\s+(\w+)\s*=",
@@ -199,6 +230,19 @@ def main():
     window.Render()
     check(mapper.GetLastRenderStatistic("OcclusionPasses") == 0,
           "occlusion off: no occlusion passes")
+    mapper.RenderToImageOn()
+    window.Render()
+    colour_image, depth_image = vtkImageData(), vtkImageData()
+    mapper.GetColorImage(colour_image)
+    mapper.GetDepthImage(depth_image)
+    check(not errors and colour_image.GetDimensions() == (48, 40, 1) and
+          colour_image.GetNumberOfScalarComponents() == 4 and
+          depth_image.GetDimensions() == (48, 40, 1) and
+          depth_image.GetNumberOfScalarComponents() == 1 and
+          0.0 < depth_image.GetScalarRange()[0] < 1.0 == depth_image.GetScalarRange()[1],
+          "GetColorImage/GetDepthImage after a RenderToImage render: 48x40, RGBA and depth %s"
+          % (depth_image.GetScalarRange(),))
+    mapper.RenderToImageOff()
 
     # The multi-volume.
     multi = vtkDirectionalOcclusionMultiVolume()

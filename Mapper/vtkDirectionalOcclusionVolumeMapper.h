@@ -48,6 +48,11 @@
  * ignore DirectionalOcclusion. Empty-space skipping stays on where a
  * transparent sample changes nothing (composite, additive, isosurfaces,
  * slice) and is off for maximum, minimum and average, where it counts.
+ * With RenderToImage on (vtkGPUVolumeRayCastMapper's API) a render leaves
+ * the window alone and makes a colour and a depth image of the viewport
+ * instead (GetColorImage, GetDepthImage, ClampDepthToBackface,
+ * DepthImageScalarType); the depth takes one more eye-buffer target, made
+ * only then.
  * The mapper does not take part in the renderer's depth peeling of volumes
  * (UseDepthPeelingForVolumes with translucent geometry in the scene): there it
  * draws nothing and warns once; with that option off, the volume is drawn

@@ -279,6 +279,28 @@ int main(int argc, char* argv[])
     ok = ok && out.Add(f);
   }
 
+  // RenderToImage's first-hit output in every blend mode, with the eye
+  // pass's occlusion variants, near field and pre-integration.
+  for (int blend = vtkDOLimits::CompositeBlend; blend <= vtkDOLimits::SliceBlend; ++blend)
+  {
+    for (int bits = 0; bits < 8; ++bits)
+    {
+      const bool composite = blend == vtkDOLimits::CompositeBlend;
+      const bool occludes = composite || blend == vtkDOLimits::IsoSurfaceBlend;
+      Features f = Base((bits & 1) != 0);
+      f.FirstHit = true;
+      f.Blend = blend;
+      f.IsoValues = blend == vtkDOLimits::IsoSurfaceBlend ? 3 : 0;
+      f.Volumes.front().GradientOpacity = f.Volumes.front().GradientOpacity && composite;
+      f.Occlusion = occludes && (bits & 2) == 0;
+      f.ViewOcclusion = occludes && !f.Occlusion && (bits & 4) != 0;
+      f.PrefilteredExtinction = f.PrefilteredExtinction && composite && f.Occlusion;
+      f.NearField = composite && f.Occlusion && (bits & 4) != 0 ? f.OcclusionStride : 0;
+      f.Volumes.front().Preintegrated = composite && (bits & 5) == 4; // one plain component
+      ok = ok && out.Add(f);
+    }
+  }
+
   // A fixed-seed sample of whole feature sets.
   std::mt19937 random(20261218);
   auto chance = [&random]() { return std::uniform_int_distribution<int>(0, 1)(random) == 1; };

@@ -202,6 +202,9 @@ void vtkDirectionalOcclusionVolumeMapper::MakeImages(vtkRenderer* ren, int targe
   const int width = this->Buffers->GetWidth();
   const int height = this->Buffers->GetHeight();
   std::vector<float> rgba, hits, entries;
+  vtkOpenGLState* state = this->Context->GetState();
+  int packAlignment = 4;
+  state->vtkglGetIntegerv(GL_PACK_ALIGNMENT, &packAlignment);
   this->Buffers->ReadEye(target, rgba);
   this->Buffers->ReadFirstHit(target, hits);
   if (this->ClampDepthToBackface)
@@ -223,6 +226,7 @@ void vtkDirectionalOcclusionVolumeMapper::MakeImages(vtkRenderer* ren, int targe
     entries = vtkDORenderToImage::EntryDepths(worldToNdc, width, height, boxes,
       this->ClippingPlanes, this->Statistics.SampleDistance, scene);
   }
+  state->vtkglPixelStorei(GL_PACK_ALIGNMENT, packAlignment);
   vtkDORenderToImage::MakeColorImage(rgba, width, height, this->ColorImage);
   vtkDORenderToImage::MakeDepthImage(
     hits, entries, width, height, this->DepthImageScalarType, this->DepthImage);

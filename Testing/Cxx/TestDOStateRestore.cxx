@@ -87,14 +87,23 @@ int TestDOStateRestore(int, char*[])
   const std::vector<float> alone = afterVolume();
   scene.Volume->VisibilityOn();
   const std::vector<float> after = afterVolume();
+  const int slices = scene.Mapper->GetLastRenderStatistics().NumberOfSlices;
+  // RenderToImage, with its read-backs, leaks nothing either.
+  scene.Mapper->RenderToImageOn();
+  scene.Mapper->ClampDepthToBackfaceOn();
+  const std::vector<float> toImage = afterVolume();
   scene.Window->RemoveRenderer(right);
-  if (scene.Mapper->GetLastRenderStatistics().NumberOfSlices == 0)
+  if (slices == 0 || scene.Mapper->GetLastRenderStatistics().NumberOfSlices == 0)
   {
     return dovrTest::Fail("the volume was not drawn");
   }
   if (alone != after)
   {
     return dovrTest::Fail("what was drawn after the volume changed: GL state leaked");
+  }
+  if (alone != toImage)
+  {
+    return dovrTest::Fail("what was drawn after the volume changed with RenderToImage");
   }
   return EXIT_SUCCESS;
 }

@@ -4,6 +4,7 @@ set(private_classes
   vtkDOEmptySpaceGrid
   vtkDOExtinctionVolume
   vtkDOInputAdaptor
+  vtkDOLabelMap
   vtkDOOcclusionBuffers
   vtkDOShaderPrograms
   vtkDOShaderSource

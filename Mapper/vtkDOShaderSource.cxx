@@ -89,7 +89,8 @@ int Finalize(std::string& vertex, std::string& fragment)
 bool vtkDOShaderSource::SliceFeatures::ClassifiesByGradient() const
 {
   return std::any_of(this->Volumes.begin(), this->Volumes.end(),
-    [](const VolumeFeatures& f) { return f.GradientOpacity || f.TransferFunction2D; });
+    [](const VolumeFeatures& f)
+    { return f.GradientOpacity || f.TransferFunction2D || f.LabelGradientOpacity; });
 }
 
 int vtkDOShaderSource::SliceFeatures::StateTargets() const
@@ -116,6 +117,14 @@ std::string vtkDOShaderSource::Check(const SliceFeatures& f)
     {
       return "pre-integration needs one volume of one component with a 1D transfer function "
              "and no gradient opacity";
+    }
+    if ((v.LabelMap || v.LabelGradientOpacity) &&
+      (v.Components != 1 || v.TransferFunction2D || v.Preintegrated ||
+        f.Blend != vtkDOLimits::CompositeBlend || f.PrefilteredExtinction ||
+        (v.LabelGradientOpacity && !v.LabelMap)))
+    {
+      return "label maps need one component, a 1D transfer function, the composite blend, no "
+             "pre-integration and no prefiltered extinction";
     }
   }
   if (f.Bricks < 1 || f.Bricks > vtkDOLimits::MaximumNumberOfBricks)
@@ -229,6 +238,14 @@ std::string vtkDOShaderSource::Defines(const SliceFeatures& f)
     if (volume.Preintegrated)
     {
       d << "#define DOVR_PREINTEGRATED_" << v << "\n";
+    }
+    if (volume.LabelMap)
+    {
+      d << "#define DOVR_LABEL_MAP_" << v << "\n";
+    }
+    if (volume.LabelGradientOpacity)
+    {
+      d << "#define DOVR_LABEL_GRADIENT_OPACITY_" << v << "\n";
     }
   }
   if (f.Shade || f.ClassifiesByGradient())

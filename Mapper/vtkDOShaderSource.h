@@ -37,7 +37,9 @@ public:
     bool Independent = false; // components classified apart
     bool GradientOpacity = false;
     bool TransferFunction2D = false;
-    bool Preintegrated = false; // slabs classified from the scalars at both ends
+    bool Preintegrated = false;        // slabs classified from the scalars at both ends
+    bool LabelMap = false;             // a label-map mask selects per voxel its label's functions
+    bool LabelGradientOpacity = false; // some label has a gradient opacity function
   };
 
   /// What one pass program must do. Projection and jittering are uniforms

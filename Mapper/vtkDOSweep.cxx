@@ -55,7 +55,8 @@ bool vtkDOSweep::SelectFeatures(vtkVolumeProperty* property)
     f.Volumes.push_back(volume->GetFeatures());
   }
   f.Volumes.front().Preintegrated = s.Preintegration && this->Volumes->size() == 1 &&
-    this->Volumes->front()->GetTables()->SupportsPreintegration();
+    this->Volumes->front()->GetTables()->SupportsPreintegration() &&
+    !f.Volumes.front().LabelMap; // the slab table knows one set of functions
   this->Statistics->PreIntegrated = f.Volumes.front().Preintegrated;
   f.ClipPlanes = static_cast<int>(this->ClipPlanes.size() / 4);
   f.Cropping = s.Cropping;

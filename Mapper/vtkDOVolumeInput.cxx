@@ -2,6 +2,7 @@
 
 #include "vtkDOEmptySpaceGrid.h"
 #include "vtkDOExtinctionVolume.h"
+#include "vtkDOLabelMap.h"
 #include "vtkDOSliceGeometry.h"
 #include "vtkDOTransferFunctionTables.h"
 #include "vtkDOUniforms.h"
@@ -34,6 +35,36 @@ void vtkDOVolumeInput::SetInput(
   this->Image = image;
   this->Scalars = scalars;
   this->Volume = volume;
+}
+
+void vtkDOVolumeInput::SetLabelMap(vtkImageData* labels, float blendFactor)
+{
+  this->Labels = labels;
+  this->LabelBlendFactor = blendFactor;
+}
+
+bool vtkDOVolumeInput::UsesLabelMap() const
+{
+  return this->Labels && this->LabelBlendFactor > 0.0f &&
+    vtkDOLabelMap::HasLabelFunctions(this->Volume->GetProperty());
+}
+
+double vtkDOVolumeInput::LabelSampleDistance() const
+{
+  vtkNew<vtkMatrix4x4> indexToWorld;
+  vtkMatrix4x4::Multiply4x4(
+    this->Volume->GetMatrix(), this->Image->GetIndexToPhysicalMatrix(), indexToWorld);
+  double smallest = VTK_DOUBLE_MAX;
+  for (int a = 0; a < 3; ++a)
+  {
+    double length = 0.0;
+    for (int r = 0; r < 3; ++r)
+    {
+      length += indexToWorld->GetElement(r, a) * indexToWorld->GetElement(r, a);
+    }
+    smallest = std::min(smallest, std::sqrt(length));
+  }
+  return smallest > 0.0 && smallest < VTK_DOUBLE_MAX ? smallest : 1.0;
 }
 
 vtkMTimeType vtkDOVolumeInput::DataTime() const
@@ -93,9 +124,39 @@ bool vtkDOVolumeInput::Update(vtkOpenGLRenderWindow* context, double brickLimitB
   {
     ranges.push_back({ this->Texture->GetScalarRange(c)[0], this->Texture->GetScalarRange(c)[1] });
   }
+  // Where a label's functions show what the main ones hide, blocks are
+  // occupied too: the channel takes the larger opacity of both.
+  const bool labelled = this->UsesLabelMap();
+  std::vector<vtkDOTransferFunctionTables::OpacityChannel> channels =
+    this->Tables->GetOpacityChannels();
+  vtkMTimeType opacityTime = this->Tables->GetBuildTime();
+  if (labelled)
+  {
+    if (!this->LabelMap->Update(context, this->Labels, property, this->Texture, error))
+    {
+      return false;
+    }
+    const std::vector<float>& labelOpacity = this->LabelMap->GetMaximumOpacity();
+    std::vector<float>& values = channels.front().Values;
+    const double last = vtkDOLabelMap::Entries - 1.0;
+    for (size_t i = 0; i < values.size(); ++i)
+    {
+      // The label entries either side of this one's scalar.
+      const double t = values.size() > 1 ? i * last / (values.size() - 1.0) : 0.0;
+      const float label = std::max(labelOpacity[static_cast<size_t>(std::floor(t))],
+        labelOpacity[static_cast<size_t>(std::ceil(t))]);
+      values[i] = std::max(values[i], label);
+    }
+    opacityTime = std::max(opacityTime, this->LabelMap->GetBuildTime());
+  }
+  if (labelled != this->LabelMapInGrid)
+  {
+    this->LabelMapToggled.Modified();
+    this->LabelMapInGrid = labelled;
+  }
+  opacityTime = std::max(opacityTime, this->LabelMapToggled.GetMTime());
   if (!this->EmptySpace->Update(context, this->Scalars, this->Texture->GetDimensions(),
-        this->DataTime(), ranges, this->Tables->GetOpacityChannels(), this->Tables->GetBuildTime(),
-        progress))
+        this->DataTime(), ranges, channels, opacityTime, progress))
   {
     return false;
   }
@@ -107,7 +168,7 @@ bool vtkDOVolumeInput::SupportsPrefilteredExtinction(
 {
   // The block means are of one opacity.
   if (this->Tables->GetUsesGradientOpacity() || this->Tables->GetUsesTransferFunction2D() ||
-    this->Texture->GetNumberOfComponents() != 1)
+    this->Texture->GetNumberOfComponents() != 1 || this->UsesLabelMap())
   {
     return false;
   }
@@ -144,6 +205,8 @@ vtkDOShaderSource::VolumeFeatures vtkDOVolumeInput::GetFeatures() const
   f.Independent = this->Tables->GetNumberOfClasses() > 1;
   f.GradientOpacity = this->Tables->GetUsesGradientOpacity();
   f.TransferFunction2D = this->Tables->GetUsesTransferFunction2D();
+  f.LabelMap = this->UsesLabelMap();
+  f.LabelGradientOpacity = f.LabelMap && this->LabelMap->GetUsesGradientOpacity();
   return f;
 }
 
@@ -168,6 +231,12 @@ void vtkDOVolumeInput::AddTextures(
   if (preintegrated)
   {
     textures.push_back(this->Tables->GetPreintegratedTexture());
+  }
+  if (this->UsesLabelMap())
+  {
+    textures.push_back(this->LabelMap->GetLabelTexture());
+    textures.push_back(this->LabelMap->GetTableTexture());
+    textures.push_back(this->LabelMap->GetGradientOpacityTexture());
   }
 }
 
@@ -355,6 +424,36 @@ void vtkDOVolumeInput::SetClassificationUniforms(
   }
 }
 
+void vtkDOVolumeInput::SetLabelMapUniforms(
+  vtkShaderProgram* program, const glm::dmat3& gradientToWorld) const
+{
+  const int v = this->Index;
+  vtkDOLabelMap* labels = this->LabelMap;
+  program->SetUniformi(
+    Indexed("labelTexture", v).c_str(), labels->GetLabelTexture()->GetTextureUnit());
+  program->SetUniformf(Indexed("labelTextureScale", v).c_str(), labels->GetLabelTextureScale());
+  program->SetUniformi(
+    Indexed("labelTable", v).c_str(), labels->GetTableTexture()->GetTextureUnit());
+  program->SetUniformf(
+    Indexed("labelRows", v).c_str(), static_cast<float>(labels->GetNumberOfRows()));
+  float scale, shift;
+  labels->GetNormalizedScalarToTexture(scale, shift);
+  const float toTable[2] = { scale, shift };
+  program->SetUniform2f(Indexed("labelScalarToTable", v).c_str(), toTable);
+  program->SetUniformf(
+    Indexed("labelSampleDistance", v).c_str(), static_cast<float>(this->LabelSampleDistance()));
+  program->SetUniformf(Indexed("labelBlend", v).c_str(), this->LabelBlendFactor);
+  if (labels->GetUsesGradientOpacity())
+  {
+    program->SetUniformi(Indexed("labelGradientTable", v).c_str(),
+      labels->GetGradientOpacityTexture()->GetTextureUnit());
+    labels->GetGradientToTexture(scale, shift);
+    const float toGradient[2] = { scale, shift };
+    program->SetUniform2f(Indexed("labelGradientToTable", v).c_str(), toGradient);
+    vtkDOUniforms::SetMat3(program, Indexed("labelGradientToWorld", v).c_str(), gradientToWorld);
+  }
+}
+
 void vtkDOVolumeInput::SetUniforms(vtkShaderProgram* program, vtkDOSliceGeometry* geometry,
   const vtkDOVolumeInput* frame, bool multiple, bool gradient, bool prefiltered,
   bool preintegrated) const
@@ -387,6 +486,10 @@ void vtkDOVolumeInput::SetUniforms(vtkShaderProgram* program, vtkDOSliceGeometry
     this->SetPlacementUniforms(program, frame, gradientToWorld);
   }
   this->SetClassificationUniforms(program, gradientToWorld, gradient);
+  if (this->UsesLabelMap())
+  {
+    this->SetLabelMapUniforms(program, gradientToWorld);
+  }
   if (prefiltered)
   {
     program->SetUniformi(
@@ -421,6 +524,7 @@ void vtkDOVolumeInput::ReleaseGraphicsResources(vtkWindow* window)
   this->Tables->ReleaseGraphicsResources(window);
   this->EmptySpace->ReleaseGraphicsResources(window);
   this->Extinction->ReleaseGraphicsResources(window);
+  this->LabelMap->ReleaseGraphicsResources(window);
 }
 
 void vtkDOVolumeInput::PrintSelf(ostream& os, vtkIndent indent)
@@ -432,4 +536,7 @@ void vtkDOVolumeInput::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Bricks: " << this->Texture->GetNumberOfBricks() << "\n";
   os << indent << "Uploads: " << this->Texture->GetUploadCount() << "\n";
   os << indent << "TableBuilds: " << this->Tables->GetBuildCount() << "\n";
+  os << indent << "Labels: " << this->Labels << "\n";
+  os << indent << "LabelBlendFactor: " << this->LabelBlendFactor << "\n";
+  os << indent << "UsesLabelMap: " << (this->Volume && this->UsesLabelMap()) << "\n";
 }

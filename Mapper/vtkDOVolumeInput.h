@@ -18,6 +18,7 @@
 #include "vtkDOShaderSource.h"              // for VolumeFeatures
 #include "vtkNew.h"                         // for vtkNew
 #include "vtkObject.h"
+#include "vtkTimeStamp.h" // for vtkTimeStamp
 
 #include <glm/glm.hpp> // for glm::dmat4
 
@@ -28,6 +29,7 @@
 class vtkDataArray;
 class vtkDOEmptySpaceGrid;
 class vtkDOExtinctionVolume;
+class vtkDOLabelMap;
 class vtkDOSliceGeometry;
 class vtkDOTransferFunctionTables;
 class vtkDOUploadProgress;
@@ -50,6 +52,16 @@ public:
   void SetInput(int index, vtkImageData* image, vtkDataArray* scalars, vtkVolume* volume);
   vtkImageData* GetImage() const { return this->Image; }
   vtkVolume* GetVolume() const { return this->Volume; }
+
+  /**
+   * A label-map mask on this volume's grid (vtkDOLabelMap), or null, and
+   * vtkGPUVolumeRayCastMapper's MaskBlendFactor. It takes part where the
+   * factor is above 0 and the property gives some label a function.
+   */
+  void SetLabelMap(vtkImageData* labels, float blendFactor);
+
+  /// Whether this frame classifies by the label map.
+  bool UsesLabelMap() const;
 
   /**
    * Uploads the volume and rebuilds the tables and the empty-space grid,
@@ -111,6 +123,7 @@ public:
 
   vtkDOVolumeTexture* GetTexture() { return this->Texture; }
   vtkDOTransferFunctionTables* GetTables() { return this->Tables; }
+  vtkDOLabelMap* GetLabelMap() { return this->LabelMap; }
   vtkDOEmptySpaceGrid* GetEmptySpace() { return this->EmptySpace; }
   int GetNumberOfUploads() const;
   int GetNumberOfTableBuilds() const;
@@ -131,6 +144,10 @@ private:
   void SetClassificationUniforms(
     vtkShaderProgram* program, const glm::dmat3& gradientToWorld, bool gradient) const;
   vtkMTimeType DataTime() const;
+  /// The world length of VTK's sample (the smallest voxel step), which a
+  /// label's opacity is for.
+  double LabelSampleDistance() const;
+  void SetLabelMapUniforms(vtkShaderProgram* program, const glm::dmat3& gradientToWorld) const;
   /// Dependent four-component input: components 0 to 2 are RGB.
   bool DirectColor() const;
 
@@ -142,6 +159,11 @@ private:
   vtkNew<vtkDOTransferFunctionTables> Tables;
   vtkNew<vtkDOEmptySpaceGrid> EmptySpace;
   vtkNew<vtkDOExtinctionVolume> Extinction;
+  vtkNew<vtkDOLabelMap> LabelMap;
+  vtkImageData* Labels = nullptr;
+  float LabelBlendFactor = 1.0f;
+  bool LabelMapInGrid = false; // whether the empty-space grid holds the labels' opacity
+  vtkTimeStamp LabelMapToggled;
 };
 
 #endif

@@ -224,7 +224,8 @@ bool vtkDirectionalOcclusionVolumeMapper::UpdateResources(
 bool vtkDirectionalOcclusionVolumeMapper::UsesPreIntegration() const
 {
   return this->PreIntegration && this->BlendMode == COMPOSITE_BLEND && this->Inputs.size() == 1 &&
-    this->Inputs.front()->GetTables()->SupportsPreintegration();
+    this->Inputs.front()->GetTables()->SupportsPreintegration() &&
+    !this->Inputs.front()->UsesLabelMap();
 }
 
 bool vtkDirectionalOcclusionVolumeMapper::UsesPrefilteredExtinction() const
@@ -326,18 +327,21 @@ bool vtkDirectionalOcclusionVolumeMapper::CollectVolumes(vtkVolume* vol)
     // Cell scalars and ghost arrays become point scalars to sample.
     vtkDOInputAdaptor* adaptor = this->Adaptors[port];
     std::string error;
-    if (port == 0 && this->MaskInput && this->MaskType == LABEL_MAP_MASK)
-    {
-      vtkErrorMacro("Label-map masks are not supported; a binary mask is (SetMaskTypeToBinary).");
-      return false;
-    }
-    vtkImageData* mask = port == 0 ? this->MaskInput.Get() : nullptr;
+    // A binary mask blanks voxels; a label map is sampled by the shaders.
+    const bool labelMap = port == 0 && this->MaskInput && this->MaskType == LABEL_MAP_MASK;
+    vtkImageData* mask = port == 0 && !labelMap ? this->MaskInput.Get() : nullptr;
     if (!adaptor->Update(input, scalars, cellFlag != 0, mask, error))
     {
       vtkErrorMacro(<< error);
       return false;
     }
+    if (labelMap && !this->ValidateLabelMap(adaptor->GetImage(), adaptor->GetScalars(), member))
+    {
+      return false;
+    }
     this->VolumeInputs[port]->SetInput(port, adaptor->GetImage(), adaptor->GetScalars(), member);
+    this->VolumeInputs[port]->SetLabelMap(
+      labelMap ? this->MaskInput.Get() : nullptr, this->MaskBlendFactor);
     this->Inputs.push_back(this->VolumeInputs[port]);
   }
   return true;
@@ -426,6 +430,46 @@ bool vtkDirectionalOcclusionVolumeMapper::ValidateInput(
   {
     vtkErrorMacro("2D transfer functions need single-component input; the input"
       << on << " has " << components << " components.");
+    return false;
+  }
+  return true;
+}
+
+bool vtkDirectionalOcclusionVolumeMapper::ValidateLabelMap(
+  vtkImageData* image, vtkDataArray* scalars, vtkVolume* vol)
+{
+  vtkVolumeProperty* property = vol->GetProperty();
+  if (this->MaskBlendFactor <= 0.0f || property->GetLabelMapLabels().empty())
+  {
+    return true; // the label map changes nothing (as VTK's with a factor of 0)
+  }
+  int dims[3], maskDims[3];
+  image->GetDimensions(dims);
+  this->MaskInput->GetDimensions(maskDims);
+  vtkDataArray* labels = this->MaskInput->GetPointData()->GetScalars();
+  std::string why;
+  if (!labels || !std::equal(dims, dims + 3, maskDims))
+  {
+    why = "point scalars on the volume's grid (" + std::to_string(dims[0]) + "x" +
+      std::to_string(dims[1]) + "x" + std::to_string(dims[2]) + " values)";
+  }
+  else if (scalars->GetNumberOfComponents() != 1)
+  {
+    why = "single-component input (it has " + std::to_string(scalars->GetNumberOfComponents()) +
+      " components)";
+  }
+  else if (this->BlendMode != COMPOSITE_BLEND)
+  {
+    why = std::string("the composite blend mode (it is ") + BlendModeName(this->BlendMode) + ")";
+  }
+  else if (property->GetTransferFunctionMode() != vtkVolumeProperty::TF_1D)
+  {
+    why = "1D transfer functions";
+  }
+  if (!why.empty())
+  {
+    vtkErrorMacro(
+      "A label-map mask needs " << why << "; use SetMaskTypeToBinary for a binary mask.");
     return false;
   }
   return true;
@@ -915,7 +959,7 @@ void vtkDirectionalOcclusionVolumeMapper::PrintSelf(ostream& os, vtkIndent inden
   os << indent << "MaskInput: " << this->MaskInput.Get() << "\n";
   os << indent << "MaskType: " << (this->MaskType == BINARY_MASK ? "BINARY_MASK" : "LABEL_MAP_MASK")
      << "\n";
-  os << indent << "MaskBlendFactor: " << this->MaskBlendFactor << " (accepted, unused)\n";
+  os << indent << "MaskBlendFactor: " << this->MaskBlendFactor << "\n";
   os << indent << "GlobalIlluminationReach: " << this->GlobalIlluminationReach
      << " (accepted, unused)\n";
   os << indent << "VolumetricScatteringBlending: " << this->VolumetricScatteringBlending

@@ -76,6 +76,7 @@
 #include <memory> // for std::unique_ptr
 #include <vector> // for std::vector
 
+class vtkDataArray;
 class vtkDOBlendParameters;
 class vtkDOInputAdaptor;
 class vtkDOOcclusionBuffers;
@@ -386,9 +387,18 @@ public:
    * With MaskType BINARY_MASK the volume is drawn only where the mask is not
    * 0 (its first component; VTK's convention is 255 inside, 0 outside); a
    * sample is left out where no mask voxel around it is non-zero, as VTK's
-   * interpolated mask test does. LABEL_MAP_MASK (VTK's default type) is not
-   * supported: a render with a label-map mask set gives an error. The mask
-   * must have the volume's dimensions (its cell dimensions for cell
+   * interpolated mask test does. With MaskType LABEL_MAP_MASK (VTK's
+   * default) the mask's value at the nearest voxel is a label L: where
+   * 1 <= L <= the largest label given a function (vtkVolumeProperty's
+   * SetLabelColor, SetLabelScalarOpacity, SetLabelGradientOpacity) the
+   * sample takes label L's functions, or the main ones for those L lacks;
+   * elsewhere (0 among them) the main functions. As VTK's, a label's
+   * opacity is per sample at VTK's sample distance (the smallest voxel
+   * spacing in world units), not per ScalarOpacityUnitDistance, and the main
+   * gradient opacity does not apply to it. Label maps need single-component
+   * input, 1D transfer functions and the composite blend (an error
+   * otherwise); the occlusion passes see the same labelled material. The
+   * mask must have the volume's dimensions (its cell dimensions for cell
    * scalars).
    */
   void SetMaskInput(vtkImageData* mask);
@@ -404,8 +414,8 @@ public:
 
   ///@{
   /**
-   * The mask's type, BINARY_MASK or LABEL_MAP_MASK (default, as VTK's; not
-   * supported). Range [0, 1].
+   * The mask's type, BINARY_MASK or LABEL_MAP_MASK (default, as VTK's).
+   * Range [0, 1].
    */
   vtkSetClampMacro(MaskType, int, BINARY_MASK, LABEL_MAP_MASK);
   vtkGetMacro(MaskType, int);
@@ -415,8 +425,9 @@ public:
 
   ///@{
   /**
-   * vtkGPUVolumeRayCastMapper's weight of a label map's colours; accepted,
-   * unused while label maps are not supported. Range [0, 1]; default 1.
+   * As vtkGPUVolumeRayCastMapper's: where a label applies, its colour and
+   * per-sample opacity mixed with the main functions' by this weight (1: the
+   * label's alone; 0: label maps are ignored). Range [0, 1]; default 1.
    */
   vtkSetClampMacro(MaskBlendFactor, float, 0.0f, 1.0f);
   vtkGetMacro(MaskBlendFactor, float);
@@ -506,6 +517,8 @@ private:
   bool CollectVolumes(vtkVolume* vol);
   bool ValidateInput(vtkImageData* input, vtkVolume* vol, int port);
   double ComputeSampleDistance() const;
+  // Whether the label-map mask fits volume 0 (its adapted image and scalars).
+  bool ValidateLabelMap(vtkImageData* image, vtkDataArray* scalars, vtkVolume* vol);
   double ComputeLODFactor(vtkVolume* vol) const;
   // All volumes' voxel boxes (or boxes of occupied blocks) together, in the
   // frame's texture coordinates; false when no volume has any.

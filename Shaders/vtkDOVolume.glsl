@@ -9,6 +9,9 @@
 //   DOVR_GRADIENT_OPACITY_@V@  gradient opacity tables
 //   DOVR_PREINTEGRATED_@V@     slabs classified by their two end scalars
 //                               (one volume of one component, 1D function)
+//   DOVR_LABEL_MAP_@V@         a label-map mask picks each voxel's functions
+//                               (one component, 1D function; vtkDOLabelMap)
+//   DOVR_LABEL_GRADIENT_OPACITY_@V@  label gradient opacity tables
 // and for all volumes DOVR_GRADIENT (gradients computed), DOVR_MULTI (more
 // than one volume: each maps the frame's coordinates to its own and stops at
 // its own box) and, for volume 0 only, DOVR_BRICKS (the brick ladder's lines
@@ -40,6 +43,48 @@ uniform vec4 gradientToTableShift@V@;
 #ifdef DOVR_TF2D_@V@
 uniform sampler2D transfer2D@V@; // x: normalised scalar, y: gradient magnitude
 uniform vec4 transfer2DMapping@V@; // x scale, x shift, y scale, y shift
+#endif
+
+#ifdef DOVR_LABEL_MAP_@V@
+uniform sampler3D labelTexture@V@;   // per voxel its label's table row, 0: main functions
+uniform float labelTextureScale@V@;  // texel value -> row
+uniform sampler2D labelTable@V@;     // row L: label L's colour and opacity per sample
+uniform float labelRows@V@;
+uniform vec2 labelScalarToTable@V@;  // table coordinate = s * x + y
+uniform float labelSampleDistance@V@; // the world length a label's opacity is for (VTK's sample)
+uniform float labelBlend@V@;         // MaskBlendFactor
+#ifdef DOVR_LABEL_GRADIENT_OPACITY_@V@
+uniform sampler2D labelGradientTable@V@;
+uniform vec2 labelGradientToTable@V@;
+uniform mat3 labelGradientToWorld@V@;
+#endif
+
+// The label table row of the voxel nearest p; 0 where the main functions apply.
+float labelRow@V@(vec3 p)
+{
+  return floor(textureLod(labelTexture@V@, p, 0.0).r * labelTextureScale@V@ + 0.5);
+}
+
+// Colour and extinction at row > 0 of the normalised scalar s with index
+// gradient g, from the main functions' colour and extinction `main`: the
+// label's colour and per-sample opacity (with its gradient opacity), mixed
+// with the main ones' by labelBlend as VTK's mapper mixes them.
+vec4 labelClassify@V@(float row, float s, vec3 g, vec4 main)
+{
+  float y = (row + 0.5) / labelRows@V@;
+  vec4 tf = texture(labelTable@V@, vec2(s * labelScalarToTable@V@.x + labelScalarToTable@V@.y, y));
+#ifdef DOVR_LABEL_GRADIENT_OPACITY_@V@
+  float magnitude = length(labelGradientToWorld@V@ * g);
+  tf.a *= texture(labelGradientTable@V@,
+    vec2(magnitude * labelGradientToTable@V@.x + labelGradientToTable@V@.y, y)).r;
+#endif
+  if (labelBlend@V@ < 1.0)
+  {
+    float a = 1.0 - exp(-main.a * labelSampleDistance@V@);
+    tf = mix(vec4(a > 0.0 ? main.rgb : vec3(0.0), a), tf, labelBlend@V@);
+  }
+  return vec4(tf.rgb, opticalDepth(tf.a) / labelSampleDistance@V@);
+}
 #endif
 
 uniform sampler3D occupancyTexture@V@; // one texel per block: anything visible there?
@@ -167,6 +212,9 @@ vec4 classify@V@(vec3 p, out vec3 g)
   {
     return vec4(0.0); // NaN voxels (and what interpolates them) are empty
   }
+#ifdef DOVR_LABEL_MAP_@V@
+  float label = labelRow@V@(p);
+#endif
   const int components = DOVR_COMPONENTS_@V@;
 #if defined(DOVR_INDEPENDENT_@V@)
   const int classes = components;
@@ -187,6 +235,9 @@ vec4 classify@V@(vec3 p, out vec3 g)
   }
 #ifdef DOVR_TF2D_@V@
   visible = true; // the 2D function decides, with the gradient
+#endif
+#ifdef DOVR_LABEL_MAP_@V@
+  visible = visible || label > 0.0; // the label's functions decide
 #endif
   if (!visible)
   {
@@ -216,6 +267,14 @@ vec4 classify@V@(vec3 p, out vec3 g)
       vec2(magnitude * gradientToTableScale@V@[c] + gradientToTableShift@V@[c], tableRow@V@(c))).r;
 #endif
     float e = opticalDepth(tf[c].a) * extinctionScale@V@[c];
+#ifdef DOVR_LABEL_MAP_@V@
+    if (label > 0.0)
+    {
+      vec4 labelled = labelClassify@V@(label, s.x, gc, vec4(tf[c].rgb, e));
+      tf[c].rgb = labelled.rgb;
+      e = labelled.a;
+    }
+#endif
     extinction += e;
     color += e * tf[c].rgb;
     g += e * gc;

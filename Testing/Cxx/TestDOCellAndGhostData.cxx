@@ -7,7 +7,8 @@
 // - ghost arrays (hidden cells and points, as VTK's own ghost-array test sets
 //   them) and vtkUniformGrid::BlankCell: those voxels are not drawn, as in
 //   VTK's picture, and a render without changes uploads nothing again;
-// - a binary mask confines the volume as VTK's does; a label map is refused;
+// - a binary mask confines the volume as VTK's does; as a label map without
+//   label functions it changes nothing;
 // - IsRenderSupported says yes for the OpenGL window, and VTK's shadow knobs
 //   are accepted and clamped.
 #include "dovrTestScene.h"
@@ -251,9 +252,12 @@ int TestDOCellAndGhostData(int, char*[])
       errors.Count == 0 && RMSE(masked, vtk) < 0.02 && RMSE(masked, whole) > 0.02,
       std::to_string(errors.Count) + " errors, RMSE " + Number(RMSE(masked, vtk)) +
         " (without the mask " + Number(RMSE(whole, vtk)) + ")");
+    // As a label map the same mask names no label with a function: the main
+    // functions everywhere (TestDOLabelMap tests labels).
     m->SetMaskTypeToLabelMap();
-    scene.Window->Render();
-    Check("label-map mask refused", errors.Count == 1, errors.Last);
+    const std::vector<float> labelled = scene.RenderRGB();
+    Check("label map without label functions", errors.Count == 0 && RMSE(labelled, whole) < 1e-3,
+      std::to_string(errors.Count) + " errors, RMSE " + Number(RMSE(labelled, whole)));
     m->SetMaskInput(nullptr);
   }
 

@@ -61,6 +61,7 @@ vtk_add_test_cxx(dovrCxxTests tests
   TestDOPrefilterSwitch.cxx
   TestDOBlendModes.cxx
   TestDOCellAndGhostData.cxx
+  TestDOLabelMap.cxx
   TestDOUploadProgress.cxx
   ${dovr_reference_tests}
   ${dovr_viewer_tests})

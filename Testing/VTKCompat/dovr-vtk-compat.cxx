@@ -72,6 +72,8 @@ struct Stage
   std::function<void(vtkRenderer*)> Camera;
   /// A binary mask (SetMaskInput, SetMaskTypeToBinary on both mappers).
   vtkSmartPointer<vtkImageData> BinaryMask;
+  /// A label-map mask (SetMaskInput, SetMaskTypeToLabelMap on both mappers).
+  vtkSmartPointer<vtkImageData> LabelMap;
   /// vtkGPUVolumeRayCastMapper's shadow knobs (MapperShadows), set on both.
   float GlobalIlluminationReach = 0.0f;
   float VolumetricScatteringBlending = 0.0f;
@@ -799,6 +801,33 @@ void CompositeBinaryMask1(Stage& s)
   s.Background[0] = s.Background[1] = s.Background[2] = 0.0;
 }
 
+/// TestGPURayCastLabelMap1Label: the sphere field with the shell opacity,
+/// red to magenta colours, shaded; a label map of label 1 on every voxel
+/// whose colour is green and whose opacity is the main one.
+void LabelMap1Label(Stage& s)
+{
+  s.Input = SphereDistanceField(127);
+  vtkSmartPointer<vtkPiecewiseFunction> opacity = ShellOpacity();
+  s.Property->SetShade(1);
+  s.Property->SetIndependentComponents(true);
+  s.Property->SetInterpolationTypeToLinear();
+  s.Property->SetColor(
+    Colors({ { 0.0, 1.0, 0.0, 0.0 }, { 40.0, 1.0, 0.0, 0.0 }, { 255.0, 1.0, 0.0, 1.0 } }));
+  s.Property->SetScalarOpacity(opacity);
+  s.Property->SetLabelColor(
+    1, Colors({ { 0.0, 0.0, 1.0, 0.0 }, { 40.0, 0.0, 1.0, 0.0 }, { 255.0, 0.0, 1.0, 0.0 } }));
+  s.Property->SetLabelScalarOpacity(1, opacity);
+  s.LabelMap = vtkSmartPointer<vtkImageData>::New();
+  s.LabelMap->CopyStructure(s.Input);
+  s.LabelMap->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  auto* labels = static_cast<unsigned char*>(s.LabelMap->GetScalarPointer());
+  std::fill(labels, labels + s.LabelMap->GetNumberOfPoints(), 1);
+  s.Configure = [](vtkVolumeMapper* m) { m->SetBlendMode(vtkVolumeMapper::COMPOSITE_BLEND); };
+  s.Width = 301; // VTK's intentional NPOT size
+  s.Height = 300;
+  s.Background[0] = s.Background[1] = s.Background[2] = 0.3;
+}
+
 // The scenes in VTK's order (the list of the brief); those that need an API
 // our mapper lacks name it and are not rendered.
 const SceneInfo Scenes[] = {
@@ -822,8 +851,7 @@ const SceneInfo Scenes[] = {
   { "IndependentVectorMode", nullptr,
     "needs vtkSmartVolumeMapper's VectorMode (no vtkVolumeMapper API)" },
   { "CompositeBinaryMask1", CompositeBinaryMask1, nullptr },
-  { "LabelMap1Label", nullptr,
-    "needs a label-map mask (LABEL_MAP_MASK is refused): not substitutable yet" },
+  { "LabelMap1Label", LabelMap1Label, nullptr },
   { "RenderDepthToImage2", nullptr, "needs RenderToImage: not substitutable yet" },
   { "ComputeNormalFromOpacity", ComputeNormalFromOpacity, nullptr },
   { "IndependentComponentsLightParameters", IndependentComponentsLightParameters, nullptr },
@@ -1073,6 +1101,13 @@ int main(int argc, char* argv[])
       ray->SetMaskTypeToBinary();
       ours->SetMaskInput(s.BinaryMask);
       ours->SetMaskTypeToBinary();
+    }
+    if (s.LabelMap)
+    {
+      ray->SetMaskInput(s.LabelMap);
+      ray->SetMaskTypeToLabelMap();
+      ours->SetMaskInput(s.LabelMap);
+      ours->SetMaskTypeToLabelMap();
     }
     if (s.Configure)
     {

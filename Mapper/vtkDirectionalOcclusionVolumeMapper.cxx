@@ -6,6 +6,7 @@
 #include "vtkDOBlendParameters.h"
 #include "vtkDOEmptySpaceGrid.h"
 #include "vtkDOInputAdaptor.h"
+#include "vtkDOLabelMap.h"
 #include "vtkDOOcclusionBuffers.h"
 #include "vtkDOShaderPrograms.h"
 #include "vtkDOSliceGeometry.h"
@@ -439,7 +440,7 @@ bool vtkDirectionalOcclusionVolumeMapper::ValidateLabelMap(
   vtkImageData* image, vtkDataArray* scalars, vtkVolume* vol)
 {
   vtkVolumeProperty* property = vol->GetProperty();
-  if (this->MaskBlendFactor <= 0.0f || property->GetLabelMapLabels().empty())
+  if (this->MaskBlendFactor <= 0.0f || !vtkDOLabelMap::HasLabelFunctions(property))
   {
     return true; // the label map changes nothing (as VTK's with a factor of 0)
   }

@@ -66,10 +66,10 @@ float labelRow@V@(vec3 p)
 }
 
 // Colour and extinction at row > 0 of the normalised scalar s with index
-// gradient g, from the main functions' colour and extinction `main`: the
+// gradient g, from the main functions' colour and extinction `base`: the
 // label's colour and per-sample opacity (with its gradient opacity), mixed
 // with the main ones' by labelBlend as VTK's mapper mixes them.
-vec4 labelClassify@V@(float row, float s, vec3 g, vec4 main)
+vec4 labelClassify@V@(float row, float s, vec3 g, vec4 base)
 {
   float y = (row + 0.5) / labelRows@V@;
   vec4 tf = texture(labelTable@V@, vec2(s * labelScalarToTable@V@.x + labelScalarToTable@V@.y, y));
@@ -80,8 +80,8 @@ vec4 labelClassify@V@(float row, float s, vec3 g, vec4 main)
 #endif
   if (labelBlend@V@ < 1.0)
   {
-    float a = 1.0 - exp(-main.a * labelSampleDistance@V@);
-    tf = mix(vec4(a > 0.0 ? main.rgb : vec3(0.0), a), tf, labelBlend@V@);
+    float a = 1.0 - exp(-base.a * labelSampleDistance@V@);
+    tf = mix(vec4(a > 0.0 ? base.rgb : vec3(0.0), a), tf, labelBlend@V@);
   }
   return vec4(tf.rgb, opticalDepth(tf.a) / labelSampleDistance@V@);
 }

@@ -234,7 +234,7 @@ int TestDOLabelMap(int, char*[])
     same->SetLabelScalarOpacity(1, thin);
     scene.Volume->SetProperty(same);
     m->SetMaskInput(nullptr);
-    const std::vector<float> main = scene.RenderRGB();
+    const std::vector<float> unlabelled = scene.RenderRGB();
     m->SetMaskInput(ones);
     const std::vector<float> all = scene.RenderRGB();
     vtkNew<vtkPiecewiseFunction> steep; // 0 where the field is flat
@@ -248,14 +248,14 @@ int TestDOLabelMap(int, char*[])
     const std::vector<float> mainGradient = scene.RenderRGB();
     scene.Volume->SetProperty(scene.Property);
     m->SetMaskInput(labels);
-    Check("a label's opacity is per voxel spacing", RMSE(all, main) < 2e-3,
-      "RMSE " + Number(RMSE(all, main)));
+    Check("a label's opacity is per voxel spacing", RMSE(all, unlabelled) < 2e-3,
+      "RMSE " + Number(RMSE(all, unlabelled)));
     Check("the main gradient opacity leaves labels out, the label's applies",
-      RMSE(mainGradientOnly, main) < 2e-3 && RMSE(labelGradient, mainGradient) < 2e-3 &&
-        RMSE(mainGradient, main) > 0.02,
-      "RMSE " + Number(RMSE(mainGradientOnly, main)) + " and " +
+      RMSE(mainGradientOnly, unlabelled) < 2e-3 && RMSE(labelGradient, mainGradient) < 2e-3 &&
+        RMSE(mainGradient, unlabelled) > 0.02,
+      "RMSE " + Number(RMSE(mainGradientOnly, unlabelled)) + " and " +
         Number(RMSE(labelGradient, mainGradient)) + " (the gradient opacity's effect " +
-        Number(RMSE(mainGradient, main)) + ")");
+        Number(RMSE(mainGradient, unlabelled)) + ")");
   }
 
   // Changed in place: the property's MTime stays, the functions' moves.

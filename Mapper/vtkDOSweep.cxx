@@ -67,7 +67,8 @@ bool vtkDOSweep::SelectFeatures(vtkRenderer* renderer, vtkVolumeProperty* proper
     f.Volumes.back().OpacityWeighted = f.Volumes.back().Independent && s.OpacityWeightedComponents;
   }
   f.Volumes.front().Preintegrated = s.Preintegration && this->Volumes->size() == 1 &&
-    this->Volumes->front()->GetTables()->SupportsPreintegration();
+    this->Volumes->front()->GetTables()->SupportsPreintegration() &&
+    !f.Volumes.front().LabelMap; // the slab table knows one set of functions
   this->Statistics->PreIntegrated = f.Volumes.front().Preintegrated;
   f.ClipPlanes = static_cast<int>(this->ClipPlanes.size() / 4);
   f.Cropping = s.Cropping;

@@ -73,7 +73,8 @@ namespace
 // Bump when the algorithm changes what it computes: old cache entries then miss.
 const char* const AlgorithmVersion = "dovrReferenceRenderer 2";
 // Hashed only with Shade on: unshaded references stay valid. 2: Phong (r.v)
-// specular, positional and spot lights, one-sided lighting.
+// specular, positional and spot lights, one-sided lighting, the one headlight
+// a point at the camera.
 const char* const ShadingVersion = "shading 2";
 
 constexpr int TableSize = 65536;                  // entries of the scalar and gradient tables
@@ -1175,6 +1176,7 @@ bool Prepare(vtkRenderer* renderer, vtkVolume* volume, int width, int height,
     vtkCollectionSimpleIterator it;
     lights->InitTraversal(it);
     int on = 0;
+    bool headlightOnly = false; // of the last switched-on light
     while (vtkLight* light = lights->GetNextLight(it))
     {
       if (!light->GetSwitch())
@@ -1182,6 +1184,7 @@ bool Prepare(vtkRenderer* renderer, vtkVolume* volume, int width, int height,
         continue;
       }
       ++on;
+      headlightOnly = light->LightTypeIsHeadlight() && light->GetIntensity() == 1.0;
       if (static_cast<int>(scene.Lights.size()) == MaximumLights)
       {
         continue;
@@ -1258,6 +1261,20 @@ bool Prepare(vtkRenderer* renderer, vtkVolume* volume, int width, int height,
         l.Specular = { specular[0] * intensity, specular[1] * intensity, specular[2] * intensity };
         scene.Lights.push_back(l);
       }
+      on = 1;
+      headlightOnly = true;
+    }
+    // VTK's ray caster (and the GPU path) light with one headlight of
+    // intensity 1 from the camera's position: a point light, no attenuation.
+    if (on == 1 && headlightOnly && scene.Lights.size() == 1)
+    {
+      LightDir& l = scene.Lights.front();
+      double p[3];
+      camera->GetPosition(p);
+      l.Positional = true;
+      l.Position = { p[0], p[1], p[2] };
+      l.Attenuation = { 1.0, 0.0, 0.0 };
+      l.CosCone = -2.0;
     }
   }
 

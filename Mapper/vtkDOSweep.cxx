@@ -53,6 +53,7 @@ bool vtkDOSweep::SelectFeatures(vtkRenderer* renderer, vtkVolumeProperty* proper
   if (f.Shade)
   {
     f.NormalFromOpacity = s.NormalFromOpacity;
+    f.PositionalLights = vtkDOSweep::UsesDefaultLighting(renderer);
     vtkCollectionSimpleIterator it;
     renderer->GetLights()->InitTraversal(it);
     while (vtkLight* light = renderer->GetLights()->GetNextLight(it))
@@ -194,6 +195,23 @@ void vtkDOSweep::SetEyeUniforms(vtkShaderProgram* program, bool gradient)
   }
 }
 
+bool vtkDOSweep::UsesDefaultLighting(vtkRenderer* renderer)
+{
+  int on = 0;
+  bool headlight = false;
+  vtkCollectionSimpleIterator it;
+  renderer->GetLights()->InitTraversal(it);
+  while (vtkLight* light = renderer->GetLights()->GetNextLight(it))
+  {
+    if (light->GetSwitch())
+    {
+      ++on;
+      headlight = light->LightTypeIsHeadlight() && light->GetIntensity() == 1.0;
+    }
+  }
+  return on == 1 && headlight;
+}
+
 void vtkDOSweep::SetShadingUniforms(vtkRenderer* renderer, vtkShaderProgram* program)
 {
   vtkVolumeProperty* property = this->Volumes->front()->GetVolume()->GetProperty();
@@ -239,6 +257,7 @@ void vtkDOSweep::SetShadingUniforms(vtkRenderer* renderer, vtkShaderProgram* pro
   float positions[most][4] = {};
   float spots[most][4] = {};
   float attenuations[most][4] = {};
+  const bool defaultLighting = vtkDOSweep::UsesDefaultLighting(renderer);
   int count = 0;
   vtkCollectionSimpleIterator it;
   renderer->GetLights()->InitTraversal(it);
@@ -268,7 +287,15 @@ void vtkDOSweep::SetShadingUniforms(vtkRenderer* renderer, vtkShaderProgram* pro
       colors[count][c] = static_cast<float>(color[c] * light->GetIntensity());
       speculars[count][c] = static_cast<float>(specularColor[c] * light->GetIntensity());
     }
-    if (light->GetPositional())
+    if (defaultLighting)
+    {
+      // VTK's ray caster lights with its one headlight from the camera's
+      // position, a point light without attenuation.
+      positions[count][3] = 1.0f; // at the eye-space origin
+      attenuations[count][0] = 1.0f;
+      spots[count][3] = -2.0f;
+    }
+    else if (light->GetPositional())
     {
       double eyePoint[3];
       toEye(p, 1.0, eyePoint);

@@ -109,6 +109,9 @@ private:
   using Quad = vtkDOShaderPrograms::Quad;
 
   bool SelectFeatures(vtkRenderer* renderer, vtkVolumeProperty* property);
+  /// VTK's "default lighting": one switched-on light, a headlight of
+  /// intensity 1, which VTK's ray caster takes as a point light at the camera.
+  static bool UsesDefaultLighting(vtkRenderer* renderer);
   bool BindTextures();
   void SetCommonUniforms(vtkShaderProgram* program, bool gradient);
   void SetEyeUniforms(vtkShaderProgram* program, bool gradient);

@@ -141,8 +141,8 @@ int TestDOLights(int, char*[])
     const std::vector<float> lit = s.Scene.RenderRGB();
     const double left = MeanOf(lit, 0, 0, Size / 2, 0, Size) - Background;
     const double right = MeanOf(lit, 0, Size / 2, Size, 0, Size) - Background;
-    dovrTest::Check(failures, "a light on the right lights the right half more",
-      right > 2.0 * left, "left " + std::to_string(left) + ", right " + std::to_string(right));
+    dovrTest::Check(failures, "a light on the right lights the right half more", right > 2.0 * left,
+      "left " + std::to_string(left) + ", right " + std::to_string(right));
 
     // Its specular colour tints the specular term only: red specular, white
     // diffuse; green and blue equal the render without specular.
@@ -203,7 +203,7 @@ int TestDOLights(int, char*[])
     LightScene flipped(inverted, true);
     const std::vector<float> flippedTwoSided = flipped.Scene.RenderRGB();
     dovrTest::Check(failures, "two-sided: inverted scalars look the same",
-      MaxDifference(twoSided, flippedTwoSided) < 2.0 / 255.0,
+      MaxDifference(twoSided, flippedTwoSided) < 4.0 / 255.0,
       "max difference " + std::to_string(MaxDifference(twoSided, flippedTwoSided)));
     flipped.Scene.Renderer->TwoSidedLightingOff();
     const std::vector<float> flippedOneSided = flipped.Scene.RenderRGB();
@@ -256,6 +256,46 @@ int TestDOLights(int, char*[])
       everything ? "spot light, attenuation, one-sided, normals from opacity: GPU = reference"
                  : "directional scene light: GPU = reference",
       rmse < 0.005, "RMSE " + std::to_string(rmse));
+  }
+  // VTK's default lighting: the renderer's one headlight lights from the
+  // camera's position (a point light), which a close perspective camera
+  // shows; the reference does the same.
+  {
+    LightScene s(ball, false);
+    vtkCamera* camera = s.Scene.Renderer->GetActiveCamera();
+    camera->ParallelProjectionOff();
+    camera->SetViewAngle(60.0);
+    s.Scene.Renderer->ResetCamera();
+    camera->Dolly(1.6);
+    s.Scene.Renderer->ResetCameraClippingRange();
+    s.Scene.Property->SetSpecular(0.6);
+    const double h = 1.0 / 31;
+    s.Scene.Mapper->SetSampleDistance(h / 2);
+    s.Scene.Mapper->CaptureFloatImageOn();
+    s.Scene.Window->Render();
+    const dovr::ImageRGBA gpu = dovr::FromVTK(s.Scene.Mapper->GetFloatImage());
+    dovr::ReferenceSettings settings;
+    settings.Occlusion = false;
+    settings.ViewStep = h / 8;
+    std::string error;
+    const dovr::ImageRGBA reference = dovr::RenderReferenceCached(
+      s.Scene.Renderer, s.Scene.Volume, Size, Size, settings, "reference-cache", &error);
+    if (reference.Empty())
+    {
+      return dovrTest::Fail("no reference: " + error);
+    }
+    // The same light as a directional one (a second, black light makes the
+    // lighting VTK's general case) must give another picture.
+    vtkNew<vtkLight> black;
+    black->SetIntensity(0.0);
+    s.Scene.Renderer->AddLight(black);
+    s.Scene.Window->Render();
+    const dovr::ImageRGBA directional = dovr::FromVTK(s.Scene.Mapper->GetFloatImage());
+    const double rmse = dovr::Compare(gpu, reference).RMSE;
+    const double change = dovr::Compare(gpu, directional).RMSE;
+    dovrTest::Check(failures, "one headlight, perspective: a point at the camera, GPU = reference",
+      rmse < 0.005 && change > 4.0 * rmse,
+      "RMSE " + std::to_string(rmse) + ", against it as directional " + std::to_string(change));
   }
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -956,6 +956,7 @@ const std::set<std::string> Matching = {
   "ThreeComponentsAdditive",
   "TwoComponentsGradient",
   "IndependentComponentsLightParameters",
+  "LabelMap1Label",
   "TwoComponentsDependentGradient",
   "VolumePlane",
   "MapperBenchmark",

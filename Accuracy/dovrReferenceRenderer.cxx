@@ -480,7 +480,9 @@ void Scene::March(const Vec3& p0, const Vec3& dp, double lo, double hi, double h
   }
 }
 
-Vec3 Scene::IndexGradient(const Vec3& p) const
+/// Central differences of f over one voxel along each index axis at p.
+template<typename F>
+Vec3 CentralDifferences(const Vec3& p, F f)
 {
   Vec3 g;
   for (int a = 0; a < 3; ++a)
@@ -488,9 +490,14 @@ Vec3 Scene::IndexGradient(const Vec3& p) const
     Vec3 q0 = p, q1 = p;
     q0[a] -= 1.0;
     q1[a] += 1.0;
-    g[a] = 0.5 * (this->Sample(q1) - this->Sample(q0));
+    g[a] = 0.5 * (f(q1) - f(q0));
   }
   return g;
+}
+
+Vec3 Scene::IndexGradient(const Vec3& p) const
+{
+  return CentralDifferences(p, [this](const Vec3& q) { return this->Sample(q); });
 }
 
 double Scene::ScalarOpacity(double s) const
@@ -502,15 +509,8 @@ double Scene::ScalarOpacity(double s) const
 
 Vec3 Scene::OpacityGradient(const Vec3& p) const
 {
-  Vec3 g;
-  for (int a = 0; a < 3; ++a)
-  {
-    Vec3 q0 = p, q1 = p;
-    q0[a] -= 1.0;
-    q1[a] += 1.0;
-    g[a] = 0.5 * (this->ScalarOpacity(this->Sample(q1)) - this->ScalarOpacity(this->Sample(q0)));
-  }
-  return g;
+  return CentralDifferences(
+    p, [this](const Vec3& q) { return this->ScalarOpacity(this->Sample(q)); });
 }
 
 inline Vec3 ApplyRows(const double m[3][3], const Vec3& v)

@@ -49,7 +49,7 @@ bool vtkDOVolumeInput::UsesLabelMap() const
     vtkDOLabelMap::HasLabelFunctions(this->Volume->GetProperty());
 }
 
-double vtkDOVolumeInput::LabelSampleDistance() const
+double vtkDOVolumeInput::SmallestVoxelStep() const
 {
   vtkNew<vtkMatrix4x4> indexToWorld;
   vtkMatrix4x4::Multiply4x4(
@@ -64,6 +64,12 @@ double vtkDOVolumeInput::LabelSampleDistance() const
     }
     smallest = std::min(smallest, std::sqrt(length));
   }
+  return smallest;
+}
+
+double vtkDOVolumeInput::LabelSampleDistance() const
+{
+  const double smallest = this->SmallestVoxelStep();
   return smallest > 0.0 && smallest < VTK_DOUBLE_MAX ? smallest : 1.0;
 }
 

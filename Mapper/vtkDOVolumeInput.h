@@ -51,6 +51,9 @@ public:
   /// This frame's data (validated by the mapper), its scalars and its prop.
   void SetInput(int index, vtkImageData* image, vtkDataArray* scalars, vtkVolume* volume);
   vtkImageData* GetImage() const { return this->Image; }
+  /// World length of the smallest voxel step along any index axis (through
+  /// the volume's matrix), of the image and volume last set.
+  double SmallestVoxelStep() const;
   vtkVolume* GetVolume() const { return this->Volume; }
 
   /**

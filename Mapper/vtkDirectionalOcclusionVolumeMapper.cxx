@@ -583,18 +583,7 @@ double vtkDirectionalOcclusionVolumeMapper::ComputeSampleDistance() const
   double smallest = VTK_DOUBLE_MAX;
   for (const vtkDOVolumeInput* input : this->Inputs)
   {
-    vtkNew<vtkMatrix4x4> indexToWorld;
-    vtkMatrix4x4::Multiply4x4(
-      input->GetVolume()->GetMatrix(), input->GetImage()->GetIndexToPhysicalMatrix(), indexToWorld);
-    for (int a = 0; a < 3; ++a)
-    {
-      double length = 0.0;
-      for (int r = 0; r < 3; ++r)
-      {
-        length += indexToWorld->GetElement(r, a) * indexToWorld->GetElement(r, a);
-      }
-      smallest = std::min(smallest, std::sqrt(length));
-    }
+    smallest = std::min(smallest, input->SmallestVoxelStep());
   }
   return smallest > 0.0 && smallest < VTK_DOUBLE_MAX ? smallest : 1.0;
 }

@@ -126,6 +126,27 @@ struct LightScene
     return light;
   }
 };
+
+constexpr double SliceSpacing = 0.5 / 31; // half a voxel of dovrTest::MakeBall(32)
+
+/// The GPU path's float image of s, slices half a voxel apart.
+dovr::ImageRGBA RenderFloat(LightScene& s)
+{
+  s.Scene.Mapper->SetSampleDistance(SliceSpacing);
+  s.Scene.Mapper->CaptureFloatImageOn();
+  s.Scene.Window->Render();
+  return dovr::FromVTK(s.Scene.Mapper->GetFloatImage());
+}
+
+/// The reference's image of s (occlusion off, steps of a quarter slice).
+dovr::ImageRGBA RenderReference(LightScene& s, std::string& error)
+{
+  dovr::ReferenceSettings settings;
+  settings.Occlusion = false;
+  settings.ViewStep = SliceSpacing / 4;
+  return dovr::RenderReferenceCached(
+    s.Scene.Renderer, s.Scene.Volume, Size, Size, settings, "reference-cache", &error);
+}
 }
 
 int TestDOLights(int, char*[])
@@ -236,17 +257,9 @@ int TestDOLights(int, char*[])
       s.Scene.Renderer->TwoSidedLightingOff();
       s.Scene.Mapper->ComputeNormalFromOpacityOn();
     }
-    const double h = 1.0 / 31;
-    s.Scene.Mapper->SetSampleDistance(h / 2);
-    s.Scene.Mapper->CaptureFloatImageOn();
-    s.Scene.Window->Render();
-    const dovr::ImageRGBA gpu = dovr::FromVTK(s.Scene.Mapper->GetFloatImage());
-    dovr::ReferenceSettings settings;
-    settings.Occlusion = false;
-    settings.ViewStep = h / 8;
     std::string error;
-    const dovr::ImageRGBA reference = dovr::RenderReferenceCached(
-      s.Scene.Renderer, s.Scene.Volume, Size, Size, settings, "reference-cache", &error);
+    const dovr::ImageRGBA gpu = RenderFloat(s);
+    const dovr::ImageRGBA reference = RenderReference(s, error);
     if (reference.Empty())
     {
       return dovrTest::Fail("no reference: " + error);
@@ -269,17 +282,9 @@ int TestDOLights(int, char*[])
     camera->Dolly(1.6);
     s.Scene.Renderer->ResetCameraClippingRange();
     s.Scene.Property->SetSpecular(0.6);
-    const double h = 1.0 / 31;
-    s.Scene.Mapper->SetSampleDistance(h / 2);
-    s.Scene.Mapper->CaptureFloatImageOn();
-    s.Scene.Window->Render();
-    const dovr::ImageRGBA gpu = dovr::FromVTK(s.Scene.Mapper->GetFloatImage());
-    dovr::ReferenceSettings settings;
-    settings.Occlusion = false;
-    settings.ViewStep = h / 8;
     std::string error;
-    const dovr::ImageRGBA reference = dovr::RenderReferenceCached(
-      s.Scene.Renderer, s.Scene.Volume, Size, Size, settings, "reference-cache", &error);
+    const dovr::ImageRGBA gpu = RenderFloat(s);
+    const dovr::ImageRGBA reference = RenderReference(s, error);
     if (reference.Empty())
     {
       return dovrTest::Fail("no reference: " + error);
@@ -289,8 +294,7 @@ int TestDOLights(int, char*[])
     vtkNew<vtkLight> black;
     black->SetIntensity(0.0);
     s.Scene.Renderer->AddLight(black);
-    s.Scene.Window->Render();
-    const dovr::ImageRGBA directional = dovr::FromVTK(s.Scene.Mapper->GetFloatImage());
+    const dovr::ImageRGBA directional = RenderFloat(s);
     const double rmse = dovr::Compare(gpu, reference).RMSE;
     const double change = dovr::Compare(gpu, directional).RMSE;
     dovrTest::Check(failures, "one headlight, perspective: a point at the camera, GPU = reference",

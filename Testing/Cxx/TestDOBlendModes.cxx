@@ -112,20 +112,12 @@ int TestDOBlendModes(int, char*[])
   ray->LockSampleDistanceToInputSpacingOff();
   ray->SetSampleDistance(static_cast<float>(spacing));
   ray->UseJitteringOff();
-  vtkNew<vtkVolume> rayVolume;
-  rayVolume->SetMapper(ray);
-  rayVolume->SetProperty(scene.Property);
 
   auto renderRay = [&](int blend, double sampleDistance)
   {
     ray->SetBlendMode(blend);
     ray->SetSampleDistance(static_cast<float>(sampleDistance));
-    scene.Renderer->RemoveVolume(scene.Volume);
-    scene.Renderer->AddVolume(rayVolume);
-    std::vector<float> image = scene.RenderRGB();
-    scene.Renderer->RemoveVolume(rayVolume);
-    scene.Renderer->AddVolume(scene.Volume);
-    return image;
+    return scene.With(ray, [&] { return scene.RenderRGB(); });
   };
 
   m->SetBlendMode(vtkVolumeMapper::COMPOSITE_BLEND);

@@ -108,18 +108,10 @@ int TestDOCellAndGhostData(int, char*[])
   ray->LockSampleDistanceToInputSpacingOff();
   ray->SetSampleDistance(static_cast<float>(h));
   ray->UseJitteringOff();
-  vtkNew<vtkVolume> rayVolume;
-  rayVolume->SetMapper(ray);
-  rayVolume->SetProperty(scene.Property);
   auto renderRay = [&](vtkImageData* input)
   {
     ray->SetInputData(input);
-    scene.Renderer->RemoveVolume(scene.Volume);
-    scene.Renderer->AddVolume(rayVolume);
-    std::vector<float> image = scene.RenderRGB();
-    scene.Renderer->RemoveVolume(rayVolume);
-    scene.Renderer->AddVolume(scene.Volume);
-    return image;
+    return scene.With(ray, [&] { return scene.RenderRGB(); });
   };
 
   {

@@ -169,18 +169,10 @@ int TestDOLabelMap(int, char*[])
   ray->SetSampleDistance(static_cast<float>(2.0 / (N - 1)));
   ray->UseJitteringOff();
   ray->SetMaskTypeToLabelMap();
-  vtkNew<vtkVolume> rayVolume;
-  rayVolume->SetMapper(ray);
-  rayVolume->SetProperty(scene.Property);
   auto renderRay = [&](vtkImageData* mask)
   {
     ray->SetMaskInput(mask);
-    scene.Renderer->RemoveVolume(scene.Volume);
-    scene.Renderer->AddVolume(rayVolume);
-    std::vector<float> rgb = scene.RenderRGB();
-    scene.Renderer->RemoveVolume(rayVolume);
-    scene.Renderer->AddVolume(scene.Volume);
-    return rgb;
+    return scene.With(ray, [&] { return scene.RenderRGB(); });
   };
 
   dovrTest::ErrorCatcher errors(m);
@@ -212,6 +204,9 @@ int TestDOLabelMap(int, char*[])
     m->SetMaskBlendFactor(1.0f);
     ray->SetMaskBlendFactor(1.0f);
     m->SetMaskInput(labels);
+    Check("labels as VTK's mapper reads them, blend factor 1 and 0.5",
+      RMSE(ours, vtk) < 5e-3 && RMSE(oursHalf, vtkHalf) < 5e-3,
+      "RMSE " + Number(RMSE(ours, vtk)) + " and " + Number(RMSE(oursHalf, vtkHalf)));
   }
 
   // A label's opacity is per sample at the voxel spacing h: with

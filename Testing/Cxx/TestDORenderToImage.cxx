@@ -275,20 +275,17 @@ int TestDORenderToImage(int, char*[])
   ray->SetSampleDistance(static_cast<float>(sampleDistance));
   ray->UseJitteringOff();
   ray->RenderToImageOn();
-  vtkNew<vtkVolume> rayVolume;
-  rayVolume->SetMapper(ray);
-  rayVolume->SetProperty(scene.Property);
   auto vtkDepths = [&](bool clamp)
   {
     ray->SetClampDepthToBackface(clamp);
-    scene.Renderer->RemoveVolume(scene.Volume);
-    scene.Renderer->AddVolume(rayVolume);
-    scene.Window->Render();
-    vtkNew<vtkImageData> image;
-    ray->GetDepthImage(image);
-    scene.Renderer->RemoveVolume(rayVolume);
-    scene.Renderer->AddVolume(scene.Volume);
-    return Values(image);
+    return scene.With(ray,
+      [&]
+      {
+        scene.Window->Render();
+        vtkNew<vtkImageData> image;
+        ray->GetDepthImage(image);
+        return Values(image);
+      });
   };
   // Pixels where one image has a depth below 1 and the other not, and the
   // largest eye distance between the two where both have one.

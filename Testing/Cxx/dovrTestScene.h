@@ -162,6 +162,25 @@ struct Scene
     this->Renderer->ResetCameraClippingRange();
   }
 
+  /**
+   * Calls draw() with `other` drawing the scene in place of its mapper (a
+   * volume of its own with the same property, in the same renderer), then
+   * puts the scene's volume back; returns what draw() returns.
+   */
+  template<typename Draw>
+  auto With(vtkVolumeMapper* other, Draw draw)
+  {
+    vtkNew<vtkVolume> volume;
+    volume->SetMapper(other);
+    volume->SetProperty(this->Property);
+    this->Renderer->RemoveVolume(this->Volume);
+    this->Renderer->AddVolume(volume);
+    auto result = draw();
+    this->Renderer->RemoveVolume(volume);
+    this->Renderer->AddVolume(this->Volume);
+    return result;
+  }
+
   /// Renders and returns the window's RGB as floats in [0, 1], rows bottom up.
   std::vector<float> RenderRGB()
   {

@@ -52,7 +52,12 @@ fi
 # the runtime ignores them; UB that is not ours would need -fno-sanitize=<check>.
 # print_suppressions=0: the summary of suppressed leaks would go to stderr, where
 # dovr-render-cli wants exactly one line for bad input.
-export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=1:disable_coredump=1:verify_asan_link_order=0:check_initialization_order=1:strict_init_order=1:detect_stack_use_after_return=1"
+# intercept_tls_get_addr=0: GCC 12's leak checker misreads the dynamic TLS
+# blocks glibc 2.36 allocates (seen under ctest: "__tls_get_addr: glibc >=2.19
+# suspected; tls={0x1bf5 0x1800001102}", then "Tracer caught signal 11" in
+# ScanRangeForPointers at exit, in TestDOCropping and dovr-render on a .nhdr);
+# not tracking dynamic TLS leaves it unscanned, nothing else.
+export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=1:disable_coredump=1:verify_asan_link_order=0:check_initialization_order=1:strict_init_order=1:detect_stack_use_after_return=1:intercept_tls_get_addr=0"
 export UBSAN_OPTIONS="halt_on_error=1:abort_on_error=1:print_stacktrace=1"
 export LSAN_OPTIONS="suppressions=${san}/lsan.supp:print_suppressions=0"
 

@@ -455,6 +455,123 @@ int TestKeyAndCache()
 }
 }
 
+// (g) Occlusion toward lights (docs/lights.md). The headlight casting over
+// the eye cone's angle is today's picture exactly, Shade off and on; with a
+// light from +x, faint material on the -x side of an opaque block is darker
+// than on its +x side (hard shadows, cone 0), and a light from -x swaps them;
+// a switched-off light changes nothing.
+int TestLightOcclusion()
+{
+  const int n = 33;
+  auto image = MakeConstant(n, 0.15f);
+  float* s = static_cast<float*>(image->GetScalarPointer());
+  for (int k = 0; k < n; ++k)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        const double x = -0.5 + i / (n - 1.0), y = -0.5 + j / (n - 1.0), z = -0.5 + k / (n - 1.0);
+        if (std::abs(x) < 0.1 && std::abs(y) < 0.4 && std::abs(z) < 0.4)
+        {
+          s[(static_cast<size_t>(k) * n + j) * n + i] = 1.0f;
+        }
+      }
+    }
+  }
+  Scene scene(image);
+  scene.White(0.2);
+  scene.Opacity->AddPoint(0.5, 0.9);
+  scene.Opacity->AddPoint(1.0, 0.9);
+  dovr::ReferenceSettings settings;
+  settings.ConeAngle = 20.0;
+  settings.Directions = 16;
+  settings.ViewStep = 1.0 / 64;
+  settings.ShadowStep = 1.0 / 64;
+  const int size = 32;
+  std::string error;
+  int failures = 0;
+
+  // The automatic headlight casting over the eye cone's angle.
+  for (bool shade : { false, true })
+  {
+    scene.Property->SetShade(shade);
+    settings.ShadowingLights = 0;
+    const dovr::ImageRGBA eye = scene.Render(size, settings, error);
+    settings.ShadowingLights = 1;
+    settings.LightConeAngle = settings.ConeAngle;
+    const dovr::ImageRGBA headlight = scene.Render(size, settings, error);
+    if (eye.Empty() || headlight.Empty())
+    {
+      return Fail("light occlusion: " + error);
+    }
+    const double d = dovr::Compare(eye, headlight).MaxAbs;
+    std::printf("light occlusion: the headlight casting = the eye cone (Shade %d): max %.3g\n",
+      shade ? 1 : 0, d);
+    if (d > 1e-12)
+    {
+      ++failures;
+      Fail("light occlusion: the casting headlight is not today's picture");
+    }
+  }
+  scene.Property->ShadeOff();
+
+  // Hard shadows from +x and from -x; sides at x in [-0.45, -0.15] and [0.15, 0.45].
+  settings.ShadowingLights = 1;
+  settings.LightConeAngle = 0.0;
+  const auto sides = [&](double fromX, double& left, double& right)
+  {
+    scene.Renderer->RemoveAllLights();
+    vtkNew<vtkLight> off; // switched off: not counted among the shadowing lights
+    off->SetSwitch(false);
+    off->SetPosition(0.0, 10.0, 0.0);
+    scene.Renderer->AddLight(off);
+    vtkNew<vtkLight> light;
+    light->SetLightTypeToSceneLight();
+    light->SetPosition(fromX, 0.0, 0.0);
+    light->SetFocalPoint(0.0, 0.0, 0.0);
+    scene.Renderer->AddLight(light);
+    const dovr::ImageRGBA lit = scene.Render(size, settings, error);
+    if (lit.Empty())
+    {
+      return false;
+    }
+    left = right = 0.0;
+    // The parallel view shows [-1, 1]^2: pixel x covers world -1 + (x + 0.5) / 16.
+    for (int y = 8; y < 24; ++y)
+    {
+      for (int x = 0; x < size; ++x)
+      {
+        const double wx = -1.0 + (x + 0.5) * 2.0 / size;
+        if (wx > -0.45 && wx < -0.15)
+        {
+          left += lit.At(x, y)[0];
+        }
+        else if (wx > 0.15 && wx < 0.45)
+        {
+          right += lit.At(x, y)[0];
+        }
+      }
+    }
+    return true;
+  };
+  double left = 0, right = 0, swappedLeft = 0, swappedRight = 0;
+  if (!sides(10.0, left, right) || !sides(-10.0, swappedLeft, swappedRight))
+  {
+    return Fail("light occlusion: " + error);
+  }
+  std::printf("light occlusion: from +x left %.4f right %.4f; from -x left %.4f right %.4f\n", left,
+    right, swappedLeft, swappedRight);
+  if (!(left < 0.8 * right) || !(swappedRight < 0.8 * swappedLeft) ||
+    std::abs(left - swappedRight) > 1e-6 * right || std::abs(right - swappedLeft) > 1e-6 * right)
+  {
+    ++failures;
+    Fail("light occlusion: the side away from the light is not the darker one, or not mirrored");
+  }
+  scene.Renderer->RemoveAllLights();
+  return failures;
+}
+
 int TestReferenceRenderer()
 {
   const auto start = std::chrono::steady_clock::now();
@@ -465,6 +582,7 @@ int TestReferenceRenderer()
   failures += TestClipping();
   failures += TestShade();
   failures += TestKeyAndCache();
+  failures += TestLightOcclusion();
   std::printf("TestReferenceRenderer: %.1f s, %d failure(s)\n", Seconds(start), failures);
   return failures ? 1 : 0;
 }

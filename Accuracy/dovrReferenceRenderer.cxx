@@ -171,16 +171,42 @@ inline void KeepNonNegative(double f0, double df, double& lo, double& hi)
   }
 }
 
+/// Directions of equal solid angle on a cone around an axis: cos/sin of the
+/// polar angle and of the azimuth (golden-angle spiral), one entry for a
+/// half-angle of 0.
+struct ConeTable
+{
+  std::vector<double> CosA, SinA, CosP, SinP;
+
+  void Build(double halfAngleDegrees, int directions)
+  {
+    const int k = halfAngleDegrees > 0.0 ? directions : 1;
+    const double cosTheta = std::cos(vtkMath::RadiansFromDegrees(halfAngleDegrees));
+    const double golden = vtkMath::Pi() * (3.0 - std::sqrt(5.0));
+    for (int i = 0; i < k; ++i)
+    {
+      const double ca = halfAngleDegrees > 0.0 ? 1.0 - (1.0 - cosTheta) * (i + 0.5) / k : 1.0;
+      const double phi = i * golden;
+      this->CosA.push_back(ca);
+      this->SinA.push_back(std::sqrt(std::max(0.0, 1.0 - ca * ca)));
+      this->CosP.push_back(std::cos(phi));
+      this->SinP.push_back(std::sin(phi));
+    }
+  }
+};
+
 struct LightDir
 {
   Vec3 Direction; // world, unit, toward the light (a directional light's)
   Vec3 Color;     // diffuse colour times intensity
   Vec3 Specular;  // specular colour times intensity
   bool Positional = false;
-  Vec3 Position;       // world (positional)
-  Vec3 Attenuation;    // constant, linear, quadratic (positional)
-  double CosCone = -2; // spot cone's cosine; -2: no cone (ConeAngle > 90)
-  double Exponent = 1; // spot exponent
+  Vec3 Position;        // world (positional)
+  Vec3 Attenuation;     // constant, linear, quadratic (positional)
+  double CosCone = -2;  // spot cone's cosine; -2: no cone (ConeAngle > 90)
+  double Exponent = 1;  // spot exponent
+  bool Shadows = false; // casts occlusion (ReferenceSettings::ShadowingLights)
+  bool AtEye = false;   // a headlight: its occlusion cone is the eye cone's axis
 };
 
 /// Everything a render reads, gathered once; read-only while rendering.
@@ -235,8 +261,9 @@ struct Scene
 
   int Width = 0, Height = 0;
   ReferenceSettings Settings;
-  // Cone directions relative to the axis: cos/sin of the polar and azimuth angles.
-  std::vector<double> CosA, SinA, CosP, SinP;
+  ConeTable EyeCone;         // around the direction toward the viewer
+  ConeTable LightCone;       // around the direction toward a shadowing light
+  bool LightsShadow = false; // some light casts occlusion
 
   template<typename T>
   double SampleT(const T* data, const Vec3& p) const;
@@ -260,8 +287,12 @@ struct Scene
   double Extinction(const Vec3& p, double* rgb, Vec3* gradient) const;
   void Interval(const Vec3& p0, const Vec3& dp, bool shadow, double& lo, double& hi) const;
   double Transmittance(const Vec3& p0, const Vec3& direction) const;
+  double ConeMean(const Vec3& p, const Vec3& axis, const ConeTable& cone) const;
   double Visibility(const Vec3& p, const Vec3& world) const;
-  void ShadeSample(const double c[3], const Vec3& g, const Vec3& x, double E[3]) const;
+  Vec3 TowardLight(const LightDir& l, const Vec3& x) const;
+  void Emission(const double c[3], const Vec3& g, const Vec3& p, const Vec3& x, double E[3]) const;
+  void ShadeSample(const double c[3], const Vec3& g, const Vec3& x, const double* lightV,
+    double ambientV, double E[3]) const;
   void RenderPixel(int x, int y, float* out) const;
 };
 
@@ -616,12 +647,11 @@ double Scene::Transmittance(const Vec3& p0, const Vec3& direction) const
   return std::exp(-tau);
 }
 
-/// V at index position p (world x): mean transmittance over the cone's directions.
-double Scene::Visibility(const Vec3& p, const Vec3& x) const
+/// Mean transmittance from index position p over the cone's directions around axis (world).
+double Scene::ConeMean(const Vec3& p, const Vec3& axis, const ConeTable& cone) const
 {
-  const Vec3 axis = this->Parallel ? this->TowardViewer : Normalized(Sub(this->CameraPosition, x));
-  const size_t k = this->CosA.size();
-  if (k == 1 && this->SinA[0] == 0.0)
+  const size_t k = cone.CosA.size();
+  if (k == 1 && cone.SinA[0] == 0.0)
   {
     return this->Transmittance(p, axis);
   }
@@ -634,22 +664,46 @@ double Scene::Visibility(const Vec3& p, const Vec3& x) const
   double sum = 0.0;
   for (size_t i = 0; i < k; ++i)
   {
-    const Vec3 w = Add(Scale(axis, this->CosA[i]),
-      Add(Scale(b1, this->SinA[i] * this->CosP[i]), Scale(b2, this->SinA[i] * this->SinP[i])));
+    const Vec3 w = Add(Scale(axis, cone.CosA[i]),
+      Add(Scale(b1, cone.SinA[i] * cone.CosP[i]), Scale(b2, cone.SinA[i] * cone.SinP[i])));
     sum += this->Transmittance(p, w);
   }
   return sum / static_cast<double>(k);
 }
 
-/// Emission with Shade on (docs/shading.md): ambient, plus each light's
-/// diffuse and Phong specular where the normal (-gradient, turned toward the
-/// viewer with two-sided lighting) faces it; positional lights attenuated and
-/// cut to their spot cone.
-void Scene::ShadeSample(const double c[3], const Vec3& g, const Vec3& x, double E[3]) const
+/// V at index position p (world x): the eye cone's mean transmittance.
+double Scene::Visibility(const Vec3& p, const Vec3& x) const
+{
+  const Vec3 axis = this->Parallel ? this->TowardViewer : Normalized(Sub(this->CameraPosition, x));
+  return this->ConeMean(p, axis, this->EyeCone);
+}
+
+/// Unit direction toward light l from world position x, for its occlusion.
+Vec3 Scene::TowardLight(const LightDir& l, const Vec3& x) const
+{
+  if (l.AtEye)
+  {
+    return this->Parallel ? this->TowardViewer : Normalized(Sub(this->CameraPosition, x));
+  }
+  if (l.Positional)
+  {
+    const Vec3 d = Sub(l.Position, x);
+    return Length(d) > 0.0 ? Normalized(d) : l.Direction;
+  }
+  return l.Direction;
+}
+
+/// Emission with Shade on (docs/shading.md, docs/lights.md): ambient times
+/// ambientV, plus each light's diffuse and Phong specular where the normal
+/// (-gradient, turned toward the viewer with two-sided lighting) faces it,
+/// times lightV of that light; positional lights attenuated and cut to their
+/// spot cone.
+void Scene::ShadeSample(const double c[3], const Vec3& g, const Vec3& x, const double* lightV,
+  double ambientV, double E[3]) const
 {
   for (int i = 0; i < 3; ++i)
   {
-    E[i] = this->Ambient * c[i];
+    E[i] = ambientV * this->Ambient * c[i];
   }
   // The threshold is in the gradient's units: scalars', or opacity's.
   if (Length(g) > (this->NormalFromOpacity ? OpacityGradientThreshold : this->GradientThreshold))
@@ -660,10 +714,11 @@ void Scene::ShadeSample(const double c[3], const Vec3& g, const Vec3& x, double 
     {
       n = Scale(n, -1.0);
     }
-    for (const LightDir& l : this->Lights)
+    for (size_t li = 0; li < this->Lights.size(); ++li)
     {
+      const LightDir& l = this->Lights[li];
       Vec3 toLight = l.Direction;
-      double attenuation = 1.0;
+      double attenuation = lightV[li];
       if (l.Positional)
       {
         const Vec3 d = Sub(l.Position, x);
@@ -689,6 +744,51 @@ void Scene::ShadeSample(const double c[3], const Vec3& g, const Vec3& x, double 
         {
           E[i] += attenuation * (l.Color[i] * this->Diffuse * nDotL * c[i] + l.Specular[i] * spec);
         }
+      }
+    }
+  }
+}
+
+/// The occluded emission E of a sample (index p, world x) of colour c and
+/// gradient g (docs/lights.md): with no shadowing light, V_eye times the
+/// unoccluded emission (docs/model.md (17)); with shadowing lights, the eye
+/// cone's V stays on the ambient term (and on the lights that cast none),
+/// each shadowing light's V on its own terms, and without Shade
+/// E = c * sum over the shadowing lights of colour * intensity * V.
+void Scene::Emission(
+  const double c[3], const Vec3& g, const Vec3& p, const Vec3& x, double E[3]) const
+{
+  const bool occlusion = this->Settings.Occlusion;
+  const double eyeV = occlusion ? this->Visibility(p, x) : 1.0;
+  double lightV[MaximumLights];
+  for (size_t li = 0; li < this->Lights.size(); ++li)
+  {
+    const LightDir& l = this->Lights[li];
+    lightV[li] =
+      occlusion && l.Shadows ? this->ConeMean(p, this->TowardLight(l, x), this->LightCone) : eyeV;
+  }
+  if (this->Shade)
+  {
+    this->ShadeSample(
+      c, this->NormalFromOpacity ? this->OpacityGradient(p) : g, x, lightV, eyeV, E);
+    return;
+  }
+  if (!this->LightsShadow)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      E[i] = eyeV * c[i];
+    }
+    return;
+  }
+  E[0] = E[1] = E[2] = 0.0;
+  for (size_t li = 0; li < this->Lights.size(); ++li)
+  {
+    if (this->Lights[li].Shadows)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        E[i] += this->Lights[li].Color[i] * lightV[li] * c[i];
       }
     }
   }
@@ -724,7 +824,6 @@ void Scene::RenderPixel(int px, int py, float* out) const
     return;
   }
 
-  const bool occlusion = this->Settings.Occlusion;
   double T = 1.0;
   double C[3] = { 0.0, 0.0, 0.0 };
   this->March(p0, dp, lo, hi, this->Settings.ViewStep,
@@ -739,13 +838,9 @@ void Scene::RenderPixel(int px, int py, float* out) const
       }
       const double alpha = -std::expm1(-sigma * len);
       const Vec3 x = Add(ends[0], Scale(w, mid));
-      double E[3] = { c[0], c[1], c[2] };
-      if (this->Shade)
-      {
-        this->ShadeSample(c, this->NormalFromOpacity ? this->OpacityGradient(q) : g, x, E);
-      }
-      const double V = occlusion ? this->Visibility(q, x) : 1.0;
-      const double weight = T * alpha * V;
+      double E[3];
+      this->Emission(c, g, q, x, E);
+      const double weight = T * alpha;
       for (int i = 0; i < 3; ++i)
       {
         C[i] += weight * E[i];
@@ -1170,7 +1265,8 @@ bool Prepare(vtkRenderer* renderer, vtkVolume* volume, int width, int height,
   scene.GradientThreshold = 1e-4 * (dataRange[1] - dataRange[0]);
   scene.TwoSidedLighting = renderer->GetTwoSidedLighting() != 0;
   scene.NormalFromOpacity = mapper->GetComputeNormalFromOpacity();
-  if (scene.Shade)
+  // The lights shade (Shade on) and may cast occlusion (either way).
+  if (scene.Shade || (settings.Occlusion && settings.ShadowingLights != 0))
   {
     vtkLightCollection* lights = renderer->GetLights();
     vtkCollectionSimpleIterator it;
@@ -1240,6 +1336,7 @@ bool Prepare(vtkRenderer* renderer, vtkVolume* volume, int width, int height,
           : -2.0;
         l.Exponent = light->GetExponent();
       }
+      l.AtEye = renderer->GetLightFollowCamera() && light->LightTypeIsHeadlight();
       scene.Lights.push_back(l);
     }
     if (on == 0 && renderer->GetAutomaticLightCreation())
@@ -1259,10 +1356,20 @@ bool Prepare(vtkRenderer* renderer, vtkVolume* volume, int width, int height,
         l.Direction = Normalized(dir);
         l.Color = { color[0] * intensity, color[1] * intensity, color[2] * intensity };
         l.Specular = { specular[0] * intensity, specular[1] * intensity, specular[2] * intensity };
+        l.AtEye = true;
         scene.Lights.push_back(l);
       }
       on = 1;
       headlightOnly = true;
+    }
+    // The first ShadowingLights lights cast occlusion (docs/lights.md).
+    const size_t shadowing = settings.ShadowingLights < 0
+      ? scene.Lights.size()
+      : std::min(scene.Lights.size(), static_cast<size_t>(settings.ShadowingLights));
+    for (size_t li = 0; li < shadowing; ++li)
+    {
+      scene.Lights[li].Shadows = true;
+      scene.LightsShadow = true;
     }
     // VTK's ray caster (and the GPU path) light with one headlight of
     // intensity 1 from the camera's position: a point light, no attenuation.
@@ -1281,19 +1388,10 @@ bool Prepare(vtkRenderer* renderer, vtkVolume* volume, int width, int height,
   // Cone directions: equal solid angle each, azimuths on the golden-angle spiral.
   if (settings.Occlusion)
   {
-    const int k = settings.ConeAngle > 0.0 ? settings.Directions : 1;
-    const double cosTheta = std::cos(vtkMath::RadiansFromDegrees(settings.ConeAngle));
-    const double golden = vtkMath::Pi() * (3.0 - std::sqrt(5.0));
-    for (int i = 0; i < k; ++i)
-    {
-      const double ca = settings.ConeAngle > 0.0 ? 1.0 - (1.0 - cosTheta) * (i + 0.5) / k : 1.0;
-      const double phi = i * golden;
-      scene.CosA.push_back(ca);
-      scene.SinA.push_back(std::sqrt(std::max(0.0, 1.0 - ca * ca)));
-      scene.CosP.push_back(std::cos(phi));
-      scene.SinP.push_back(std::sin(phi));
-    }
+    scene.EyeCone.Build(settings.ConeAngle, settings.Directions);
+    scene.LightCone.Build(settings.LightConeAngle, settings.Directions);
   }
+
 
   if (hasher)
   {
@@ -1351,6 +1449,17 @@ bool Prepare(vtkRenderer* renderer, vtkVolume* volume, int width, int height,
     }
     h.Int(scene.TwoSidedLighting);
     h.Int(scene.NormalFromOpacity);
+    // Lights that cast occlusion (docs/lights.md): in the key only when some do.
+    if (scene.LightsShadow)
+    {
+      h.String("light occlusion 1");
+      for (const LightDir& l : scene.Lights)
+      {
+        h.Int(l.Shadows);
+        h.Int(l.AtEye);
+      }
+      h.Double(settings.LightConeAngle);
+    }
     h.Int(static_cast<long long>(planeKey.size()));
     h.Doubles(planeKey.data(), planeKey.size());
     h.Int(scene.Cropping);

@@ -6,7 +6,8 @@
  * Solves docs/model.md equations (1)-(4) with the conventions of its section 3
  * and docs/shading.md: along each pixel's view ray (through the pixel centre),
  *   C = integral T(t) sigma(t) E(t) dt,  A = 1 - T(end),
- *   E = V * c (Shade off) or V * (ka c + sum_l I_l (kd max(n.l,0) c + ks max(n.h,0)^p)),
+ *   E = V * c (Shade off) or V * (ka c + sum_l f_l (I_l kd max(n.l,0) c + S_l ks max(r.v,0)^p))
+ *       (docs/shading.md; with lights that cast occlusion, docs/lights.md),
  *   sigma = -ln(1 - a) / d0,  a = scalar opacity TF (times gradient opacity TF),
  *   V(x) = mean over the cone of half-angle ConeAngle around the direction
  *          toward the viewer of exp(-integral sigma) along the straight line
@@ -40,8 +41,16 @@ struct ReferenceSettings
   bool Occlusion = true;   // false: V = 1 (plain emission-absorption)
   double ViewStep = 0.25;  // world units
   double ShadowStep = 0.5; // world units
-  int Directions = 64;     // cone directions
-  int Threads = 0;         // 0: std::thread::hardware_concurrency()
+  int Directions = 64;     // cone directions (the eye's and each light's)
+  /**
+   * How many of the renderer's switched-on lights (in its order, the
+   * automatic headlight included) cast occlusion over a cone of half-angle
+   * LightConeAngle around the direction toward each (docs/lights.md); -1:
+   * all; 0: none, only the eye cone, as the mapper by default.
+   */
+  int ShadowingLights = 0;
+  double LightConeAngle = 30.0; // degrees
+  int Threads = 0;              // 0: std::thread::hardware_concurrency()
   /**
    * Progress, when set: called after each finished row with the rows done
    * so far and the image height, from the worker threads at once (the count

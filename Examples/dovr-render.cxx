@@ -18,6 +18,7 @@
 #include "vtkErrorCode.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkLight.h"
 #include "vtkNew.h"
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
 #include "vtkPNGWriter.h"
@@ -468,6 +469,16 @@ int Run(const Options& opt)
   window->SetWindowName("dovr-render");
   window->AddRenderer(renderer);
   SetUpCamera(renderer, opt);
+  // --light-azimuth: camera lights in place of the automatic headlight.
+  for (const dovr::LightOption& l : opt.Lights)
+  {
+    vtkNew<vtkLight> light;
+    light->SetLightTypeToCameraLight();
+    light->SetDirectionAngle(l.Elevation, l.Azimuth);
+    light->SetDiffuseColor(l.Color.data());
+    light->SetSpecularColor(l.Color.data());
+    renderer->AddLight(light);
+  }
 
   // Interaction (set up before the first render opens the window):
   // dovrViewer.h has the keys.
@@ -528,6 +539,19 @@ int Run(const Options& opt)
   if (opt.PrintSettings)
   {
     PrintSettings(mapper, doMapper);
+    std::cout << "lights:";
+    if (opt.Lights.empty())
+    {
+      std::cout << " headlight";
+    }
+    for (const dovr::LightOption& l : opt.Lights)
+    {
+      std::cout << " azimuth=" << Format("%g", l.Azimuth)
+                << ",elevation=" << Format("%g", l.Elevation)
+                << ",color=" << Format("%g", l.Color[0]) << "," << Format("%g", l.Color[1]) << ","
+                << Format("%g", l.Color[2]);
+    }
+    std::cout << std::endl;
   }
 
   std::string written;

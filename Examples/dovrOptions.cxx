@@ -114,6 +114,14 @@ Transfer function
   --tf FILE           transfer-function file layered over the preset
                       (format: docs/tf-format.md)
   --shade             Phong shading on (default off)
+  --light-azimuth A   adds a light in place of the headlight, A degrees about
+                      the camera's view-up from the view direction (as
+                      vtkLightKit's key light: a camera light that turns with
+                      the camera); repeatable, at most 6 lights
+  --light-elevation E the last added light's elevation, degrees toward the
+                      view-up (default 0)
+  --light-color R,G,B the last added light's diffuse and specular colour,
+                      each in [0, 1] (default 1,1,1)
 
 Camera (by default the camera looks along -y with +z up, after ResetCamera
 on the volume: the CT head is seen from the front, face upright)
@@ -396,6 +404,41 @@ Options ParseCommandLine(int argc, const char* const argv[])
     else if (arg == "--shade")
     {
       opt.Shade = true;
+    }
+    else if (arg == "--light-azimuth")
+    {
+      if (opt.Lights.size() == 6)
+      {
+        Usage("--light-azimuth: at most 6 lights");
+      }
+      LightOption light;
+      light.Azimuth = ToDouble(arg, value());
+      opt.Lights.push_back(light);
+      ++i;
+    }
+    else if (arg == "--light-elevation" || arg == "--light-color")
+    {
+      if (opt.Lights.empty())
+      {
+        Usage(arg + ": give --light-azimuth first (it adds the light this sets)");
+      }
+      if (arg == "--light-elevation")
+      {
+        opt.Lights.back().Elevation = ToDouble(arg, value());
+      }
+      else
+      {
+        const auto rgb = ToList(arg, value(), 3);
+        for (int c = 0; c < 3; ++c)
+        {
+          if (rgb[c] < 0.0 || rgb[c] > 1.0)
+          {
+            Usage(arg + ": components must be in [0, 1], got '" + std::string(argv[i + 1]) + "'");
+          }
+          opt.Lights.back().Color[c] = rgb[c];
+        }
+      }
+      ++i;
     }
     else if (arg == "--background")
     {

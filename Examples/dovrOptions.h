@@ -30,6 +30,14 @@ std::string OneLine(const std::string& text);
 /** Throws Failure{ ExitError, OneLine(message) }. */
 [[noreturn]] void Fail(const std::string& message);
 
+/** A light placed as vtkLightKit places its key light: a camera light. */
+struct LightOption
+{
+  double Azimuth = 0.0;   ///< degrees, about the camera's view-up
+  double Elevation = 0.0; ///< degrees, toward the view-up
+  std::array<double, 3> Color = { 1.0, 1.0, 1.0 };
+};
+
 /** What the command line asked for; defaults as in --help. */
 struct Options
 {
@@ -53,6 +61,7 @@ struct Options
   int Kernel = 8;
   bool Occlusion = true;
   bool Shade = false;
+  std::vector<LightOption> Lights; // empty: the renderer's headlight
   std::array<double, 3> Background = { 0.08, 0.08, 0.1 };
   double Azimuth = 0.0;
   double Elevation = 0.0;

@@ -66,6 +66,24 @@ for blend in composite mip minip average additive iso slice; do
   done
 done
 
+# Lights: --light-azimuth adds camera lights in place of the headlight;
+# lights from the right and from the left shade the noise differently, and
+# --print-settings names them.
+for az in 90 -90; do
+  "${bin}" "${data}/tiny.mhd" --shade --light-azimuth "${az}" --light-elevation 10 \
+    --light-color 1,0.5,0.25 --size 48 48 -o "${out}/light${az}.png" --print-settings \
+    >"${work}/light${az}.txt" 2>&1
+done
+if [[ -s "${out}/light90.png" && -s "${out}/light-90.png" ]] &&
+  ! cmp -s "${out}/light90.png" "${out}/light-90.png" &&
+  grep -q '^lights: azimuth=90,elevation=10,color=1,0.5,0.25$' "${work}/light90.txt" &&
+  "${bin}" "${data}/tiny.mhd" --shade --size 48 48 -o "${out}/head.png" --print-settings 2>&1 |
+  grep -q '^lights: headlight$'; then
+  report ok "--light-azimuth/-elevation/-color light the shading from where they say"
+else
+  report fail "--light-azimuth" "$(cat "${work}/light90.txt" | head -c 300)"
+fi
+
 # Bad input: exit 1.
 bad 1 "missing file" "${data}/nope.mhd" -o "${out}/x.png"
 bad 1 "a folder as input" "${data}" -o "${out}/x.png"
@@ -91,6 +109,10 @@ bad 2 "--iso without --blend iso" "${data}/tiny.mhd" --iso 100 -o "${out}/x.png"
 bad 2 "--iso value not a number" "${data}/tiny.mhd" --blend iso --iso 10,x -o "${out}/x.png"
 bad 2 "--slice with a zero normal" "${data}/tiny.mhd" --blend slice --slice 1,2,3,0,0,0 -o "${out}/x.png"
 bad 2 "--average-range reversed" "${data}/tiny.mhd" --blend average --average-range 5,1 -o "${out}/x.png"
+bad 2 "--light-elevation before any --light-azimuth" "${data}/tiny.mhd" --light-elevation 10 -o "${out}/x.png"
+bad 2 "--light-color out of [0, 1]" "${data}/tiny.mhd" --light-azimuth 0 --light-color 2,0,0 -o "${out}/x.png"
+bad 2 "seven lights" "${data}/tiny.mhd" --light-azimuth 1 --light-azimuth 2 --light-azimuth 3 \
+  --light-azimuth 4 --light-azimuth 5 --light-azimuth 6 --light-azimuth 7 -o "${out}/x.png"
 
 echo "dovr-render: ${passed} passed, ${failed} failed"
 [[ "${failed}" == 0 ]]

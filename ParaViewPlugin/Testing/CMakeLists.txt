@@ -2,6 +2,8 @@
 #   DOParaView-pvpython       pvpython, built-in server, against the baseline
 #   DOParaView-blend-modes    pvpython: every DOBlendMode against ParaView's Volume
 #                             representation in the same mode
+#   DOParaView-lights         pvpython: the representation follows the Light Kit's
+#                             key light and a Light Inspector light
 #   DOParaView-convert-data   fixture: the CT head as .vti (which pvbatch splits
 #                             over ranks; ParaView 5.11's MetaImage reader does not)
 #   DOParaView-pvbatch-mpi    pvbatch on 1 rank, then mpirun -np 2 with the image
@@ -22,6 +24,8 @@ add_test(NAME DOParaView-pvpython
     "${dovr_pv_out}" "${dovr_pv_baseline}")
 add_test(NAME DOParaView-blend-modes
   COMMAND bash "${dovr_pv_driver}" blend "${dovr_pv_plugin}" cranium_ct.mhd "${dovr_pv_out}")
+add_test(NAME DOParaView-lights
+  COMMAND bash "${dovr_pv_driver}" lights "${dovr_pv_plugin}" cranium_ct.mhd "${dovr_pv_out}")
 add_test(NAME DOParaView-convert-data
   COMMAND bash "${dovr_pv_driver}" convert "${dovr_pv_plugin}" cranium_ct.mhd "${dovr_pv_out}")
 add_test(NAME DOParaView-pvbatch-mpi
@@ -41,6 +45,6 @@ set_tests_properties(DOParaView-pvbatch-mpi DOParaView-client-server-mpi PROPERT
 # The MPI tests run two ranks on this 2-core machine: nothing else beside them.
 set_tests_properties(DOParaView-pvbatch-mpi DOParaView-client-server-mpi PROPERTIES
   RUN_SERIAL ON)
-set_tests_properties(DOParaView-pvpython DOParaView-blend-modes DOParaView-pvbatch-mpi
+set_tests_properties(DOParaView-pvpython DOParaView-blend-modes DOParaView-lights DOParaView-pvbatch-mpi
   DOParaView-client-server
   DOParaView-client-server-mpi PROPERTIES TIMEOUT 600 LABELS paraview)

@@ -9,6 +9,7 @@
 #   MODE pvpython     render in pvpython (built-in server), compare with BASELINE
 #   MODE blend        every DOBlendMode against the Volume representation's
 #                     (TestDirectionalOcclusionBlendModes.py)
+#   MODE lights       the Light Kit and a Light Inspector light reach the shading
 #   MODE mpi          render DATA in pvbatch on 1 rank and under mpirun on 2 ranks
 #                     (the image must be split over both), compare 2 ranks with 1
 #   MODE cs           start a pvserver on a free loopback port, render from a
@@ -79,6 +80,10 @@ case "${mode}" in
     ;;
   blend)
     run "${pvpython}" --force-offscreen-rendering "${here}/TestDirectionalOcclusionBlendModes.py" \
+      --plugin "${plugin}" --data "${data}" --output "${outdir}"
+    ;;
+  lights)
+    run "${pvpython}" --force-offscreen-rendering "${here}/TestDirectionalOcclusionLights.py" \
       --plugin "${plugin}" --data "${data}" --output "${outdir}"
     ;;
   mpi)

@@ -12,6 +12,9 @@
 #include "vtkImplicitPlaneRepresentation.h"
 #include "vtkImplicitPlaneWidget2.h"
 #include "vtkInteractorStyleTrackballCamera.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPlane.h"
@@ -102,7 +105,7 @@ std::string NormalizeKey(const std::string& keySym)
       return n.second;
     }
   }
-  if (keySym.size() == 1 && keySym != "N")
+  if (keySym.size() == 1 && keySym != "N" && keySym != "L")
   {
     return std::string(1, static_cast<char>(std::tolower(static_cast<unsigned char>(keySym[0]))));
   }
@@ -134,6 +137,7 @@ struct Viewer::Internals
   vtkSmartPointer<vtkRenderWindow> Window;
   vtkNew<ViewerStyle> Style;
   std::vector<std::unique_ptr<PlaneWidget>> Planes;
+  vtkSmartPointer<vtkLight> Light; // the light keys' camera light, once there is one
   vtkNew<vtkTextActor> Status;
   vtkNew<vtkTextActor> Help;
   bool TextVisible = true;
@@ -163,6 +167,55 @@ struct Viewer::Internals
   }
 
   void UpdateStatus() { this->Status->SetInput(this->Owner->GetStatusText().c_str()); }
+
+  // The renderer's first switched-on camera light, or nullptr.
+  vtkLight* FindCameraLight() const
+  {
+    vtkCollectionSimpleIterator it;
+    this->Renderer->GetLights()->InitTraversal(it);
+    while (vtkLight* light = this->Renderer->GetLights()->GetNextLight(it))
+    {
+      if (light->GetSwitch() && light->LightTypeIsCameraLight())
+      {
+        return light;
+      }
+    }
+    return nullptr;
+  }
+
+  // Turns the light keys' light by `degrees` of azimuth; the first press
+  // without a camera light puts one where the headlight was (azimuth 0).
+  void TurnLight(double degrees)
+  {
+    if (!this->Light)
+    {
+      this->Light = this->FindCameraLight();
+    }
+    if (!this->Light)
+    {
+      bool headlightOnly = true;
+      vtkCollectionSimpleIterator it;
+      this->Renderer->GetLights()->InitTraversal(it);
+      while (vtkLight* light = this->Renderer->GetLights()->GetNextLight(it))
+      {
+        headlightOnly = headlightOnly && light->LightTypeIsHeadlight();
+      }
+      if (headlightOnly)
+      {
+        this->Renderer->RemoveAllLights();
+      }
+      this->Light = vtkSmartPointer<vtkLight>::New();
+      this->Light->SetLightTypeToCameraLight();
+      this->Light->SetDirectionAngle(0.0, 0.0);
+      this->Renderer->AddLight(this->Light);
+    }
+    double azimuth = 0.0, elevation = 0.0;
+    this->Owner->GetLightDirection(azimuth, elevation);
+    azimuth = std::remainder(azimuth + degrees, 360.0) + 0.0; // + 0.0: no "-0"
+    this->Light->SetDirectionAngle(elevation, azimuth);
+    std::cout << "light azimuth " << Format("%.0f", azimuth) << " elevation "
+              << Format("%.0f", elevation) << " degrees" << std::endl;
+  }
 
   // Full-quality distance between slices or samples (before level of detail).
   double CurrentSampleDistance() const
@@ -403,6 +456,14 @@ bool Viewer::HandleKey(const std::string& keySym)
   {
     d.CyclePreset(-1);
   }
+  else if (key == "l")
+  {
+    d.TurnLight(LightAzimuthStep);
+  }
+  else if (key == "L")
+  {
+    d.TurnLight(-LightAzimuthStep);
+  }
   else if (key == "x")
   {
     this->AddPlaneWidget();
@@ -530,6 +591,30 @@ vtkInteractorStyle* Viewer::GetInteractorStyle() const
 }
 
 //------------------------------------------------------------------------------
+bool Viewer::GetLightDirection(double& azimuth, double& elevation) const
+{
+  const Internals& d = *this->Impl;
+  vtkLight* light = d.Light ? d.Light.Get() : d.FindCameraLight();
+  if (!light)
+  {
+    return false;
+  }
+  // A camera light's position relative to its focal point, in camera
+  // coordinates: (cos e sin a, sin e, cos e cos a) for vtkLight::SetDirectionAngle(e, a).
+  const double* p = light->GetPosition();
+  const double* f = light->GetFocalPoint();
+  const double v[3] = { p[0] - f[0], p[1] - f[1], p[2] - f[2] };
+  const double length = vtkMath::Norm(v);
+  if (!(length > 0.0))
+  {
+    return false;
+  }
+  elevation = vtkMath::DegreesFromRadians(std::asin(std::clamp(v[1] / length, -1.0, 1.0)));
+  azimuth = vtkMath::DegreesFromRadians(std::atan2(v[0], v[2]));
+  return true;
+}
+
+//------------------------------------------------------------------------------
 std::string Viewer::GetStatusText() const
 {
   const Internals& d = *this->Impl;
@@ -550,6 +635,11 @@ std::string Viewer::GetStatusText() const
     {
       s += "occlusion off  ";
     }
+  }
+  double azimuth = 0.0, elevation = 0.0;
+  if (this->GetLightDirection(azimuth, elevation))
+  {
+    s += "light " + Format("%.0f", azimuth) + "/" + Format("%.0f", elevation) + "  ";
   }
   s += "step " + Format("%.3g", d.CurrentSampleDistance());
   if (d.DOMapper && d.DOMapper->GetLastRenderStatistics().LODFactor > 1.0)
@@ -572,6 +662,8 @@ const char* Viewer::GetHelpText()
   o      occlusion mode: disk blur <-> straight lines
   d      directional occlusion on / off
   n  N   next / previous transfer-function preset
+  l  L   turn the light 15 degrees right / left (azimuth; the first press
+         puts a light in place of the headlight; shading with --shade)
   x      add a clipping-plane widget (at most 4)
   z      remove the last clipping-plane widget
   h      this list

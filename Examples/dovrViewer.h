@@ -60,6 +60,8 @@ public:
   static constexpr double ConeAngleStep = 5.0;
   /// Factor of the sample-distance keys.
   static constexpr double SampleDistanceFactor = 1.25;
+  /// Step of the light keys (azimuth of the first camera light), degrees.
+  static constexpr double LightAzimuthStep = 15.0;
   /// Interactor's DesiredUpdateRate (while dragging) and StillUpdateRate.
   static constexpr double DesiredUpdateRate = 10.0;
   static constexpr double StillUpdateRate = 0.001;
@@ -107,6 +109,13 @@ public:
 
   /// Current transfer-function preset.
   const std::string& GetPresetName() const;
+  /**
+   * Whether the light keys have a light to turn: the renderer's first
+   * switched-on camera light (--light-azimuth), or the one the first key
+   * press puts in place of the automatic headlight. With it, its azimuth and
+   * elevation (degrees, as vtkLight::SetDirectionAngle takes them).
+   */
+  bool GetLightDirection(double& azimuth, double& elevation) const;
   /**
    * Status text of the overlay, two lines: the last frame's milliseconds,
    * the preset and the number of plane widgets; the cone angle and occlusion

@@ -325,6 +325,31 @@ int TestDOViewerInteraction(int, char*[])
     std::to_string(mapper->GetLastRenderStatistics().SampleDistance) + ", " +
       Describe(wider, back));
 
+  // The light keys, with shading on: l turns a camera light that takes the
+  // headlight's place 15 degrees right, L left; each turn changes the
+  // picture, and the overlay names the light's direction.
+  {
+    scene.Property->ShadeOn();
+    double azimuth = 0.0, elevation = 0.0;
+    const bool before = viewer.GetLightDirection(azimuth, elevation);
+    const std::vector<float> shaded = scene.RenderRGB();
+    viewer.HandleKey("l");
+    const bool after = viewer.GetLightDirection(azimuth, elevation);
+    const std::vector<float> right = scene.RenderRGB();
+    Check(failures, "l puts a light in the headlight's place, 15 degrees right",
+      !before && after && std::abs(azimuth - 15.0) < 1e-9 && std::abs(elevation) < 1e-9 &&
+        Changed(shaded, right) && viewer.GetStatusText().find("light 15/0") != std::string::npos,
+      "azimuth " + std::to_string(azimuth) + ", " + Describe(shaded, right));
+    viewer.HandleKey("L");
+    viewer.HandleKey("L");
+    viewer.GetLightDirection(azimuth, elevation);
+    const std::vector<float> left = scene.RenderRGB();
+    Check(failures, "L L turns it to 15 degrees left",
+      std::abs(azimuth + 15.0) < 1e-9 && Changed(right, left),
+      "azimuth " + std::to_string(azimuth) + ", " + Describe(right, left));
+    scene.Property->ShadeOff();
+  }
+
   // The overlay: frame time and settings as text in the window.
   viewer.SetTextVisibility(true);
   scene.Window->Render();

@@ -29,14 +29,20 @@ def pixels(view, path):
     return data.reshape(dims[1], dims[0], -1)[:, :, :3].astype("float64")
 
 
-def main():
+def arguments():
+    """--plugin, --data and --output, as run-paraview-test.sh passes them."""
     parser = argparse.ArgumentParser()
     parser.add_argument("--plugin", required=True)
     parser.add_argument("--data", required=True)
     parser.add_argument("--output", default=".")
-    args = parser.parse_args()
+    return parser.parse_args()
 
-    import numpy
+
+def show_ct(args):
+    """Loads the plugin and shows the data coloured by its first point array
+    in a black 160x160 view, seen from -y with +z up through its centre.
+    Returns paraview.simple, the reader, the array, the view, the display and
+    the centre."""
     from paraview import simple as pv
 
     pv.LoadPlugin(args.plugin, remote=False, ns=globals())
@@ -50,25 +56,40 @@ def main():
     if hasattr(view, "UseColorPaletteForBackground"):
         view.UseColorPaletteForBackground = 0
     display = pv.Show(reader, view)
-    display.Representation = "Directional Occlusion"
     pv.ColorBy(display, ("POINTS", array))
-    lut = pv.GetColorTransferFunction(array)
-    lut.RescaleTransferFunction(-900.0, 700.0)
+    pv.GetColorTransferFunction(array).RescaleTransferFunction(-900.0, 700.0)
+    bounds = reader.GetDataInformation().GetBounds()
+    centre = [0.5 * (bounds[2 * a] + bounds[2 * a + 1]) for a in range(3)]
+    view.CameraFocalPoint = centre
+    view.CameraPosition = [centre[0], centre[1] - 600.0, centre[2]]
+    view.CameraViewUp = [0.0, 0.0, 1.0]
+    pv.ResetCamera(view)
+    return pv, reader, array, view, display, centre
+
+
+def close(pv, display, view, reader):
+    """Views go before the interpreter does (else the GL context is torn down
+    after its X display, an X error at exit)."""
+    pv.Delete(display)
+    pv.Delete(view)
+    pv.Delete(reader)
+
+
+def main():
+    args = arguments()
+    import numpy
+
+    pv, reader, array, view, display, centre = show_ct(args)
+    display.Representation = "Directional Occlusion"
     pwf = pv.GetOpacityTransferFunction(array)
     # Air is faintly opaque, so the minimum intensity shows it.
     pwf.Points = [-1024.0, 0.1, 0.5, 0.0, -500.0, 0.05, 0.5, 0.0,
                   400.0, 0.6, 0.5, 0.0, 3000.0, 0.9, 0.5, 0.0]
     display.IsosurfaceValues = [400.0]
-    bounds = reader.GetDataInformation().GetBounds()
-    centre = [0.5 * (bounds[2 * a] + bounds[2 * a + 1]) for a in range(3)]
     # The slice plane: the Volume representation's and this one's.
     for function in (display.SliceFunction, display.DOSliceFunction):
         function.Origin = centre
         function.Normal = [0.0, 1.0, 0.0]
-    view.CameraFocalPoint = centre
-    view.CameraPosition = [centre[0], centre[1] - 600.0, centre[2]]
-    view.CameraViewUp = [0.0, 0.0, 1.0]
-    pv.ResetCamera(view)
 
     composite = pixels(view, "%s/blend-composite.png" % args.output)
     failures = 0
@@ -100,12 +121,7 @@ def main():
               % (name, rmse, bound, change,
                  ours.mean(), "ok" if ok else "FAILED"))
         failures += 0 if ok else 1
-    # Views go before the interpreter does (else the GL context is torn down
-    # after its X display, an X error at exit).
-    pv.Delete(display)
-    pv.Delete(view)
-    pv.Delete(reader)
-    del display, view, reader
+    close(pv, display, view, reader)
     return 1 if failures else 0
 
 

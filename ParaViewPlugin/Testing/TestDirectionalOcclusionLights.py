@@ -21,48 +21,23 @@ is the lights' ambient colour (docs/shading.md). So its pictures are not ours.
 Usage: pvpython TestDirectionalOcclusionLights.py --plugin P --data CT.mhd
 """
 
-import argparse
 import sys
 
-from TestDirectionalOcclusionBlendModes import pixels
+from TestDirectionalOcclusionBlendModes import arguments, close, pixels, show_ct
 
 
 def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--plugin", required=True)
-    parser.add_argument("--data", required=True)
-    parser.add_argument("--output", default=".")
-    args = parser.parse_args()
-
+    args = arguments()
     import numpy
-    from paraview import simple as pv
 
-    pv.LoadPlugin(args.plugin, remote=False, ns=globals())
-    reader = pv.OpenDataFile(args.data)
-    reader.UpdatePipeline()
-    array = reader.PointData.keys()[0]
-    view = pv.CreateView("RenderView")
-    view.ViewSize = [160, 160]
-    view.OrientationAxesVisibility = 0
-    view.Background = [0.0, 0.0, 0.0]
-    if hasattr(view, "UseColorPaletteForBackground"):
-        view.UseColorPaletteForBackground = 0
-    display = pv.Show(reader, view)
-    pv.ColorBy(display, ("POINTS", array))
+    pv, reader, array, view, display, centre = show_ct(args)
     lut = pv.GetColorTransferFunction(array)
-    lut.RescaleTransferFunction(-900.0, 700.0)
     lut.RGBPoints = [-900.0, 0.9, 0.9, 0.9, 700.0, 1.0, 1.0, 1.0]
     pwf = pv.GetOpacityTransferFunction(array)
     pwf.Points = [-1024.0, 0.0, 0.5, 0.0, 300.0, 0.0, 0.5, 0.0,
                   500.0, 0.8, 0.5, 0.0, 3000.0, 0.9, 0.5, 0.0]
     display.Shade = 1
     display.Specular = 0.3
-    bounds = reader.GetDataInformation().GetBounds()
-    centre = [0.5 * (bounds[2 * a] + bounds[2 * a + 1]) for a in range(3)]
-    view.CameraFocalPoint = centre
-    view.CameraPosition = [centre[0], centre[1] - 600.0, centre[2]]
-    view.CameraViewUp = [0.0, 0.0, 1.0]
-    pv.ResetCamera(view)
 
     def both(name):
         display.Representation = "Directional Occlusion"
@@ -121,13 +96,8 @@ def main():
     check("switching the light off gives the picture before it", back <= 1.0,
           "largest difference %.1f (8-bit levels)" % back)
 
-    # Views go before the interpreter does (else the GL context is torn down
-    # after its X display, an X error at exit).
     pv.RemoveLight(light)
-    pv.Delete(display)
-    pv.Delete(view)
-    pv.Delete(reader)
-    del display, view, reader
+    close(pv, display, view, reader)
     return 1 if failures else 0
 
 

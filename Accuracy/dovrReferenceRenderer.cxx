@@ -1447,8 +1447,11 @@ bool Prepare(vtkRenderer* renderer, vtkVolume* volume, int width, int height,
         h.Double(l.Exponent);
       }
     }
-    h.Int(scene.TwoSidedLighting);
-    h.Int(scene.NormalFromOpacity);
+    if (scene.Shade) // they change nothing unshaded: unshaded keys stay as they were
+    {
+      h.Int(scene.TwoSidedLighting);
+      h.Int(scene.NormalFromOpacity);
+    }
     // Lights that cast occlusion (docs/lights.md): in the key only when some do.
     if (scene.LightsShadow)
     {

@@ -53,13 +53,8 @@ bool vtkDOSweep::SelectFeatures(vtkRenderer* renderer, vtkVolumeProperty* proper
   if (f.Shade)
   {
     f.NormalFromOpacity = s.NormalFromOpacity;
-    f.PositionalLights = vtkDOSweep::UsesDefaultLighting(renderer);
-    vtkCollectionSimpleIterator it;
-    renderer->GetLights()->InitTraversal(it);
-    while (vtkLight* light = renderer->GetLights()->GetNextLight(it))
-    {
-      f.PositionalLights = f.PositionalLights || (light->GetSwitch() && light->GetPositional());
-    }
+    this->GatherLights(renderer);
+    f.PositionalLights = this->Lights.Positional;
   }
   f.Volumes.clear();
   for (const vtkDOVolumeInput* volume : *this->Volumes)
@@ -195,13 +190,16 @@ void vtkDOSweep::SetEyeUniforms(vtkShaderProgram* program, bool gradient)
   }
 }
 
-bool vtkDOSweep::UsesDefaultLighting(vtkRenderer* renderer)
+void vtkDOSweep::GatherLights(vtkRenderer* renderer)
 {
+  EyeLights& l = this->Lights;
+  l = EyeLights();
+  vtkLightCollection* lights = renderer->GetLights();
+  vtkCollectionSimpleIterator it;
   int on = 0;
   bool headlight = false;
-  vtkCollectionSimpleIterator it;
-  renderer->GetLights()->InitTraversal(it);
-  while (vtkLight* light = renderer->GetLights()->GetNextLight(it))
+  lights->InitTraversal(it);
+  while (vtkLight* light = lights->GetNextLight(it))
   {
     if (light->GetSwitch())
     {
@@ -209,7 +207,78 @@ bool vtkDOSweep::UsesDefaultLighting(vtkRenderer* renderer)
       headlight = light->LightTypeIsHeadlight() && light->GetIntensity() == 1.0;
     }
   }
-  return on == 1 && headlight;
+  const bool defaultLighting = on == 1 && headlight;
+
+  vtkMatrix4x4* view = renderer->GetActiveCamera()->GetModelViewTransformMatrix();
+  const auto toEye = [view](const double in[3], double w, double out[3])
+  {
+    for (int r = 0; r < 3; ++r)
+    {
+      out[r] = w * view->GetElement(r, 3);
+      for (int c = 0; c < 3; ++c)
+      {
+        out[r] += view->GetElement(r, c) * in[c];
+      }
+    }
+  };
+  lights->InitTraversal(it);
+  while (vtkLight* light = lights->GetNextLight(it))
+  {
+    if (!light->GetSwitch() || l.Count == EyeLights::Most)
+    {
+      continue;
+    }
+    double p[3], f[3], d[3], e[3];
+    light->GetTransformedPosition(p);
+    light->GetTransformedFocalPoint(f);
+    for (int c = 0; c < 3; ++c)
+    {
+      d[c] = p[c] - f[c];
+    }
+    toEye(d, 0.0, e);
+    if (vtkMath::Normalize(e) == 0.0)
+    {
+      continue;
+    }
+    const int k = l.Count;
+    const double* color = light->GetDiffuseColor();
+    const double* specularColor = light->GetSpecularColor();
+    for (int c = 0; c < 3; ++c)
+    {
+      l.Directions[k][c] = static_cast<float>(e[c]);
+      l.Colors[k][c] = static_cast<float>(color[c] * light->GetIntensity());
+      l.Speculars[k][c] = static_cast<float>(specularColor[c] * light->GetIntensity());
+    }
+    if (defaultLighting)
+    {
+      // VTK's ray caster lights with its one headlight from the camera's
+      // position, a point light without attenuation.
+      l.Positions[k][3] = 1.0f; // at the eye-space origin
+      l.Attenuations[k][0] = 1.0f;
+      l.Spots[k][3] = -2.0f;
+      l.Positional = true;
+    }
+    else if (light->GetPositional())
+    {
+      double eyePoint[3];
+      toEye(p, 1.0, eyePoint);
+      const double* a = light->GetAttenuationValues();
+      for (int c = 0; c < 3; ++c)
+      {
+        l.Positions[k][c] = static_cast<float>(eyePoint[c]);
+        l.Spots[k][c] = -l.Directions[k][c]; // the spot's axis, from the light
+        l.Attenuations[k][c] = static_cast<float>(a[c]);
+      }
+      l.Positions[k][3] = 1.0f;
+      // As VTK's: a cone only up to 90 degrees, wider lights shine everywhere.
+      l.Spots[k][3] = light->GetConeAngle() <= 90.0
+        ? static_cast<float>(std::cos(vtkMath::RadiansFromDegrees(light->GetConeAngle())))
+        : -2.0f;
+      l.Attenuations[k][3] = static_cast<float>(light->GetExponent());
+      l.Positional = true;
+    }
+    ++l.Count;
+  }
 }
 
 void vtkDOSweep::SetShadingUniforms(vtkRenderer* renderer, vtkShaderProgram* program)
@@ -234,97 +303,18 @@ void vtkDOSweep::SetShadingUniforms(vtkRenderer* renderer, vtkShaderProgram* pro
   program->SetUniform4f("specular", specular);
   program->SetUniform4f("specularPower", power);
 
-  // The lights in eye space, as vtkOpenGLGPUVolumeRayCastMapper reads them:
-  // the direction toward each, its diffuse and specular colours times its
-  // intensity and, for a positional light, its position, attenuation and
-  // spot cone (ConeAngle < 90 degrees).
-  constexpr int most = vtkDOLimits::MaximumNumberOfLights;
-  vtkMatrix4x4* view = renderer->GetActiveCamera()->GetModelViewTransformMatrix();
-  const auto toEye = [view](const double in[3], double w, double out[3])
-  {
-    for (int r = 0; r < 3; ++r)
-    {
-      out[r] = w * view->GetElement(r, 3);
-      for (int c = 0; c < 3; ++c)
-      {
-        out[r] += view->GetElement(r, c) * in[c];
-      }
-    }
-  };
-  float directions[most][3] = {};
-  float colors[most][3] = {};
-  float speculars[most][3] = {};
-  float positions[most][4] = {};
-  float spots[most][4] = {};
-  float attenuations[most][4] = {};
-  const bool defaultLighting = vtkDOSweep::UsesDefaultLighting(renderer);
-  int count = 0;
-  vtkCollectionSimpleIterator it;
-  renderer->GetLights()->InitTraversal(it);
-  while (vtkLight* light = renderer->GetLights()->GetNextLight(it))
-  {
-    if (!light->GetSwitch() || count == most)
-    {
-      continue;
-    }
-    double p[3], f[3], d[3], e[3];
-    light->GetTransformedPosition(p);
-    light->GetTransformedFocalPoint(f);
-    for (int c = 0; c < 3; ++c)
-    {
-      d[c] = p[c] - f[c];
-    }
-    toEye(d, 0.0, e);
-    if (vtkMath::Normalize(e) == 0.0)
-    {
-      continue;
-    }
-    const double* color = light->GetDiffuseColor();
-    const double* specularColor = light->GetSpecularColor();
-    for (int c = 0; c < 3; ++c)
-    {
-      directions[count][c] = static_cast<float>(e[c]);
-      colors[count][c] = static_cast<float>(color[c] * light->GetIntensity());
-      speculars[count][c] = static_cast<float>(specularColor[c] * light->GetIntensity());
-    }
-    if (defaultLighting)
-    {
-      // VTK's ray caster lights with its one headlight from the camera's
-      // position, a point light without attenuation.
-      positions[count][3] = 1.0f; // at the eye-space origin
-      attenuations[count][0] = 1.0f;
-      spots[count][3] = -2.0f;
-    }
-    else if (light->GetPositional())
-    {
-      double eyePoint[3];
-      toEye(p, 1.0, eyePoint);
-      const double* a = light->GetAttenuationValues();
-      for (int c = 0; c < 3; ++c)
-      {
-        positions[count][c] = static_cast<float>(eyePoint[c]);
-        spots[count][c] = -directions[count][c]; // the spot's axis, from the light
-        attenuations[count][c] = static_cast<float>(a[c]);
-      }
-      positions[count][3] = 1.0f;
-      // As VTK's: a cone only up to 90 degrees, wider lights shine everywhere.
-      spots[count][3] = light->GetConeAngle() <= 90.0
-        ? static_cast<float>(std::cos(vtkMath::RadiansFromDegrees(light->GetConeAngle())))
-        : -2.0f;
-      attenuations[count][3] = static_cast<float>(light->GetExponent());
-    }
-    ++count;
-  }
-  program->SetUniformi("numberOfLights", count);
-  program->SetUniform3fv("lightDirection", most, directions);
-  program->SetUniform3fv("lightColor", most, colors);
-  program->SetUniform3fv("lightSpecularColor", most, speculars);
+  const EyeLights& l = this->Lights; // gathered by SelectFeatures this frame
+  constexpr int most = EyeLights::Most;
+  program->SetUniformi("numberOfLights", l.Count);
+  program->SetUniform3fv("lightDirection", most, l.Directions);
+  program->SetUniform3fv("lightColor", most, l.Colors);
+  program->SetUniform3fv("lightSpecularColor", most, l.Speculars);
   program->SetUniformi("twoSidedLighting", renderer->GetTwoSidedLighting() ? 1 : 0);
   if (this->Features.PositionalLights)
   {
-    program->SetUniform4fv("lightPosition", most, positions);
-    program->SetUniform4fv("lightSpot", most, spots);
-    program->SetUniform4fv("lightAttenuation", most, attenuations);
+    program->SetUniform4fv("lightPosition", most, l.Positions);
+    program->SetUniform4fv("lightSpot", most, l.Spots);
+    program->SetUniform4fv("lightAttenuation", most, l.Attenuations);
   }
 }
 

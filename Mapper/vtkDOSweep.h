@@ -17,6 +17,7 @@
 #define vtkDOSweep_h
 
 #include "dovrDirectionalOcclusionModule.h" // for export macro
+#include "vtkDOLimits.h"                    // for MaximumNumberOfLights
 #include "vtkDOShaderPrograms.h"            // for vtkDOShaderPrograms::Quad
 #include "vtkDOShaderSource.h"              // for SliceFeatures
 #include "vtkNew.h"                         // for vtkNew
@@ -108,10 +109,25 @@ private:
 
   using Quad = vtkDOShaderPrograms::Quad;
 
+  /// The renderer's switched-on lights in eye space, as the eye pass's
+  /// uniforms take them (vtkOpenGLGPUVolumeRayCastMapper's light model).
+  struct EyeLights
+  {
+    static constexpr int Most = vtkDOLimits::MaximumNumberOfLights;
+    int Count = 0;
+    bool Positional = false;          // some light has a position (DOVR_POSITIONAL_LIGHTS)
+    float Directions[Most][3] = {};   // toward the light
+    float Colors[Most][3] = {};       // diffuse colour * intensity
+    float Speculars[Most][3] = {};    // specular colour * intensity
+    float Positions[Most][4] = {};    // w 1: positional
+    float Spots[Most][4] = {};        // axis from the light; w: cos(cone), -2 none
+    float Attenuations[Most][4] = {}; // constant, linear, quadratic; w: exponent
+  };
+  /// Fills Lights from the renderer for this frame. VTK's "default lighting"
+  /// (one switched-on headlight of intensity 1) is a point light at the camera.
+  void GatherLights(vtkRenderer* renderer);
+
   bool SelectFeatures(vtkRenderer* renderer, vtkVolumeProperty* property);
-  /// VTK's "default lighting": one switched-on light, a headlight of
-  /// intensity 1, which VTK's ray caster takes as a point light at the camera.
-  static bool UsesDefaultLighting(vtkRenderer* renderer);
   bool BindTextures();
   void SetCommonUniforms(vtkShaderProgram* program, bool gradient);
   void SetEyeUniforms(vtkShaderProgram* program, bool gradient);
@@ -143,6 +159,7 @@ private:
   int OcclusionRead = 0;
   int EyeRead = 0;
   std::vector<float> SkippedOffsets; // line offsets of the updates skipped since the last drawn
+  EyeLights Lights;                  // this frame's, with Shade on
 
   vtkNew<vtkDOConeKernel> Kernel;
   unsigned int OpenRayQuery = 0;

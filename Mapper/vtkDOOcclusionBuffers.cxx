@@ -24,26 +24,7 @@ bool Complete(const char*& status)
   return vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_DRAW_FRAMEBUFFER, status);
 }
 
-// vtkOpenGLState re-reads only the first draw buffer when a framebuffer is
-// bound, so its cache of the others can be stale and would skip a needed
-// glDrawBuffers. Setting a different list first forces the wanted one through.
-void DrawBuffers(vtkOpenGLState* state, int count)
-{
-  constexpr int most = vtkDOLimits::MaximumNumberOfDrawBuffers;
-  unsigned int buffers[most];
-  std::fill(buffers, buffers + most, GL_NONE);
-  buffers[0] = GL_COLOR_ATTACHMENT0;
-  count = std::min(count, most);
-  state->vtkglDrawBuffers(most, buffers);
-  for (int i = 1; i < count; ++i)
-  {
-    buffers[i] = GL_COLOR_ATTACHMENT0 + i;
-  }
-  if (count > 1)
-  {
-    state->vtkglDrawBuffers(most, buffers);
-  }
-}
+using vtkDOTextures::DrawBuffers;
 }
 
 bool vtkDOOcclusionBuffers::Allocate(vtkOpenGLRenderWindow* context, int width, int height,

@@ -1,7 +1,12 @@
 #include "vtkDOTextures.h"
 
+#include "vtkDOLimits.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
 #include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
 
 namespace vtkDOTextures
 {
@@ -59,5 +64,26 @@ bool Allocate2D(vtkTextureObject* texture, vtkOpenGLRenderWindow* context, int w
   }
   SendParameters(texture);
   return true;
+}
+
+// vtkOpenGLState re-reads only the first draw buffer when a framebuffer is
+// bound, so its cache of the others can be stale and would skip a needed
+// glDrawBuffers. Setting a different list first forces the wanted one through.
+void DrawBuffers(vtkOpenGLState* state, int count)
+{
+  constexpr int most = vtkDOLimits::MaximumNumberOfDrawBuffers;
+  unsigned int buffers[most];
+  std::fill(buffers, buffers + most, GL_NONE);
+  buffers[0] = GL_COLOR_ATTACHMENT0;
+  count = std::min(count, most);
+  state->vtkglDrawBuffers(most, buffers);
+  for (int i = 1; i < count; ++i)
+  {
+    buffers[i] = GL_COLOR_ATTACHMENT0 + i;
+  }
+  if (count > 1)
+  {
+    state->vtkglDrawBuffers(most, buffers);
+  }
 }
 }

@@ -8,6 +8,7 @@
 #define vtkDOTextures_h
 
 class vtkOpenGLRenderWindow;
+class vtkOpenGLState;
 class vtkTextureObject;
 
 namespace vtkDOTextures
@@ -29,6 +30,12 @@ bool CreateTable(vtkTextureObject* texture, vtkOpenGLRenderWindow* context, int 
 /// Allocate an empty float 2D texture (a render target).
 bool Allocate2D(vtkTextureObject* texture, vtkOpenGLRenderWindow* context, int width, int height,
   int components, bool linear);
+
+/// Draw into colour attachments 0 .. count - 1 of the bound framebuffer.
+/// vtkOpenGLState re-reads only the first draw buffer when a framebuffer is
+/// bound, so its cache of the others can be stale: this sets another list
+/// first, which forces the wanted one through.
+void DrawBuffers(vtkOpenGLState* state, int count);
 }
 
 #endif

@@ -206,7 +206,8 @@ struct LightDir
   double CosCone = -2;  // spot cone's cosine; -2: no cone (ConeAngle > 90)
   double Exponent = 1;  // spot exponent
   bool Shadows = false; // casts occlusion (ReferenceSettings::ShadowingLights)
-  bool AtEye = false;   // a headlight: its occlusion cone is the eye cone's axis
+  bool AtEye = false;   // a headlight: its occlusion is the eye cone's
+  Vec3 ShadowDirection; // toward the light for its occlusion (positional: from the volume's centre)
 };
 
 /// Everything a render reads, gathered once; read-only while rendering.
@@ -678,19 +679,16 @@ double Scene::Visibility(const Vec3& p, const Vec3& x) const
   return this->ConeMean(p, axis, this->EyeCone);
 }
 
-/// Unit direction toward light l from world position x, for its occlusion.
+/// Unit direction toward light l from world position x, for its occlusion:
+/// the eye cone's axis for a headlight, else the light's shadow direction (a
+/// positional light's seen from the volume's centre, docs/lights.md).
 Vec3 Scene::TowardLight(const LightDir& l, const Vec3& x) const
 {
   if (l.AtEye)
   {
     return this->Parallel ? this->TowardViewer : Normalized(Sub(this->CameraPosition, x));
   }
-  if (l.Positional)
-  {
-    const Vec3 d = Sub(l.Position, x);
-    return Length(d) > 0.0 ? Normalized(d) : l.Direction;
-  }
-  return l.Direction;
+  return l.ShadowDirection;
 }
 
 /// Emission with Shade on (docs/shading.md, docs/lights.md): ambient times
@@ -724,7 +722,7 @@ void Scene::ShadeSample(const double c[3], const Vec3& g, const Vec3& x, const d
         const Vec3 d = Sub(l.Position, x);
         const double distance = Length(d);
         toLight = distance > 0.0 ? Scale(d, 1.0 / distance) : l.Direction;
-        attenuation = 1.0 /
+        attenuation *= 1.0 /
           std::max(
             l.Attenuation[0] + distance * (l.Attenuation[1] + distance * l.Attenuation[2]), 1e-30);
         if (l.CosCone > -1.5)
@@ -764,8 +762,10 @@ void Scene::Emission(
   for (size_t li = 0; li < this->Lights.size(); ++li)
   {
     const LightDir& l = this->Lights[li];
-    lightV[li] =
-      occlusion && l.Shadows ? this->ConeMean(p, this->TowardLight(l, x), this->LightCone) : eyeV;
+    // A headlight's light is at the eye: its occlusion is the eye cone's.
+    lightV[li] = occlusion && l.Shadows && !l.AtEye
+      ? this->ConeMean(p, this->TowardLight(l, x), this->LightCone)
+      : eyeV;
   }
   if (this->Shade)
   {
@@ -1366,10 +1366,15 @@ bool Prepare(vtkRenderer* renderer, vtkVolume* volume, int width, int height,
     const size_t shadowing = settings.ShadowingLights < 0
       ? scene.Lights.size()
       : std::min(scene.Lights.size(), static_cast<size_t>(settings.ShadowingLights));
-    for (size_t li = 0; li < shadowing; ++li)
+    const Vec3 centre = scene.IndexToWorld.Point(
+      { 0.5 * (scene.Dims[0] - 1), 0.5 * (scene.Dims[1] - 1), 0.5 * (scene.Dims[2] - 1) });
+    for (size_t li = 0; li < scene.Lights.size(); ++li)
     {
-      scene.Lights[li].Shadows = true;
-      scene.LightsShadow = true;
+      LightDir& l = scene.Lights[li];
+      l.Shadows = li < shadowing;
+      scene.LightsShadow = scene.LightsShadow || l.Shadows;
+      const Vec3 d = l.Positional ? Sub(l.Position, centre) : l.Direction;
+      l.ShadowDirection = Length(d) > 0.0 ? Normalized(d) : l.Direction;
     }
     // VTK's ray caster (and the GPU path) light with one headlight of
     // intensity 1 from the camera's position: a point light, no attenuation.
@@ -1455,7 +1460,7 @@ bool Prepare(vtkRenderer* renderer, vtkVolume* volume, int width, int height,
     // Lights that cast occlusion (docs/lights.md): in the key only when some do.
     if (scene.LightsShadow)
     {
-      h.String("light occlusion 1");
+      h.String("light occlusion 2"); // headlights: the eye cone; points: from the centre
       for (const LightDir& l : scene.Lights)
       {
         h.Int(l.Shadows);

@@ -5,6 +5,7 @@ set(private_classes
   vtkDOExtinctionVolume
   vtkDOInputAdaptor
   vtkDOLabelMap
+  vtkDOLightVisibility
   vtkDOOcclusionBuffers
   vtkDOShaderPrograms
   vtkDOShaderSource
@@ -22,6 +23,7 @@ set(dovr_shaders
   vtkDOVolume
   vtkDOOcclusionFS
   vtkDOEyeFS
+  vtkDOLightFS
   vtkDOCompositeFS)
 set(shader_sources)
 set(shader_headers)

@@ -45,6 +45,21 @@ constexpr int MaximumNumberOfIsoValues = 16;
 /// Most lights the shading loop takes from the renderer.
 constexpr int MaximumNumberOfLights = 6;
 
+/// Most lights that cast occlusion through a visibility volume of their own
+/// in one frame (ShadowingLights; headlights use the eye cone's and count not).
+constexpr int MaximumNumberOfShadowingLights = 4;
+
+/// A light's visibility volume: at most this many texels along an axis and
+/// in all (R32F: 128 MiB), coarser than LightVolumeSampleDistance asks if need be.
+constexpr int MaximumLightVolumeDimension = 512;
+constexpr double MaximumLightVolumeTexels = 32.0 * 1024.0 * 1024.0;
+
+/// A light's cone direction whose texel-space step along the sweep axis is
+/// below this fraction of its length is steered to it: the line state then
+/// still moves one layer per update (only cones wider than the angle between
+/// the light and the volume's diagonal planes reach it; docs/lights.md).
+constexpr double LightSweepMinimumAxisFraction = 0.2;
+
 /// Entries along each axis of the pre-integrated transfer function table
 /// (front and back scalar; 256^2 RGBA float, 1 MiB).
 constexpr int PreintegrationTableSize = 256;

@@ -36,6 +36,10 @@ struct vtkDORenderStatistics
   /// slabs were empty everywhere (EmptySpaceSkipping).
   int SkippedOcclusionUpdates = 0;
   int SkippedEyePasses = 0;
+  /// Lights with a visibility volume this frame (docs/lights.md), and the
+  /// layers of those volumes filled (0 when every volume was still valid).
+  int ShadowingLights = 0;
+  int LightLayers = 0;
   /// Empty-space blocks: fully transparent ones, and all of them.
   int EmptyBlocks = 0;
   int Blocks = 0;

@@ -118,6 +118,12 @@ vtkDOShaderPrograms::Quad* vtkDOShaderPrograms::BindEyeProgram(
   return this->BindPass(context, vtkDOShaderSource::EyeRequest(features));
 }
 
+vtkDOShaderPrograms::Quad* vtkDOShaderPrograms::BindLightProgram(
+  vtkOpenGLRenderWindow* context, const SliceFeatures& features, int directions)
+{
+  return this->BindPass(context, vtkDOShaderSource::LightRequest(features, directions));
+}
+
 vtkDOShaderPrograms::Quad* vtkDOShaderPrograms::BindCompositeProgram(vtkOpenGLRenderWindow* context)
 {
   if (!this->Composite)

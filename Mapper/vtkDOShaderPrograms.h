@@ -48,6 +48,8 @@ public:
    */
   Quad* BindOcclusionProgram(vtkOpenGLRenderWindow* context, const SliceFeatures& f);
   Quad* BindEyeProgram(vtkOpenGLRenderWindow* context, const SliceFeatures& f);
+  /// The light visibility volume's layer program (vtkDOShaderSource::LightRequest).
+  Quad* BindLightProgram(vtkOpenGLRenderWindow* context, const SliceFeatures& f, int directions);
 
   /// The composite program, bound.
   Quad* BindCompositeProgram(vtkOpenGLRenderWindow* context);
@@ -64,8 +66,8 @@ public:
   ///@{
   /**
    * Most pass programs kept compiled; default vtkDOLimits::ProgramCacheSize.
-   * Range [3, 1024]: one frame binds at most three (occlusion, eye and
-   * open-ray test).
+   * Range [3, 1024]: one frame holds at most three at once (occlusion, eye
+   * and open-ray test; the lights' layer program is done with before them).
    */
   vtkSetClampMacro(CacheSize, int, 3, 1024);
   vtkGetMacro(CacheSize, int);

@@ -5,6 +5,7 @@
 #include "vtkDOCommon.h"
 #include "vtkDOCompositeFS.h"
 #include "vtkDOEyeFS.h"
+#include "vtkDOLightFS.h"
 #include "vtkDOOcclusionFS.h"
 #include "vtkDOQuadVS.h"
 #include "vtkDOSliceVS.h"
@@ -169,6 +170,12 @@ std::string vtkDOShaderSource::Check(const SliceFeatures& f)
         std::to_string(vtkDOLimits::MaximumNumberOfIsoValues) + " values";
     }
   }
+  if (f.ShadowingLights < 0 || f.ShadowingLights > vtkDOLimits::MaximumNumberOfShadowingLights ||
+    (f.ShadowingLights > 0 && !f.CastingLights))
+  {
+    return "0 to " + std::to_string(vtkDOLimits::MaximumNumberOfShadowingLights) +
+      " lights with a visibility volume, all of them casting";
+  }
   // The occlusion update's own (the eye pass has no kernel taps).
   const bool update = f.KernelTaps > 0;
   if (update &&
@@ -315,6 +322,18 @@ std::string vtkDOShaderSource::Defines(const SliceFeatures& f)
   {
     d << "#define DOVR_FIRST_HIT\n";
   }
+  if (f.CastingLights)
+  {
+    d << "#define DOVR_CASTING_LIGHTS\n";
+    if (!f.Shade)
+    {
+      d << "#define DOVR_MAX_LIGHTS " << vtkDOLimits::MaximumNumberOfLights << "\n";
+    }
+  }
+  if (f.ShadowingLights > 0)
+  {
+    d << "#define DOVR_SHADOWING_LIGHTS " << f.ShadowingLights << "\n";
+  }
   if (f.Bricks > 1)
   {
     d << "#define DOVR_BRICKS " << f.Bricks << "\n";
@@ -365,6 +384,7 @@ vtkDOShaderSource::Program vtkDOShaderSource::Build(const Request& request)
     { 'L', { 0, f.LineDirections / vtkDOLimits::LineDirectionsPerTarget } },
     { 'O', { 0, f.KernelTaps > 0 ? f.StateTargets() + f.OcclusionStride : 1 } },
     { 'H', { 1, f.FirstHit ? 2 : 1 } },
+    { 'S', { 0, f.ShadowingLights } },
   };
   program.Fragment = ExpandRepeats(fs, ranges);
   program.Vertex = vtkDOSliceVS;
@@ -387,12 +407,42 @@ vtkDOShaderSource::Request vtkDOShaderSource::OcclusionRequest(const SliceFeatur
   f.OpenRayTest = false;
   f.FirstHit = false;
   f.NearField = 0; // a uniform of the update: how far behind its slabs lag
+  f.ShadowingLights = 0;
+  f.CastingLights = false;
   for (VolumeFeatures& v : f.Volumes)
   {
     // Pre-integrated slabs, unless the slabs read the prefiltered extinction.
     v.Preintegrated = v.Preintegrated && !f.PrefilteredExtinction;
   }
   return MakeRequest("occlusion", vtkDOOcclusionFS, f);
+}
+
+vtkDOShaderSource::Request vtkDOShaderSource::LightRequest(
+  const SliceFeatures& features, int directions)
+{
+  SliceFeatures f = features;
+  // One layer: the state targets of `directions` lines, then the layer.
+  f.KernelTaps = 1;
+  f.LineDirections = directions;
+  f.OcclusionStride = 1;
+  f.Occlusion = true;
+  f.Shade = f.PositionalLights = f.NormalFromOpacity = false;
+  f.ViewOcclusion = f.OpenRayTest = f.FirstHit = false;
+  f.NearField = 0;
+  f.ShadowingLights = 0;
+  f.CastingLights = false;
+  for (VolumeFeatures& v : f.Volumes)
+  {
+    // Pre-integrated slabs, unless the slabs read the prefiltered extinction.
+    v.Preintegrated = v.Preintegrated && !f.PrefilteredExtinction;
+  }
+  if (directions < vtkDOLimits::LineDirectionsPerTarget)
+  {
+    Request refused;
+    refused.Error = "a light's visibility volume needs at least 4 cone directions";
+    return refused;
+  }
+  return MakeRequest("light", vtkDOLightFS, f);
 }
 
 vtkDOShaderSource::Request vtkDOShaderSource::EyeRequest(const SliceFeatures& features)
@@ -404,7 +454,8 @@ vtkDOShaderSource::Request vtkDOShaderSource::EyeRequest(const SliceFeatures& fe
   f.OcclusionStride = 1;
   if (f.OpenRayTest)
   {
-    f.Occlusion = f.Shade = f.ViewOcclusion = f.FirstHit = false;
+    f.Occlusion = f.Shade = f.ViewOcclusion = f.FirstHit = f.CastingLights = false;
+    f.ShadowingLights = 0;
     for (VolumeFeatures& v : f.Volumes)
     {
       v.Preintegrated = false;
@@ -425,6 +476,12 @@ vtkDOShaderSource::Program vtkDOShaderSource::OcclusionPass(const SliceFeatures&
 vtkDOShaderSource::Program vtkDOShaderSource::EyePass(const SliceFeatures& features)
 {
   return Build(EyeRequest(features));
+}
+
+vtkDOShaderSource::Program vtkDOShaderSource::LightPass(
+  const SliceFeatures& features, int directions)
+{
+  return Build(LightRequest(features, directions));
 }
 
 vtkDOShaderSource::Program vtkDOShaderSource::Composite()

@@ -14,7 +14,8 @@
  *
  * which becomes one copy of the text per index, over a range set here from
  * vtkDOLimits (X is V: volumes, B: bricks after the first, L: line-state
- * targets, O: draw buffers, H: the eye pass's first-hit output). The sources come out final, with the version
+ * targets, O: draw buffers, H: the eye pass's first-hit output, S: lights with
+ * a visibility volume). The sources come out final, with the version
  * line and the fragment outputs VTK's shader cache would add, so what a test
  * hands to a GLSL validator is what the mapper compiles. No OpenGL needed.
  */
@@ -69,6 +70,12 @@ public:
     int IsoValues = 0; // isosurface blend: how many values (1 to MaximumNumberOfIsoValues)
     bool FirstHit =
       false; // eye pass: also the depth of the ray's first opaque sample (RenderToImage)
+    /// Eye pass: lights with a visibility volume of their own (0 to
+    /// vtkDOLimits::MaximumNumberOfShadowingLights; docs/lights.md).
+    int ShadowingLights = 0;
+    /// Eye pass: some light casts occlusion, so the emission is the casting
+    /// lights' (their colours; without a visibility volume, a headlight's is V_eye).
+    bool CastingLights = false;
 
     /// Whether some volume needs gradients for its classification.
     bool ClassifiesByGradient() const;
@@ -105,6 +112,11 @@ public:
   /// options do not matter to it).
   static Request OcclusionRequest(const SliceFeatures& features);
 
+  /// One layer of a light's visibility volume (Shaders/vtkDOLightFS.glsl)
+  /// with `directions` cone directions: the volumes' classification,
+  /// clipping and cropping of `features`, nothing of the sweep's.
+  static Request LightRequest(const SliceFeatures& features, int directions);
+
   /// The eye pass (or its open-ray test) for `features` (the occlusion
   /// update's options do not matter to it).
   static Request EyeRequest(const SliceFeatures& features);
@@ -116,6 +128,7 @@ public:
   /// Build(OcclusionRequest(features)) and Build(EyeRequest(features)).
   static Program OcclusionPass(const SliceFeatures& features);
   static Program EyePass(const SliceFeatures& features);
+  static Program LightPass(const SliceFeatures& features, int directions);
   ///@}
 
   /// The program that puts the eye buffer over the framebuffer.

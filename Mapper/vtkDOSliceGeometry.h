@@ -121,6 +121,8 @@ public:
 
   /// Linear part of the eye-to-texture transform (steps along a ray).
   glm::dmat3 GetEyeToTextureLinear() const { return glm::dmat3(this->EyeToTexture); }
+  /// World -> frame texture coordinates, linear part.
+  glm::dmat3 GetWorldToTextureLinear() const { return glm::dmat3(this->WorldToTexture); }
 
   /// Screen length, in pixels, of a world length L lying in slice plane at eye depth d.
   double PixelsPerWorldUnit(double depth) const;

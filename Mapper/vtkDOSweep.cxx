@@ -3,6 +3,7 @@
 #include "vtkCamera.h"
 #include "vtkDOBlendParameters.h"
 #include "vtkDOConeKernel.h"
+#include "vtkDOLightVisibility.h"
 #include "vtkDOLimits.h"
 #include "vtkDOOcclusionBuffers.h"
 #include "vtkDORenderStatistics.h"
@@ -11,6 +12,7 @@
 #include "vtkDOUniforms.h"
 #include "vtkDOVolumeInput.h"
 #include "vtkDOVolumeTexture.h"
+#include "vtkImageData.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkMath.h"
@@ -50,12 +52,24 @@ bool vtkDOSweep::SelectFeatures(vtkRenderer* renderer, vtkVolumeProperty* proper
   f.NearField = s.Occlusion ? s.NearField : 0;
   f.FirstHit = s.FirstHit;
   f.Shade = property->GetShade(0) != 0;
+  this->Lights = EyeLights();
+  if (f.Shade || this->LightsMayCast())
+  {
+    this->GatherLights(renderer);
+  }
   if (f.Shade)
   {
     f.NormalFromOpacity = s.NormalFromOpacity;
-    this->GatherLights(renderer);
     f.PositionalLights = this->Lights.Positional;
   }
+  // Casting lights change the emission only with a visibility volume, or
+  // without Shade where their colours are not white of intensity 1.
+  const EyeLights& lights = this->Lights;
+  const bool whiteEye = lights.EyeCastColor[0] == 1.0f && lights.EyeCastColor[1] == 1.0f &&
+    lights.EyeCastColor[2] == 1.0f;
+  f.CastingLights = lights.Casting && (lights.Slots > 0 || (!f.Shade && !whiteEye));
+  f.ShadowingLights = f.CastingLights ? lights.Slots : 0;
+  this->Statistics->ShadowingLights = f.ShadowingLights;
   f.Volumes.clear();
   for (const vtkDOVolumeInput* volume : *this->Volumes)
   {
@@ -79,10 +93,24 @@ bool vtkDOSweep::SelectFeatures(vtkRenderer* renderer, vtkVolumeProperty* proper
     f.Volumes.front().GradientOpacity = false; // VTK's other modes leave it out too
   }
 
+  return true;
+}
+
+bool vtkDOSweep::BindPrograms()
+{
+  const vtkDOShaderSource::SliceFeatures& f = this->Features;
   this->OcclusionQuad =
-    s.Occlusion ? this->Programs->BindOcclusionProgram(this->Context, f) : nullptr;
+    this->Frame.Occlusion ? this->Programs->BindOcclusionProgram(this->Context, f) : nullptr;
   this->EyeQuad = this->Programs->BindEyeProgram(this->Context, f);
-  return this->EyeQuad && (!s.Occlusion || this->OcclusionQuad);
+  return this->EyeQuad && (!this->Frame.Occlusion || this->OcclusionQuad);
+}
+
+bool vtkDOSweep::LightsMayCast() const
+{
+  const Settings& s = this->Frame;
+  const int blend = s.Blend ? s.Blend->GetBlend() : vtkDOLimits::CompositeBlend;
+  return s.ShadowingLights != 0 && s.DirectionalOcclusion &&
+    (blend == vtkDOLimits::CompositeBlend || blend == vtkDOLimits::IsoSurfaceBlend);
 }
 
 bool vtkDOSweep::BindTextures()
@@ -110,6 +138,10 @@ bool vtkDOSweep::BindTextures()
       }
     }
     textures.push_back(buffers->GetStackTexture());
+  }
+  for (int slot = 0; slot < this->Features.ShadowingLights; ++slot)
+  {
+    textures.push_back(this->LightVolumes->GetVolume(slot));
   }
   if (static_cast<int>(textures.size()) > this->Frame.TextureUnits)
   {
@@ -194,6 +226,9 @@ void vtkDOSweep::GatherLights(vtkRenderer* renderer)
 {
   EyeLights& l = this->Lights;
   l = EyeLights();
+  std::fill(l.Slot, l.Slot + EyeLights::Most, -1);
+  const bool mayCast = this->LightsMayCast();
+  const int casting = this->Frame.ShadowingLights;
   vtkLightCollection* lights = renderer->GetLights();
   vtkCollectionSimpleIterator it;
   int on = 0;
@@ -221,9 +256,25 @@ void vtkDOSweep::GatherLights(vtkRenderer* renderer)
       }
     }
   };
+  // A positional light's occlusion comes from the direction of its position
+  // seen from the volumes' centre (world; docs/lights.md).
+  double centre[3] = { 0, 0, 0 };
+  for (const vtkDOVolumeInput* volume : *this->Volumes)
+  {
+    const double* c = volume->GetVolume()->GetCenter();
+    for (int i = 0; i < 3; ++i)
+    {
+      centre[i] += c[i] / this->Volumes->size();
+    }
+  }
+  int order = -1; // among the switched-on lights
   lights->InitTraversal(it);
   while (vtkLight* light = lights->GetNextLight(it))
   {
+    if (light->GetSwitch())
+    {
+      ++order;
+    }
     if (!light->GetSwitch() || l.Count == EyeLights::Most)
     {
       continue;
@@ -277,8 +328,238 @@ void vtkDOSweep::GatherLights(vtkRenderer* renderer)
       l.Attenuations[k][3] = static_cast<float>(light->GetExponent());
       l.Positional = true;
     }
+    if (mayCast && (casting < 0 || order < casting))
+    {
+      l.Casting = true;
+      // In world coordinates, so that a light fixed in the scene keeps
+      // exactly its volume's key while the camera moves.
+      double toward[3] = { d[0], d[1], d[2] };
+      if (light->GetPositional())
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          toward[c] = p[c] - centre[c];
+        }
+      }
+      if (vtkMath::Normalize(toward) == 0.0)
+      {
+        std::copy(d, d + 3, toward);
+        vtkMath::Normalize(toward);
+      }
+      // A headlight that follows the camera has its light at the eye.
+      const bool atEye = light->LightTypeIsHeadlight() && renderer->GetLightFollowCamera();
+      if (!atEye && l.Slots == EyeLights::MostSlots && !this->WarnedShadowingLights)
+      {
+        vtkWarningMacro("At most " << EyeLights::MostSlots
+                                   << " lights cast occlusion through a visibility volume; the "
+                                      "further ones keep the eye cone's.");
+        this->WarnedShadowingLights = true;
+      }
+      if (atEye || l.Slots == EyeLights::MostSlots)
+      {
+        // The eye cone's occlusion (beyond MostSlots volumes too).
+        for (int c = 0; c < 3; ++c)
+        {
+          l.EyeCastColor[c] += l.Colors[k][c];
+        }
+      }
+      else
+      {
+        const int slot = l.Slots++;
+        l.Slot[k] = slot;
+        std::copy(toward, toward + 3, l.SlotToLight[slot]);
+        std::copy(l.Colors[k], l.Colors[k] + 3, l.SlotColors[slot]);
+      }
+    }
     ++l.Count;
   }
+}
+
+void vtkDOSweep::SetLightUniforms(vtkShaderProgram* program)
+{
+  const EyeLights& l = this->Lights;
+  constexpr int most = EyeLights::Most;
+  program->SetUniform1iv("lightSlot", most, l.Slot);
+  program->SetUniform3f("eyeLightColor", l.EyeCastColor);
+  program->SetUniform3fv("slotColor", most, l.SlotColors);
+  for (int slot = 0; slot < this->Features.ShadowingLights; ++slot)
+  {
+    program->SetUniformi(vtkDOUniforms::Indexed("lightVisibility", slot).c_str(),
+      this->LightVolumes->GetVolume(slot)->GetTextureUnit());
+    float m[16];
+    std::transform(this->LightTransforms[slot].begin(), this->LightTransforms[slot].end(), m,
+      [](double v) { return static_cast<float>(v); });
+    program->SetUniformMatrix4x4(vtkDOUniforms::Indexed("frameToLight", slot).c_str(), m);
+  }
+}
+
+bool vtkDOSweep::FillLightVolumes(bool gradient)
+{
+  const EyeLights& l = this->Lights;
+  const int slots = this->Features.ShadowingLights;
+  if (slots == 0)
+  {
+    return true;
+  }
+  const Settings& s = this->Frame;
+  vtkDOSliceGeometry* geometry = this->Geometry;
+  const vtkDOVolumeInput* frame = this->Volumes->front();
+  const int* dims = frame->GetImage()->GetDimensions();
+  const glm::dvec3 boxMin = geometry->GetTextureBoxMin();
+  const glm::dvec3 boxMax = geometry->GetTextureBoxMax();
+  const vtkDOLightVisibility::Vec3 lo{ boxMin.x, boxMin.y, boxMin.z };
+  const vtkDOLightVisibility::Vec3 hi{ boxMax.x, boxMax.y, boxMax.z };
+  vtkDOLightVisibility::Vec3 voxels;
+  for (int a = 0; a < 3; ++a)
+  {
+    voxels[a] = (hi[a] - lo[a]) * dims[a];
+  }
+  const std::array<int, 3> grid =
+    vtkDOLightVisibility::GridFor(voxels, s.LightVolumeSampleDistance);
+  const int directions = s.LightDirections;
+  vtkDOLightVisibility* volumes = this->LightVolumes;
+  volumes->Allocate(this->Context, slots, grid, directions);
+  this->LightKernel->SetNumberOfDirections(directions, s.LightConeAngle);
+  const std::vector<float>& offsets = this->LightKernel->GetDirectionOffsets();
+  const std::vector<float>& secants = this->LightKernel->GetDirectionSecants();
+
+  // What a volume depends on besides its light: the box and grid, the
+  // volumes' data, placement and classification, clipping and cropping.
+  std::vector<double> content = { lo[0], lo[1], lo[2], hi[0], hi[1], hi[2], double(grid[0]),
+    double(grid[1]), double(grid[2]), double(directions), s.LightConeAngle,
+    double(this->Features.PrefilteredExtinction), double(this->Features.Blend) };
+  for (const vtkDOVolumeInput* volume : *this->Volumes)
+  {
+    vtkVolume* prop = volume->GetVolume();
+    content.push_back(double(volume->GetNumberOfUploads()));
+    content.push_back(double(volume->GetNumberOfTableBuilds()));
+    content.push_back(double(prop->GetProperty()->GetMTime()));
+    content.push_back(double(prop->GetMatrix()->GetMTime()));
+    content.push_back(double(volume->GetImage()->GetMTime()));
+  }
+  content.insert(content.end(), this->ClipPlanes.begin(), this->ClipPlanes.end());
+  if (s.Cropping)
+  {
+    content.insert(content.end(), s.CroppingPlanes, s.CroppingPlanes + 6);
+    content.push_back(double(s.CroppingFlags));
+  }
+
+  const glm::dmat3 worldToTexture = geometry->GetWorldToTextureLinear();
+  Quad* quad = nullptr;
+  vtkShaderProgram* program = nullptr;
+  std::vector<vtkTextureObject*> textures;
+  bool ok = true;
+  for (int slot = 0; slot < slots && ok; ++slot)
+  {
+    // The cone around the direction toward the light, in world space, then
+    // in frame texture units per world unit.
+    const glm::dvec3 w = glm::normalize(
+      glm::dvec3(l.SlotToLight[slot][0], l.SlotToLight[slot][1], l.SlotToLight[slot][2]));
+    const glm::dvec3 helper = std::abs(w.z) < 0.9 ? glm::dvec3(0, 0, 1) : glm::dvec3(1, 0, 0);
+    const glm::dvec3 u = glm::normalize(glm::cross(helper, w));
+    const glm::dvec3 v = glm::cross(w, u);
+    std::vector<vtkDOLightVisibility::Vec3> cone(directions);
+    for (int k = 0; k < directions; ++k)
+    {
+      const glm::dvec3 d = worldToTexture *
+        ((double(offsets[2 * k]) * u + double(offsets[2 * k + 1]) * v + w) / double(secants[k]));
+      cone[k] = { d.x, d.y, d.z };
+    }
+    const glm::dvec3 axis = worldToTexture * w;
+    const vtkDOLightVisibility::Layout layout =
+      vtkDOLightVisibility::Plan(lo, hi, grid, { axis.x, axis.y, axis.z }, cone);
+    this->LightTransforms[slot] = layout.FrameToLight;
+    std::vector<double> key = content;
+    key.insert(key.end(), { axis.x, axis.y, axis.z });
+    if (volumes->Holds(slot, key))
+    {
+      continue;
+    }
+    if (!quad)
+    {
+      quad = this->Programs->BindLightProgram(this->Context, this->Features, directions);
+      if (!quad)
+      {
+        return false;
+      }
+      program = vtkDOShaderPrograms::GetProgram(quad);
+      for (const vtkDOVolumeInput* volume : *this->Volumes)
+      {
+        volume->AddTextures(textures, this->Features.PrefilteredExtinction,
+          this->Features.Volumes.front().Preintegrated);
+      }
+      for (vtkTextureObject* t : textures)
+      {
+        t->Activate();
+      }
+      this->SetCommonUniforms(program, gradient);
+      if (s.Blend)
+      {
+        s.Blend->SetUniforms(program); // the isosurfaces occlude
+      }
+      const float zero[3] = { 0.0f, 0.0f, 0.0f };
+      program->SetUniform3f("eyeOrigin", zero);
+      program->SetUniform3f("eyeU", zero);
+      program->SetUniform3f("eyeV", zero);
+    }
+    if (!volumes->PrepareSlot(slot, layout))
+    {
+      ok = false;
+      break;
+    }
+    const int targets = volumes->GetNumberOfStateTargets();
+    for (int k = 0; k < 2; ++k)
+    {
+      for (int t = 0; t < targets; ++t)
+      {
+        volumes->GetState(k, t)->Activate();
+      }
+    }
+    vtkDOShaderPrograms::Use(this->Context, quad);
+    const std::array<int, 3>& d = layout.Dimensions;
+    this->Context->GetState()->vtkglViewport(0, 0, d[0], d[1]);
+    const float inverseSize[2] = { 1.0f / d[0], 1.0f / d[1] };
+    program->SetUniform2f("inverseLayerSize", inverseSize);
+    program->SetUniform2fv("lineOffsets", directions, layout.Offsets.data());
+    program->SetUniform1fv("lineLengths", directions, layout.Lengths.data());
+    const float middle[3] = { static_cast<float>(layout.SlabMiddle[0]),
+      static_cast<float>(layout.SlabMiddle[1]), static_cast<float>(layout.SlabMiddle[2]) };
+    program->SetUniform3f("slabMiddle", middle);
+    volumes->ClearStates(0);
+    int read = 0;
+    for (int n = 0; n < d[2]; ++n)
+    {
+      const int layer = layout.LightOnPlusSide ? d[2] - 1 - n : n;
+      vtkDOLightVisibility::Vec3 origin, du, dv;
+      layout.LayerPatch(layer, origin, du, dv);
+      SetVec3(program, "textureOrigin", glm::dvec3(origin[0], origin[1], origin[2]));
+      SetVec3(program, "textureU", glm::dvec3(du[0], du[1], du[2]));
+      SetVec3(program, "textureV", glm::dvec3(dv[0], dv[1], dv[2]));
+      for (int t = 0; t < targets; ++t)
+      {
+        program->SetUniformi(vtkDOUniforms::Indexed("previousLines", t).c_str(),
+          volumes->GetState(read, t)->GetTextureUnit());
+      }
+      volumes->BindLayerTarget(1 - read, slot, layer);
+      vtkDOShaderPrograms::Draw(quad);
+      read = 1 - read;
+    }
+    volumes->AddLayersDrawn(d[2]);
+    this->Statistics->LightLayers += d[2];
+    for (int k = 0; k < 2; ++k)
+    {
+      for (int t = 0; t < targets; ++t)
+      {
+        volumes->GetState(k, t)->Deactivate();
+      }
+    }
+    volumes->Remember(slot, key);
+  }
+  for (vtkTextureObject* t : textures)
+  {
+    t->Deactivate();
+  }
+  return ok;
 }
 
 void vtkDOSweep::SetShadingUniforms(vtkRenderer* renderer, vtkShaderProgram* program)
@@ -585,7 +866,10 @@ int vtkDOSweep::Run(vtkRenderer* renderer, vtkOpenGLRenderWindow* context,
   state->vtkglDisable(GL_SCISSOR_TEST);
   state->vtkglDepthMask(GL_FALSE);
   state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-  if (!this->BindTextures())
+  // The lights' volumes first: their program is done with before the
+  // sweep's are bound (the program cache holds three at once).
+  if (!this->FillLightVolumes(this->Features.ClassifiesByGradient()) || !this->BindPrograms() ||
+    !this->BindTextures())
   {
     return -1;
   }
@@ -606,6 +890,10 @@ int vtkDOSweep::Run(vtkRenderer* renderer, vtkOpenGLRenderWindow* context,
   if (this->Features.Shade)
   {
     this->SetShadingUniforms(renderer, eye);
+  }
+  if (this->Features.CastingLights)
+  {
+    this->SetLightUniforms(eye);
   }
   if (settings.Occlusion)
   {
@@ -666,6 +954,7 @@ int vtkDOSweep::Run(vtkRenderer* renderer, vtkOpenGLRenderWindow* context,
 
 void vtkDOSweep::ReleaseGraphicsResources(vtkWindow* window)
 {
+  this->LightVolumes->ReleaseGraphicsResources(window);
   if (this->OpenRayQuery)
   {
     auto* context = vtkOpenGLRenderWindow::SafeDownCast(window);
@@ -687,4 +976,6 @@ void vtkDOSweep::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "OpenRayQuery: " << this->OpenRayQuery << "\n";
+  os << indent << "LightVolumes:\n";
+  this->LightVolumes->PrintSelf(os, indent.GetNextIndent());
 }

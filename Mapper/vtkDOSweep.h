@@ -28,6 +28,7 @@
 
 class vtkDOBlendParameters;
 class vtkDOConeKernel;
+class vtkDOLightVisibility;
 class vtkDOOcclusionBuffers;
 class vtkDOSliceGeometry;
 class vtkDOVolumeInput;
@@ -86,6 +87,15 @@ public:
     /// RenderToImage: the eye passes also record each ray's first sample
     /// with opacity (the buffers need their first-hit targets).
     bool FirstHit = false;
+    /// Occlusion toward the lights (docs/lights.md): the first
+    /// ShadowingLights switched-on lights cast it (-1: all, 0: none), each
+    /// headlight over the eye cone, the others through a visibility volume
+    /// (vtkDOLightVisibility) of LightDirections directions in a cone of
+    /// LightConeAngle, one texel per LightVolumeSampleDistance voxels.
+    int ShadowingLights = 0;
+    double LightConeAngle = 0.0; ///< radians
+    int LightDirections = 8;
+    double LightVolumeSampleDistance = 1.0;
   };
 
   /**
@@ -122,12 +132,26 @@ private:
     float Positions[Most][4] = {};    // w 1: positional
     float Spots[Most][4] = {};        // axis from the light; w: cos(cone), -2 none
     float Attenuations[Most][4] = {}; // constant, linear, quadratic; w: exponent
+    // Occlusion toward the lights (Settings::ShadowingLights).
+    static constexpr int MostSlots = vtkDOLimits::MaximumNumberOfShadowingLights;
+    bool Casting = false;                  // some light casts occlusion
+    int Slot[Most] = {};                   // its visibility volume, -1: the eye cone's V
+    int Slots = 0;                         // lights with a visibility volume
+    float EyeCastColor[3] = {};            // Shade off: casting lights' colours without a volume
+    float SlotColors[Most][3] = {};        // Shade off: each volume's light's colour
+    double SlotToLight[MostSlots][3] = {}; // world, toward each volume's light
   };
   /// Fills Lights from the renderer for this frame. VTK's "default lighting"
   /// (one switched-on headlight of intensity 1) is a point light at the camera.
   void GatherLights(vtkRenderer* renderer);
+  /// Whether the frame casts occlusion toward its lights at all.
+  bool LightsMayCast() const;
+  /// Fills the visibility volumes whose light, cone or content changed.
+  bool FillLightVolumes(bool gradient);
+  void SetLightUniforms(vtkShaderProgram* program);
 
   bool SelectFeatures(vtkRenderer* renderer, vtkVolumeProperty* property);
+  bool BindPrograms();
   bool BindTextures();
   void SetCommonUniforms(vtkShaderProgram* program, bool gradient);
   void SetEyeUniforms(vtkShaderProgram* program, bool gradient);
@@ -162,8 +186,13 @@ private:
   EyeLights Lights;                  // this frame's, with Shade on
 
   vtkNew<vtkDOConeKernel> Kernel;
+  vtkNew<vtkDOConeKernel> LightKernel;
+  vtkNew<vtkDOLightVisibility> LightVolumes;
+  std::array<double, 16>
+    LightTransforms[EyeLights::MostSlots] = {}; // frame texture -> each volume's
   unsigned int OpenRayQuery = 0;
   vtkOpenGLRenderWindow* QueryContext = nullptr;
+  bool WarnedShadowingLights = false; // more casting lights than visibility volumes
 };
 
 #endif

@@ -894,6 +894,12 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(vtkRenderer* ren, vtkDOSliceGeome
   s.Occlusion = this->RunsOcclusionPasses();
   s.DirectionalOcclusion = this->DirectionalOcclusion && this->OccludesInBlendMode();
   s.ConeAngle = vtkMath::RadiansFromDegrees(this->ConeAngle);
+  static_assert(vtkDOLimits::MaximumNumberOfLights == 6, "ShadowingLights' range in the header");
+  s.ShadowingLights = this->ShadowingLights;
+  s.LightConeAngle = vtkMath::RadiansFromDegrees(this->LightConeAngle);
+  s.LightDirections = (this->LightDirections + vtkDOLimits::LineDirectionsPerTarget - 1) /
+    vtkDOLimits::LineDirectionsPerTarget * vtkDOLimits::LineDirectionsPerTarget;
+  s.LightVolumeSampleDistance = this->LightVolumeSampleDistance;
   // Interactive level of detail: half the disk's taps.
   s.KernelTaps = this->Statistics.LODFactor > 1.0
     ? std::min(this->KernelSamples, std::max(4, this->KernelSamples / 2))
@@ -1035,6 +1041,10 @@ void vtkDirectionalOcclusionVolumeMapper::PrintSelf(ostream& os, vtkIndent inden
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "ConeAngle: " << this->ConeAngle << "\n";
+  os << indent << "ShadowingLights: " << this->ShadowingLights << "\n";
+  os << indent << "LightConeAngle: " << this->LightConeAngle << "\n";
+  os << indent << "LightDirections: " << this->LightDirections << "\n";
+  os << indent << "LightVolumeSampleDistance: " << this->LightVolumeSampleDistance << "\n";
   os << indent << "SampleDistance: " << this->SampleDistance << "\n";
   os << indent << "KernelSamples: " << this->KernelSamples << "\n";
   os << indent << "MaximumNumberOfSlices: " << this->MaximumNumberOfSlices << "\n";

@@ -115,6 +115,55 @@ public:
 
   ///@{
   /**
+   * How many of the renderer's switched-on lights, in its order, cast
+   * directional occlusion toward themselves (docs/lights.md). Range [-1, 6]:
+   * 0 (default) none, the model as it was: every light's terms and the
+   * ambient term get the eye cone's visibility; N the first N; -1 all. A
+   * casting headlight keeps the eye cone (its light is at the eye); every
+   * other casting light gets a visibility volume of its own, lit over a cone
+   * of LightConeAngle around the direction toward it, at most
+   * vtkDOLimits::MaximumNumberOfShadowingLights (4) of them (further ones
+   * fall back to the eye cone, with a warning). A positional light's
+   * direction is taken from the volumes' centre. Only the composite and
+   * isosurface blends occlude.
+   */
+  vtkSetClampMacro(ShadowingLights, int, -1, 6);
+  vtkGetMacro(ShadowingLights, int);
+  ///@}
+
+  ///@{
+  /**
+   * Half-angle, in degrees, of the cone around the direction toward each
+   * shadowing light (not a headlight, which keeps ConeAngle): 0 gives hard
+   * shadows, wider cones softer ones. Range [0, 60]; default 30.
+   */
+  vtkSetClampMacro(LightConeAngle, double, 0.0, 60.0);
+  vtkGetMacro(LightConeAngle, double);
+  ///@}
+
+  ///@{
+  /**
+   * Cone directions per shadowing light, each followed along a straight line
+   * through its visibility volume; rounded up to a multiple of 4. Range
+   * [4, 16]; default 8.
+   */
+  vtkSetClampMacro(LightDirections, int, 4, 16);
+  vtkGetMacro(LightDirections, int);
+  ///@}
+
+  ///@{
+  /**
+   * Voxels of the (first) volume per texel of a light's visibility volume,
+   * along each axis. Range [0.5, 8]; default 1. Larger is faster and
+   * blurs the shadows; volumes stay within 512 texels an axis and 8 Mi
+   * texels in all (coarser if need be).
+   */
+  vtkSetClampMacro(LightVolumeSampleDistance, double, 0.5, 8.0);
+  vtkGetMacro(LightVolumeSampleDistance, double);
+  ///@}
+
+  ///@{
+  /**
    * Distance between two slices, in world units. Range [0, 1e30]; default 0,
    * which derives it from the input: the smallest voxel spacing in world
    * coordinates (the volume's matrix included).
@@ -578,6 +627,10 @@ protected:
   ~vtkDirectionalOcclusionVolumeMapper() override;
 
   double ConeAngle = 30.0;
+  int ShadowingLights = 0;
+  double LightConeAngle = 30.0;
+  int LightDirections = 8;
+  double LightVolumeSampleDistance = 1.0;
   double SampleDistance = 0.0;
   int KernelSamples = 8;
   int MaximumNumberOfSlices = 4096;

@@ -27,6 +27,8 @@ void ForEachStatistic(const vtkDORenderStatistics& s, Visit&& visit)
   DOVR_VISIT(SkippedSlices);
   DOVR_VISIT(SkippedOcclusionUpdates);
   DOVR_VISIT(SkippedEyePasses);
+  DOVR_VISIT(ShadowingLights);
+  DOVR_VISIT(LightLayers);
   DOVR_VISIT(EmptyBlocks);
   DOVR_VISIT(Blocks);
   DOVR_VISIT(Bricks);

@@ -87,6 +87,46 @@ float slabEmission(float x, float transmitted, float lit, float s)
 }
 #endif
 
+#ifdef DOVR_CASTING_LIGHTS
+// Occlusion toward the lights (docs/lights.md): lightSlot[l] is light l's
+// visibility volume, -1 for the lights whose occlusion is the eye cone's
+// (those that cast none, and headlights). The terms of the lights with a
+// volume are weighted by its V at the sample and gathered in shadowLight,
+// which the slab emits by its own alpha; the rest keep V_eye.
+uniform int lightSlot[DOVR_MAX_LIGHTS];
+vec3 shadowLight = vec3(0.0);
+#ifdef DOVR_SHADOWING_LIGHTS
+//DOVR::Repeat<S> uniform sampler3D lightVisibility@S@;
+//DOVR::Repeat<S> uniform mat4 frameToLight@S@; // frame texture -> volume @S@'s coordinates
+float slotVisibility[DOVR_SHADOWING_LIGHTS];
+float shadowWeight = 1.0; // the share of the component being shaded
+
+// Each visibility volume's V at frame position p (trilinear).
+void sampleLightVisibility(vec3 p)
+{
+  //DOVR::Repeat<S> slotVisibility[@S@] = texture(lightVisibility@S@, (frameToLight@S@ * vec4(p, 1.0)).xyz).r;
+}
+#endif
+#ifndef DOVR_SHADE
+// Shade off: E = c * (eyeLightColor V_eye + sum over the volumes' lights of
+// colour * V); eyeLightColor sums the casting lights without a volume.
+uniform vec3 eyeLightColor;
+uniform vec3 slotColor[DOVR_MAX_LIGHTS];
+
+// The colour the slab emits by its alpha, and the part left to V_eye.
+vec3 castLight(vec3 color)
+{
+#ifdef DOVR_SHADOWING_LIGHTS
+  for (int s = 0; s < DOVR_SHADOWING_LIGHTS; ++s)
+  {
+    shadowLight += slotVisibility[s] * slotColor[s] * color;
+  }
+#endif
+  return eyeLightColor * color;
+}
+#endif
+#endif
+
 #ifdef DOVR_SHADE
 uniform mat3 gradientToEye;
 uniform float gradientThreshold;
@@ -146,8 +186,17 @@ vec3 phong(vec3 color, vec3 g, vec3 toViewer, vec4 k)
       if (nDotL > 0.0 && attenuation > 0.0)
       {
         vec3 r = 2.0 * nDotL * n - toLight;
-        lit += attenuation * (lightColor[l] * (k.y * nDotL) * color +
+        vec3 term = attenuation * (lightColor[l] * (k.y * nDotL) * color +
           lightSpecularColor[l] * (k.z * pow(max(dot(r, toViewer), 0.0), k.w)));
+#ifdef DOVR_SHADOWING_LIGHTS
+        int slot = lightSlot[l];
+        if (slot >= 0)
+        {
+          //DOVR::Repeat<S> if (slot == @S@) shadowLight += shadowWeight * slotVisibility[@S@] * term;
+          continue;
+        }
+#endif
+        lit += term;
       }
     }
   }
@@ -184,9 +233,15 @@ vec3 shadeComponents(vec3 toViewer)
   {
     if (classShares0[c] > 0.0)
     {
+#ifdef DOVR_SHADOWING_LIGHTS
+      shadowWeight = classShares0[c];
+#endif
       lit += classShares0[c] * phong(classColors0[c], classGradients0[c], toViewer, phongCoefficients(c));
     }
   }
+#ifdef DOVR_SHADOWING_LIGHTS
+  shadowWeight = 1.0;
+#endif
   return lit;
 }
 #endif
@@ -449,6 +504,12 @@ vec4 compositeCrossings(vec4 eye, float a, float b, float ta, float tb, vec3 tex
     }
     vec4 tf = transferFunction0(vec4(v), isoComponent);
     vec3 color = tf.rgb;
+#ifdef DOVR_CASTING_LIGHTS
+    shadowLight = vec3(0.0);
+#ifdef DOVR_SHADOWING_LIGHTS
+    sampleLightVisibility(p);
+#endif
+#endif
 #ifdef DOVR_FIRST_HIT
     hitSlice = hitFound || tf.a <= 0.0 ? hitSlice : tc;
     hitFound = hitFound || tf.a > 0.0;
@@ -465,12 +526,17 @@ vec4 compositeCrossings(vec4 eye, float a, float b, float ta, float tb, vec3 tex
 #endif
     color = shade(
       color, finiteGradient(vec3(gx[isoComponent], gy[isoComponent], gz[isoComponent])), toViewer);
+#elif defined(DOVR_CASTING_LIGHTS)
+    color = castLight(color);
 #endif
 #ifdef DOVR_OCCLUSION
     color *= texture(visibilityStack, vec3(gl_FragCoord.xy * stackScale, (tc + 0.5) / stackDepth)).r;
 #endif
 #ifdef DOVR_VIEW_OCCLUSION
     color *= 1.0 - eye.a;
+#endif
+#ifdef DOVR_CASTING_LIGHTS
+    color += shadowLight;
 #endif
     eye += (1.0 - eye.a) * vec4(color * tf.a, tf.a);
   }
@@ -652,10 +718,18 @@ vec4 compositeSlices(vec4 eye, int first, int last, float lo, float hi, vec3 tex
 #ifdef DOVR_POSITIONAL_LIGHTS
         sampleEye = eyePosition + 0.5 * (t0 + t1) * rayEyeStep;
 #endif
+#ifdef DOVR_CASTING_LIGHTS
+        shadowLight = vec3(0.0);
+#ifdef DOVR_SHADOWING_LIGHTS
+        sampleLightVisibility(p);
+#endif
+#endif
 #if defined(DOVR_SHADE) && defined(DOVR_INDEPENDENT_0) && DOVR_VOLUMES == 1
         color = shadeComponents(toViewer);
 #elif defined(DOVR_SHADE)
         color = shade(color, g, toViewer);
+#elif defined(DOVR_CASTING_LIGHTS)
+        color = castLight(color);
 #endif
 #ifdef DOVR_OCCLUSION
         vec2 far = texture(visibilityStack,
@@ -680,7 +754,13 @@ vec4 compositeSlices(vec4 eye, int first, int last, float lo, float hi, vec3 tex
         emission *= mix(far.r * near.x, far.g * near.y,
           (float(phase) + 0.5) / float(occlusionStride));
 #endif
+#ifdef DOVR_CASTING_LIGHTS
+        // The lights with a volume: their V is the sample's own, and the
+        // slab emits by its alpha (docs/lights.md).
+        eye += (1.0 - eye.a) * vec4(color * emission + shadowLight * alpha, alpha);
+#else
         eye += (1.0 - eye.a) * vec4(color * emission, alpha);
+#endif
         if (eye.a >= terminationOpacity)
         {
           break;

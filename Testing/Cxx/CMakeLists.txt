@@ -13,7 +13,8 @@ endif ()
 # The comparison with the CPU reference needs dovrAccuracy (Accuracy/).
 set(dovr_reference_tests)
 if (DOVR_BUILD_ACCURACY)
-  set(dovr_reference_tests TestDOAgainstReference.cxx TestDOAccuracyDefaults.cxx TestDOLights.cxx)
+  set(dovr_reference_tests TestDOAgainstReference.cxx TestDOAccuracyDefaults.cxx TestDOLights.cxx
+    TestDOLightOcclusion.cxx)
 else ()
   message(STATUS "DOVR_BUILD_ACCURACY is off: not building TestDOAgainstReference "
     "and the Accuracy/ tests (they need dovrAccuracy)")

@@ -31,6 +31,7 @@
 #include "vtkDirectionalOcclusionVolumeMapper.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkLight.h"
 #include "vtkNew.h"
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
 #include "vtkPNGWriter.h"
@@ -85,6 +86,8 @@ struct Knobs
   bool Prefilter = true;
   int NearField = 0;
   bool Preintegration = false;
+  double LightVolumeSampleDistance = 1.0; // the mapper's default
+  int LightDirections = 8;
 
   std::string Text() const
   {
@@ -102,11 +105,17 @@ struct Knobs
     {
       s << " preintegrated";
     }
+    if (this->LightVolumeSampleDistance != 1.0 || this->LightDirections != 8)
+    {
+      s << " light-volume=" << this->LightVolumeSampleDistance
+        << "voxels light-dirs=" << this->LightDirections;
+    }
     return s.str();
   }
 };
 
-// Knob sets from "lines|disk,N,fF,SS,dsR[,nfK][,nopre][,nojit]" separated by
+// Knob sets from "lines|disk,N,fF,SS,dsR[,nfK][,nopre][,nojit][,pi][,lvR][,ldN]"
+// (lv: light-volume sample distance in voxels, ld: light directions) separated by
 // ';' (unnamed items keep the defaults); false on a bad item.
 bool ParseConfigs(const std::string& text, std::vector<std::pair<std::string, Knobs>>& rows)
 {
@@ -131,6 +140,10 @@ bool ParseConfigs(const std::string& text, std::vector<std::pair<std::string, Kn
           k.Jitter = false;
         else if (item == "pi")
           k.Preintegration = true;
+        else if (item.rfind("lv", 0) == 0)
+          k.LightVolumeSampleDistance = std::stod(item.substr(2));
+        else if (item.rfind("ld", 0) == 0)
+          k.LightDirections = std::stoi(item.substr(2));
         else if (item.rfind("nf", 0) == 0)
           k.NearField = std::stoi(item.substr(2));
         else if (item.rfind("ds", 0) == 0)
@@ -215,6 +228,9 @@ struct Scene
   std::string Base;   // ct, mri, brain or ml
   bool Below = false; // the heads seen from below (the chin, the teeth)
   double ConeAngle = 30.0;
+  /// "-lightA": one camera light A degrees (azimuth) from the view direction
+  /// casting occlusion over a cone of ConeAngle (docs/lights.md); < 0: the headlight.
+  double LightAzimuth = -1.0;
   vtkSmartPointer<vtkImageData> Image;
   vtkNew<vtkVolumeProperty> Property;
   double Spacing = 1.0; // smallest voxel spacing: the default slice spacing h
@@ -254,9 +270,15 @@ bool MakeScene(const std::string& sceneName, Scene& scene, std::string& error)
     {
       scene.ConeAngle = 45.0;
     }
+    else if (modifier.rfind("light", 0) == 0 && modifier.size() > 5 &&
+      modifier.find_first_not_of("0123456789", 5) == std::string::npos)
+    {
+      scene.LightAzimuth = std::stod(modifier.substr(5));
+    }
     else
     {
-      error = "unknown scene modifier '" + modifier + "' in '" + sceneName + "' (below, 45)";
+      error = "unknown scene modifier '" + modifier + "' in '" + sceneName +
+        "' (below, 45, lightA: a shadowing light A degrees from the view)";
       return false;
     }
     name = name.substr(0, dash);
@@ -583,11 +605,24 @@ int main(int argc, char* argv[])
     renderer->RemoveAllViewProps();
     renderer->AddVolume(volume);
     SetCamera(renderer, scene);
-    window->Render(); // positions the headlight for the reference
+    renderer->RemoveAllLights();
+    if (scene.LightAzimuth >= 0.0)
+    {
+      // As dovr-render --light-azimuth: a camera light, casting.
+      vtkNew<vtkLight> light;
+      light->SetLightTypeToCameraLight();
+      light->SetDirectionAngle(0.0, scene.LightAzimuth);
+      renderer->AddLight(light);
+      mapper->SetShadowingLights(1);
+      mapper->SetLightConeAngle(scene.ConeAngle);
+    }
+    window->Render(); // positions the headlight (or the camera light) for the reference
 
     // References: DO (cone 30) and plain compositing (V = 1).
     dovr::ReferenceSettings ref;
     ref.ConeAngle = scene.ConeAngle;
+    ref.ShadowingLights = scene.LightAzimuth >= 0.0 ? 1 : 0;
+    ref.LightConeAngle = scene.ConeAngle;
     ref.ViewStep = h / 4;
     ref.ShadowStep = h / 2;
     ref.Directions = opt.Quick ? 16 : 128;
@@ -673,6 +708,8 @@ int main(int argc, char* argv[])
         mapper->SetPrefilterOcclusionExtinction(k.Prefilter);
         mapper->SetNearFieldSlices(k.NearField);
         mapper->SetPreIntegration(k.Preintegration);
+        mapper->SetLightVolumeSampleDistance(k.LightVolumeSampleDistance);
+        mapper->SetLightDirections(k.LightDirections);
         // --configs: an error map (and the image) of every row.
         const std::string map = opt.Configs.empty()
           ? std::string()

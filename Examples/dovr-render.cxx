@@ -268,6 +268,9 @@ void PrintSettings(vtkVolumeMapper* mapper, vtkDirectionalOcclusionVolumeMapper*
   }
   std::cout << "settings: mapper=do blend=" << dovr::BlendModeName(mapper->GetBlendMode())
             << " cone-angle=" << Format("%g", m->GetConeAngle())
+            << " shadowing-lights=" << m->GetShadowingLights()
+            << " light-cone=" << Format("%g", m->GetLightConeAngle())
+            << " light-volume=" << Format("%g", m->GetLightVolumeSampleDistance())
             << " sample-distance=" << Format("%g", m->GetSampleDistance())
             << " kernel=" << m->GetKernelSamples()
             << " occlusion=" << onOff(m->GetDirectionalOcclusion()) << " occlusion-mode="
@@ -410,6 +413,13 @@ int Run(const Options& opt)
   {
     auto m = vtkSmartPointer<vtkDirectionalOcclusionVolumeMapper>::New();
     m->SetConeAngle(opt.ConeAngle);
+    m->SetShadowingLights(
+      opt.ShadowingLights == -2 ? static_cast<int>(opt.Lights.size()) : opt.ShadowingLights);
+    m->SetLightConeAngle(opt.LightCone);
+    if (opt.LightVolume > 0.0)
+    {
+      m->SetLightVolumeSampleDistance(opt.LightVolume);
+    }
     m->SetSampleDistance(opt.SampleDistance); // 0: the mapper's own default
     m->SetKernelSamples(opt.Kernel);
     m->SetDirectionalOcclusion(opt.Occlusion);

@@ -122,6 +122,14 @@ Transfer function
                       view-up (default 0)
   --light-color R,G,B the last added light's diffuse and specular colour,
                       each in [0, 1] (default 1,1,1)
+  --shadowing-lights N how many lights cast directional occlusion toward
+                      themselves (docs/lights.md): -1 all, 0 none (only the
+                      eye cone), N the first N; default all the
+                      --light-azimuth lights, none without any (do only)
+  --light-cone DEG    half-angle of each shadowing light's cone, 0..60: 0
+                      hard shadows (default 30; do only)
+  --light-volume V    voxels per texel of each shadowing light's visibility
+                      volume, 0.5..8 (default: the mapper's; do only)
 
 Camera (by default the camera looks along -y with +z up, after ResetCamera
 on the volume: the CT head is seen from the front, face upright)
@@ -414,6 +422,21 @@ Options ParseCommandLine(int argc, const char* const argv[])
       LightOption light;
       light.Azimuth = ToDouble(arg, value());
       opt.Lights.push_back(light);
+      ++i;
+    }
+    else if (arg == "--shadowing-lights")
+    {
+      opt.ShadowingLights = ToInt(arg, value(), -1, 6);
+      ++i;
+    }
+    else if (arg == "--light-cone")
+    {
+      opt.LightCone = ToDoubleIn(arg, value(), 0.0, 60.0);
+      ++i;
+    }
+    else if (arg == "--light-volume")
+    {
+      opt.LightVolume = ToDoubleIn(arg, value(), 0.5, 8.0);
       ++i;
     }
     else if (arg == "--light-elevation" || arg == "--light-color")

@@ -44,6 +44,34 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <IntVectorProperty name="ShadowingLights"
+                         label="Shadowing Lights"
+                         command="SetShadowingLights"
+                         number_of_elements="1"
+                         default_values="0">
+        <IntRangeDomain name="range" min="-1" max="6" />
+        <Documentation>
+          How many of the view's lights cast directional occlusion toward
+          themselves, in the renderer's order: with the Light Kit on, its key,
+          fill, head and back lights first, then the lights of the Light
+          Inspector. 0 (default): none, the occlusion toward the viewer only;
+          -1: all. The head light keeps the viewer's cone; at most four other
+          lights get shadows of their own.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="LightConeAngle"
+                            label="Light Cone Angle"
+                            command="SetLightConeAngle"
+                            number_of_elements="1"
+                            default_values="30">
+        <DoubleRangeDomain name="range" min="0" max="60" />
+        <Documentation>
+          Half-angle, in degrees (0 to 60), of the cone toward each shadowing
+          light: 0 gives hard shadows, larger angles softer ones.
+        </Documentation>
+      </DoubleVectorProperty>
+
       <IntVectorProperty name="DOBlendMode"
                          label="Blend Mode"
                          command="SetBlendMode"
@@ -200,6 +228,8 @@
             <Property name="SliceFunction" exposed_name="DOSliceFunction" />
             <Property name="DirectionalOcclusion" />
             <Property name="ConeAngle" />
+            <Property name="ShadowingLights" />
+            <Property name="LightConeAngle" />
             <Property name="OcclusionMode" />
             <Property name="KernelSamples" />
             <Property name="DOSampleDistance" />

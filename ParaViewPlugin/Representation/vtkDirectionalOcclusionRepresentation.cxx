@@ -94,6 +94,26 @@ bool vtkDirectionalOcclusionRepresentation::GetDirectionalOcclusion()
   return this->GetDirectionalOcclusionMapper()->GetDirectionalOcclusion();
 }
 
+void vtkDirectionalOcclusionRepresentation::SetShadowingLights(int count)
+{
+  this->GetDirectionalOcclusionMapper()->SetShadowingLights(count);
+}
+
+int vtkDirectionalOcclusionRepresentation::GetShadowingLights()
+{
+  return this->GetDirectionalOcclusionMapper()->GetShadowingLights();
+}
+
+void vtkDirectionalOcclusionRepresentation::SetLightConeAngle(double angle)
+{
+  this->GetDirectionalOcclusionMapper()->SetLightConeAngle(angle);
+}
+
+double vtkDirectionalOcclusionRepresentation::GetLightConeAngle()
+{
+  return this->GetDirectionalOcclusionMapper()->GetLightConeAngle();
+}
+
 //----------------------------------------------------------------------------
 void vtkDirectionalOcclusionRepresentation::SetClipPlane(int index, vtkImplicitFunction* function)
 {

@@ -70,6 +70,15 @@ public:
   int GetOcclusionMode();
   void SetDirectionalOcclusion(bool on);
   bool GetDirectionalOcclusion();
+  /// ShadowingLights [-1, 6]: how many of the view's lights, in the
+  /// renderer's order (the Light Kit's key, fill, head and back lights when
+  /// the Light Kit is on, then the Light Inspector's), cast directional
+  /// occlusion toward themselves; 0 none (the eye cone only), -1 all.
+  /// LightConeAngle [0, 60]: their cones' half-angle in degrees.
+  void SetShadowingLights(int count);
+  int GetShadowingLights();
+  void SetLightConeAngle(double angle);
+  double GetLightConeAngle();
   ///@}
 
   ///@{

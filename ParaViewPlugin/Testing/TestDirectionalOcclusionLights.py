@@ -5,13 +5,17 @@ and changes the lights three times:
 1. the Light Kit's key light is turned from azimuth 10 to 80 degrees;
 2. a Light Inspector light is added: a red positional scene light at +x,
    which is the right of the picture;
-3. that light is switched off.
+3. that light is switched off;
+4. the Light Kit off, a white directional Light Inspector light from +x,
+   directional occlusion on: Shadowing Lights 1 against 0.
 
 After each change it renders the representation and checks:
 - the key light's turn changes the picture by a clear margin;
 - the red light adds red, more than green and blue, and more on the right
   half, where it stands, than on the left;
-- switching the light off gives back the picture from before it was added.
+- switching the light off gives back the picture from before it was added;
+- the casting light leaves less of its light on the half of the picture
+  away from it than on the half facing it.
 
 ParaView's own "Volume" representation (VTK's GPU ray caster) is rendered
 beside it with the same lights. The correlation of the two changes is
@@ -95,8 +99,38 @@ def main():
     back = float(numpy.abs(off[0] - turned[0]).max())
     check("switching the light off gives the picture before it", back <= 1.0,
           "largest difference %.1f (8-bit levels)" % back)
-
     pv.RemoveLight(light)
+
+    # Shadows toward a Light Inspector light: the Light Kit off, a white
+    # directional scene light from +x (the picture's right), directional
+    # occlusion on. Casting (Shadowing Lights 1) against shading only (0):
+    # the half away from the light keeps less of its light than the half
+    # facing it, and the head's own shadow makes the picture darker.
+    view.UseLight = 0
+    sun = pv.AddLight(view=view)
+    sun.Coords = "Scene"
+    sun.Type = "Directional"
+    sun.Position = [centre[0] + 800.0, centre[1], centre[2]]
+    sun.FocalPoint = centre
+    sun.DiffuseColor = [1.0, 1.0, 1.0]
+    sun.Intensity = 1.0
+    display.Representation = "Directional Occlusion"
+    display.DirectionalOcclusion = 1
+    display.LightConeAngle = 15.0
+    display.ShadowingLights = 0
+    display.UpdateVTKObjects()
+    shaded = pixels(view, "%s/lights-sun-shaded.png" % args.output).astype(float)
+    display.ShadowingLights = 1
+    display.UpdateVTKObjects()
+    cast = pixels(view, "%s/lights-sun-cast.png" % args.output).astype(float)
+    half = cast.shape[1] // 2
+    kept = [float(cast[:, part].sum() / max(shaded[:, part].sum(), 1.0))
+            for part in (slice(0, half), slice(half, None))]
+    check("a Light Inspector light casts shadows, on the side away from it",
+          kept[0] < 0.8 * kept[1] and cast.mean() < shaded.mean(),
+          "light kept casting: left half %.3f, right half %.3f; mean %.1f against %.1f"
+          % (kept[0], kept[1], cast.mean(), shaded.mean()))
+    pv.RemoveLight(sun)
     close(pv, display, view, reader)
     return 1 if failures else 0
 

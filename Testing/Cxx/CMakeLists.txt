@@ -22,6 +22,7 @@ endif ()
 
 vtk_add_test_cxx(dovrCxxTests tests
   TestDOCTHead.cxx
+  TestDOCTHeadKeyLight.cxx
   TestDOOff.cxx
   TestDOClipPlane.cxx
   TestDOTransferFunctionChange.cxx

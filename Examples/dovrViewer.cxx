@@ -208,6 +208,12 @@ struct Viewer::Internals
       this->Light->SetLightTypeToCameraLight();
       this->Light->SetDirectionAngle(0.0, 0.0);
       this->Renderer->AddLight(this->Light);
+      // In the headlight's place it casts the headlight's occlusion: its own
+      // shadows follow it as it turns (docs/lights.md).
+      if (headlightOnly && this->DOMapper && this->DOMapper->GetShadowingLights() == 0)
+      {
+        this->DOMapper->SetShadowingLights(1);
+      }
     }
     double azimuth = 0.0, elevation = 0.0;
     this->Owner->GetLightDirection(azimuth, elevation);
@@ -663,7 +669,8 @@ const char* Viewer::GetHelpText()
   d      directional occlusion on / off
   n  N   next / previous transfer-function preset
   l  L   turn the light 15 degrees right / left (azimuth; the first press
-         puts a light in place of the headlight; shading with --shade)
+         puts a light in place of the headlight, casting its shadows;
+         shading with --shade)
   x      add a clipping-plane widget (at most 4)
   z      remove the last clipping-plane widget
   h      this list

@@ -84,6 +84,24 @@ else
   report fail "--light-azimuth" "$(cat "${work}/light90.txt" | head -c 300)"
 fi
 
+# Shadows toward the lights: the --light-azimuth lights cast by default
+# (--print-settings says shadowing-lights=1 and the cone), --shadowing-lights 0
+# keeps only the eye cone's occlusion, and the picture changes between the two.
+"${bin}" "${data}/tiny.mhd" --light-azimuth 90 --light-cone 10 --size 48 48 \
+  -o "${out}/cast.png" --print-settings >"${work}/cast.txt" 2>&1
+"${bin}" "${data}/tiny.mhd" --light-azimuth 90 --shadowing-lights 0 --size 48 48 \
+  -o "${out}/nocast.png" --print-settings >"${work}/nocast.txt" 2>&1
+if grep -q ' shadowing-lights=1 light-cone=10 light-volume=1 ' "${work}/cast.txt" &&
+  grep -q ' shadowing-lights=0 ' "${work}/nocast.txt" &&
+  [[ -s "${out}/cast.png" && -s "${out}/nocast.png" ]] &&
+  ! cmp -s "${out}/cast.png" "${out}/nocast.png" &&
+  "${bin}" "${data}/tiny.mhd" --size 48 48 -o "${out}/x.png" --print-settings 2>&1 |
+  grep -q ' shadowing-lights=0 '; then
+  report ok "--light-azimuth lights cast by default; --shadowing-lights 0 and --light-cone"
+else
+  report fail "--shadowing-lights/--light-cone" "$(head -c 400 "${work}/cast.txt")"
+fi
+
 # Bad input: exit 1.
 bad 1 "missing file" "${data}/nope.mhd" -o "${out}/x.png"
 bad 1 "a folder as input" "${data}" -o "${out}/x.png"
@@ -111,6 +129,10 @@ bad 2 "--slice with a zero normal" "${data}/tiny.mhd" --blend slice --slice 1,2,
 bad 2 "--average-range reversed" "${data}/tiny.mhd" --blend average --average-range 5,1 -o "${out}/x.png"
 bad 2 "--light-elevation before any --light-azimuth" "${data}/tiny.mhd" --light-elevation 10 -o "${out}/x.png"
 bad 2 "--light-color out of [0, 1]" "${data}/tiny.mhd" --light-azimuth 0 --light-color 2,0,0 -o "${out}/x.png"
+bad 2 "--light-cone over 60" "${data}/tiny.mhd" --light-azimuth 0 --light-cone 70 -o "${out}/x.png"
+bad 2 "--shadowing-lights 7" "${data}/tiny.mhd" --shadowing-lights 7 -o "${out}/x.png"
+bad 2 "--shadowing-lights not a number" "${data}/tiny.mhd" --shadowing-lights two -o "${out}/x.png"
+bad 2 "--light-volume under 0.5" "${data}/tiny.mhd" --light-volume 0.1 -o "${out}/x.png"
 bad 2 "seven lights" "${data}/tiny.mhd" --light-azimuth 1 --light-azimuth 2 --light-azimuth 3 \
   --light-azimuth 4 --light-azimuth 5 --light-azimuth 6 --light-azimuth 7 -o "${out}/x.png"
 

@@ -326,8 +326,8 @@ int TestDOViewerInteraction(int, char*[])
       Describe(wider, back));
 
   // The light keys, with shading on: l turns a camera light that takes the
-  // headlight's place 15 degrees right, L left; each turn changes the
-  // picture, and the overlay names the light's direction.
+  // headlight's place (and casts its shadows) 15 degrees right, L left; each
+  // turn changes the picture, and the overlay names the light's direction.
   {
     scene.Property->ShadeOn();
     double azimuth = 0.0, elevation = 0.0;
@@ -336,10 +336,13 @@ int TestDOViewerInteraction(int, char*[])
     viewer.HandleKey("l");
     const bool after = viewer.GetLightDirection(azimuth, elevation);
     const std::vector<float> right = scene.RenderRGB();
-    Check(failures, "l puts a light in the headlight's place, 15 degrees right",
+    Check(failures, "l puts a casting light in the headlight's place, 15 degrees right",
       !before && after && std::abs(azimuth - 15.0) < 1e-9 && std::abs(elevation) < 1e-9 &&
-        Changed(shaded, right) && viewer.GetStatusText().find("light 15/0") != std::string::npos,
-      "azimuth " + std::to_string(azimuth) + ", " + Describe(shaded, right));
+        Changed(shaded, right) && viewer.GetStatusText().find("light 15/0") != std::string::npos &&
+        mapper->GetShadowingLights() == 1 &&
+        mapper->GetLastRenderStatistics().ShadowingLights == 1,
+      "azimuth " + std::to_string(azimuth) + ", " + Describe(shaded, right) +
+        ", shadowing lights " + std::to_string(mapper->GetShadowingLights()));
     viewer.HandleKey("L");
     viewer.HandleKey("L");
     viewer.GetLightDirection(azimuth, elevation);

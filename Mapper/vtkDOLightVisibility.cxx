@@ -137,7 +137,17 @@ bool vtkDOLightVisibility::Allocate(
   }
   this->Context = context;
   this->Lights = std::min(lights, Most);
-  this->StateTargets = directions / vtkDOLimits::LineDirectionsPerTarget;
+  const int targets = directions / vtkDOLimits::LineDirectionsPerTarget;
+  if (targets != this->StateTargets || !this->Target)
+  {
+    if (this->Target)
+    {
+      this->Target->ReleaseGraphicsResources(context);
+    }
+    this->Target = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+    this->StateSize = { 0, 0 }; // the states too, for the new count
+  }
+  this->StateTargets = targets;
   if (grid != this->Grid)
   {
     for (int s = 0; s < Most; ++s)
@@ -260,7 +270,11 @@ void vtkDOLightVisibility::ReleaseGraphicsResources(vtkWindow* window)
     }
   }
   this->StateSize = { 0, 0 };
-  this->Target->ReleaseGraphicsResources(window);
+  if (this->Target)
+  {
+    this->Target->ReleaseGraphicsResources(window);
+  }
+  this->Target = nullptr;
   this->Grid = { 0, 0, 0 };
   this->Context = nullptr;
 }

@@ -26,6 +26,7 @@
 #include "vtkDOLimits.h"                    // for the most shadowing lights
 #include "vtkNew.h"                         // for vtkNew
 #include "vtkObject.h"
+#include "vtkSmartPointer.h" // for vtkSmartPointer
 
 #include <array>  // for std::array
 #include <vector> // for std::vector
@@ -133,7 +134,9 @@ private:
   std::vector<double> Keys[Most];
   vtkNew<vtkTextureObject> States[2][MostTargets];
   std::array<int, 2> StateSize{ 0, 0 };
-  vtkNew<vtkOpenGLFramebufferObject> Target;
+  // Made again when the number of state targets changes, so that no
+  // attachment of the last layout stays behind.
+  vtkSmartPointer<vtkOpenGLFramebufferObject> Target;
   int Lights = 0;
   std::array<int, 3> Grid{ 0, 0, 0 };
   int StateTargets = 0;

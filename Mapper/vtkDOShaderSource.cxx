@@ -433,8 +433,7 @@ vtkDOShaderSource::Request vtkDOShaderSource::LightRequest(
   f.CastingLights = false;
   for (VolumeFeatures& v : f.Volumes)
   {
-    // Pre-integrated slabs, unless the slabs read the prefiltered extinction.
-    v.Preintegrated = v.Preintegrated && !f.PrefilteredExtinction;
+    v.Preintegrated = false; // two samples per slab
   }
   if (directions < vtkDOLimits::LineDirectionsPerTarget)
   {

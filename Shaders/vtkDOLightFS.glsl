@@ -45,12 +45,12 @@ float extinctionAt(vec3 p)
 #endif
 }
 
-// The slab's mean optical depth per world unit: pre-integrated from the
-// scalars at its two ends where the volume allows (a thin layer between
-// them is not missed), else from samples at a quarter and three quarters of
-// it (a dense surface a fraction of a texel away then still shades the
-// texel); for isosurfaces, the depth of the surfaces crossed between its
-// two ends, whatever the length.
+// The slab's mean optical depth per world unit, from samples at a quarter
+// and three quarters of it (a dense surface a fraction of a texel away then
+// still shades the texel; on the CT head this was closer to the reference
+// than one sample in the middle or pre-integration from the slab's ends);
+// for isosurfaces, the depth of the surfaces crossed between its two ends,
+// whatever the length.
 float slabExtinction()
 {
 #if defined(DOVR_ISO_VALUES)
@@ -59,14 +59,6 @@ float slabExtinction()
     return 0.0;
   }
   return isoDepth(isoScalar(texturePosition), isoScalar(texturePosition + 2.0 * slabMiddle));
-#elif defined(DOVR_PREINTEGRATED_0)
-  // Pre-integrated between the scalars at the slab's two ends.
-  vec3 p = texturePosition + slabMiddle;
-  if (!isVisibleSample(p) || !isOccupied(p))
-  {
-    return 0.0;
-  }
-  return classifySlab0(scalar0(texturePosition + 2.0 * slabMiddle), scalar0(texturePosition)).a;
 #else
   return 0.5 * (extinctionAt(texturePosition + 0.5 * slabMiddle) +
     extinctionAt(texturePosition + 1.5 * slabMiddle));

@@ -86,7 +86,7 @@ struct Knobs
   bool Prefilter = true;
   int NearField = 0;
   bool Preintegration = false;
-  double LightVolumeSampleDistance = 1.0; // the mapper's default
+  double LightVolumeSampleDistance = 0.75; // the mapper's default
   int LightDirections = 8;
 
   std::string Text() const
@@ -105,7 +105,7 @@ struct Knobs
     {
       s << " preintegrated";
     }
-    if (this->LightVolumeSampleDistance != 1.0 || this->LightDirections != 8)
+    if (this->LightVolumeSampleDistance != 0.75 || this->LightDirections != 8)
     {
       s << " light-volume=" << this->LightVolumeSampleDistance
         << "voxels light-dirs=" << this->LightDirections;

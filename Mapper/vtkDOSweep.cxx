@@ -407,8 +407,18 @@ bool vtkDOSweep::FillLightVolumes(bool gradient)
   const int* dims = frame->GetImage()->GetDimensions();
   const glm::dvec3 boxMin = geometry->GetTextureBoxMin();
   const glm::dvec3 boxMax = geometry->GetTextureBoxMax();
-  const vtkDOLightVisibility::Vec3 lo{ boxMin.x, boxMin.y, boxMin.z };
-  const vtkDOLightVisibility::Vec3 hi{ boxMax.x, boxMax.y, boxMax.z };
+  // Nothing outside the occupied blocks absorbs or emits: the volumes need
+  // span only their box (within the frame's).
+  vtkDOLightVisibility::Vec3 lo{ boxMin.x, boxMin.y, boxMin.z };
+  vtkDOLightVisibility::Vec3 hi{ boxMax.x, boxMax.y, boxMax.z };
+  if (s.ContentBox)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      lo[a] = std::min(std::max(lo[a], s.ContentBox[a]), hi[a]);
+      hi[a] = std::max(std::min(hi[a], s.ContentBox[a + 3]), lo[a]);
+    }
+  }
   vtkDOLightVisibility::Vec3 voxels;
   for (int a = 0; a < 3; ++a)
   {

@@ -96,6 +96,9 @@ public:
     double LightConeAngle = 0.0; ///< radians
     int LightDirections = 8;
     double LightVolumeSampleDistance = 1.0;
+    /// The box of the volumes' occupied blocks (frame texture coordinates,
+    /// min xyz then max xyz), or null: the lights' volumes need cover no more.
+    const double* ContentBox = nullptr;
   };
 
   /**

@@ -721,8 +721,9 @@ bool vtkDirectionalOcclusionVolumeMapper::LayOutSlices(vtkRenderer* ren, const i
 {
   // Several volumes: the slices cover the box around all of them, in the
   // first one's texture coordinates (the frame).
-  std::array<double, 6> contentBox;
+  std::array<double, 6>& contentBox = this->FrameContentBox;
   const bool hasContent = this->ComputeFrameBox(true, contentBox);
+  this->HasFrameContentBox = hasContent && this->TrimsToContent();
   if (this->Inputs.size() > 1)
   {
     std::array<double, 6> frameBox;
@@ -899,7 +900,11 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(vtkRenderer* ren, vtkDOSliceGeome
   s.LightConeAngle = vtkMath::RadiansFromDegrees(this->LightConeAngle);
   s.LightDirections = (this->LightDirections + vtkDOLimits::LineDirectionsPerTarget - 1) /
     vtkDOLimits::LineDirectionsPerTarget * vtkDOLimits::LineDirectionsPerTarget;
-  s.LightVolumeSampleDistance = this->LightVolumeSampleDistance;
+  // Interactive level of detail coarsens the lights' volumes as it spreads
+  // the slices: a camera light's is filled again every frame the camera moves.
+  s.LightVolumeSampleDistance =
+    std::min(8.0, this->LightVolumeSampleDistance * std::max(1.0, this->Statistics.LODFactor));
+  s.ContentBox = this->HasFrameContentBox ? this->FrameContentBox.data() : nullptr;
   // Interactive level of detail: half the disk's taps.
   s.KernelTaps = this->Statistics.LODFactor > 1.0
     ? std::min(this->KernelSamples, std::max(4, this->KernelSamples / 2))

@@ -154,9 +154,12 @@ public:
   ///@{
   /**
    * Voxels of the (first) volume per texel of a light's visibility volume,
-   * along each axis. Range [0.5, 8]; default 1. Larger is faster and
-   * blurs the shadows; volumes stay within 512 texels an axis and 8 Mi
-   * texels in all (coarser if need be).
+   * along each axis. Range [0.5, 8]; default 0.75 (on the CT head as close
+   * to the reference as the eye cone's defaults; 1 is 2.4 times cheaper to
+   * fill and 1.6 times the error, docs/lights.md). Larger is faster and
+   * blurs the shadows. Interactive level of detail (AutoAdjustSampleDistances)
+   * multiplies it by its factor. Volumes stay within 512 texels an axis and
+   * 32 Mi texels in all (coarser if need be).
    */
   vtkSetClampMacro(LightVolumeSampleDistance, double, 0.5, 8.0);
   vtkGetMacro(LightVolumeSampleDistance, double);
@@ -630,7 +633,11 @@ protected:
   int ShadowingLights = 0;
   double LightConeAngle = 30.0;
   int LightDirections = 8;
-  double LightVolumeSampleDistance = 1.0;
+  double LightVolumeSampleDistance = 0.75;
+  // This frame's box of occupied blocks (frame texture coordinates), when
+  // the frame trims to it.
+  std::array<double, 6> FrameContentBox{};
+  bool HasFrameContentBox = false;
   double SampleDistance = 0.0;
   int KernelSamples = 8;
   int MaximumNumberOfSlices = 4096;

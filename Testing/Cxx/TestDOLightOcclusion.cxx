@@ -261,12 +261,25 @@ int TestDOLightOcclusion(int, char*[])
     s.Render();
     const int again = s.Scene.Mapper->GetLastRenderStatistics().LightLayers;
     s.Scene.Property->GetScalarOpacity()->AddPoint(0.3, 0.2);
-    s.Render();
+    const dovr::ImageRGBA eight = s.Render();
     const int changed = s.Scene.Mapper->GetLastRenderStatistics().LightLayers;
     dovrTest::Check(failures, "a scene light's volume is filled once, again after a change",
       first > 0 && again == 0 && changed == first,
       "layers " + std::to_string(first) + ", then " + std::to_string(again) + ", then " +
         std::to_string(changed));
+    // 16 directions and back to 8 (four line-state targets, then two), in a
+    // cone of 20 degrees: the picture of 8 again.
+    s.Scene.Mapper->SetLightConeAngle(20.0);
+    const dovr::ImageRGBA eightSoft = s.Render();
+    s.Scene.Mapper->SetLightDirections(16);
+    const dovr::ImageRGBA sixteen = s.Render();
+    s.Scene.Mapper->SetLightDirections(8);
+    const dovr::ImageRGBA back = s.Render();
+    dovrTest::Check(failures, "16 light directions, then 8 again: the picture of 8",
+      MaxAbs(back, eightSoft) < 1e-6 && MaxAbs(sixteen, eightSoft) > 1e-4 &&
+        MaxAbs(eightSoft, eight) > 1e-4,
+      "max difference " + std::to_string(MaxAbs(back, eightSoft)) + ", 16 against 8 " +
+        std::to_string(MaxAbs(sixteen, eightSoft)));
   }
 
   // The casting headlight is the eye cone's picture, Shade off and on.

@@ -19,6 +19,7 @@
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
+#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
 #include "vtkPNGWriter.h"
@@ -487,6 +488,20 @@ int Run(const Options& opt)
     light->SetDirectionAngle(l.Elevation, l.Azimuth);
     light->SetDiffuseColor(l.Color.data());
     light->SetSpecularColor(l.Color.data());
+    if (opt.LightFixed)
+    {
+      // Where the camera light is now, as a scene light.
+      vtkMatrix4x4* toWorld = renderer->GetActiveCamera()->GetCameraLightTransformMatrix();
+      double position[4], focal[4];
+      const double* p = light->GetPosition();
+      const double* f = light->GetFocalPoint();
+      const double ph[4] = { p[0], p[1], p[2], 1.0 }, fh[4] = { f[0], f[1], f[2], 1.0 };
+      toWorld->MultiplyPoint(ph, position);
+      toWorld->MultiplyPoint(fh, focal);
+      light->SetLightTypeToSceneLight();
+      light->SetPosition(position);
+      light->SetFocalPoint(focal);
+    }
     renderer->AddLight(light);
   }
 

@@ -130,6 +130,9 @@ Transfer function
                       hard shadows (default 30; do only)
   --light-volume V    voxels per texel of each shadowing light's visibility
                       volume, 0.5..8 (default: the mapper's; do only)
+  --light-fixed       the --light-azimuth lights are placed from the first
+                      camera and then stay in the scene (scene lights) while
+                      the camera moves (--frames, --interactive)
 
 Camera (by default the camera looks along -y with +z up, after ResetCamera
 on the volume: the CT head is seen from the front, face upright)
@@ -433,6 +436,10 @@ Options ParseCommandLine(int argc, const char* const argv[])
     {
       opt.LightCone = ToDoubleIn(arg, value(), 0.0, 60.0);
       ++i;
+    }
+    else if (arg == "--light-fixed")
+    {
+      opt.LightFixed = true;
     }
     else if (arg == "--light-volume")
     {

@@ -65,6 +65,7 @@ struct Options
   int ShadowingLights = -2;        // -2: all the --light-azimuth lights (none without)
   double LightCone = 30.0;         // degrees
   double LightVolume = 0.0;        // voxels per light-volume texel; 0: the mapper's default
+  bool LightFixed = false;         // the lights stay in the scene as the camera moves
   std::array<double, 3> Background = { 0.08, 0.08, 0.1 };
   double Azimuth = 0.0;
   double Elevation = 0.0;

@@ -169,6 +169,9 @@ bool vtkDOLightVisibility::PrepareSlot(int slot, const Layout& layout)
     volume->ReleaseGraphicsResources(context);
     vtkDOTextures::SetSampling(volume, context, true);
     const std::array<int, 3>& d = layout.Dimensions;
+    // V in [0, 1] needs no more than half floats (steps of 2^-11 near 1), and
+    // the eye pass reads it at every sample: half the memory traffic.
+    volume->SetInternalFormat(GL_R16F);
     if (!volume->Allocate3D(d[0], d[1], d[2], 1, VTK_FLOAT))
     {
       vtkErrorMacro("Could not allocate a light visibility volume of " << d[0] << "x" << d[1] << "x"

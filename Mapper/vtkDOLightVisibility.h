@@ -1,6 +1,6 @@
 /**
  * @class vtkDOLightVisibility
- * @brief The visibility volumes toward the shadowing lights: one R32F 3D
+ * @brief The visibility volumes toward the shadowing lights: one R16F 3D
  * texture per light holding V_l, the mean transmittance toward the light
  * over its cone (docs/lights.md), and how a sweep along the volume's axes
  * fills them.

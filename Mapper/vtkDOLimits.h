@@ -50,7 +50,7 @@ constexpr int MaximumNumberOfLights = 6;
 constexpr int MaximumNumberOfShadowingLights = 4;
 
 /// A light's visibility volume: at most this many texels along an axis and
-/// in all (R32F: 128 MiB), coarser than LightVolumeSampleDistance asks if need be.
+/// in all (R16F: 64 MiB), coarser than LightVolumeSampleDistance asks if need be.
 constexpr int MaximumLightVolumeDimension = 512;
 constexpr double MaximumLightVolumeTexels = 32.0 * 1024.0 * 1024.0;
 

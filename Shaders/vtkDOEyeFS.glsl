@@ -125,6 +125,15 @@ vec3 castLight(vec3 color)
   return eyeLightColor * color;
 }
 #endif
+
+// A new sample: no casting light's term yet, and each volume's V read at p.
+void startSampleLights(vec3 p)
+{
+  shadowLight = vec3(0.0);
+#ifdef DOVR_SHADOWING_LIGHTS
+  sampleLightVisibility(p);
+#endif
+}
 #endif
 
 #ifdef DOVR_SHADE
@@ -505,10 +514,7 @@ vec4 compositeCrossings(vec4 eye, float a, float b, float ta, float tb, vec3 tex
     vec4 tf = transferFunction0(vec4(v), isoComponent);
     vec3 color = tf.rgb;
 #ifdef DOVR_CASTING_LIGHTS
-    shadowLight = vec3(0.0);
-#ifdef DOVR_SHADOWING_LIGHTS
-    sampleLightVisibility(p);
-#endif
+    startSampleLights(p);
 #endif
 #ifdef DOVR_FIRST_HIT
     hitSlice = hitFound || tf.a <= 0.0 ? hitSlice : tc;
@@ -719,10 +725,7 @@ vec4 compositeSlices(vec4 eye, int first, int last, float lo, float hi, vec3 tex
         sampleEye = eyePosition + 0.5 * (t0 + t1) * rayEyeStep;
 #endif
 #ifdef DOVR_CASTING_LIGHTS
-        shadowLight = vec3(0.0);
-#ifdef DOVR_SHADOWING_LIGHTS
-        sampleLightVisibility(p);
-#endif
+        startSampleLights(p);
 #endif
 #if defined(DOVR_SHADE) && defined(DOVR_INDEPENDENT_0) && DOVR_VOLUMES == 1
         color = shadeComponents(toViewer);

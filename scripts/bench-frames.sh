@@ -27,10 +27,7 @@ while [[ $# -gt 0 ]]; do
   esac
 done
 
-renderer="$(dovr_build_dir)/bin/dovr-render"
-[[ -x "${renderer}" ]] || die "no ${renderer}; run scripts/build.sh first"
-DOVR_DATA_DIR="$(dovr_data_dir)"
-export DOVR_DATA_DIR
+dovr_bench_setup
 
 mappers=('do' do-old raycast raycast-shadows)
 declare -A times
@@ -39,12 +36,9 @@ for ((r = 0; r < rounds; ++r)); do
     m="${mappers[$(((k + r) % 4))]}"
     args=(--mapper "${m}")
     [[ "${m}" == do-old ]] && args=(--mapper do --old-defaults)
-    line="$(xvfb-run -a -s "${DOVR_XVFB_SERVER_ARGS}" "${renderer}" "${args[@]}" \
-      --frames "${frames}" --size "${size[0]}" "${size[1]}" "${extra[@]}" | tail -n 1)"
-    median="$(sed -n 's/^ms\/frame median=\([0-9.]*\) .*/\1/p' <<<"${line}")"
-    [[ -n "${median}" ]] || die "unexpected output from dovr-render: ${line}"
-    times[${m}]+="${median} "
-    echo "round $((r + 1)) ${m}: ${line}"
+    dovr_bench_run "${args[@]}" --frames "${frames}" --size "${size[0]}" "${size[1]}" "${extra[@]}"
+    times[${m}]+="${BENCH_MEDIAN} "
+    echo "round $((r + 1)) ${m}: ${BENCH_LINE}"
   done
 done
 

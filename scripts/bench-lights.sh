@@ -33,10 +33,7 @@ while [[ $# -gt 0 ]]; do
   esac
 done
 
-renderer="$(dovr_build_dir)/bin/dovr-render"
-[[ -x "${renderer}" ]] || die "no ${renderer}; run scripts/build.sh first"
-DOVR_DATA_DIR="$(dovr_data_dir)"
-export DOVR_DATA_DIR
+dovr_bench_setup
 
 runs=(head key fixed vtk)
 declare -A times
@@ -49,12 +46,9 @@ for ((r = 0; r < rounds; ++r)); do
       fixed) args=(--mapper do --light-azimuth "${azimuth}" --light-fixed) ;;
       vtk) args=(--mapper raycast-shadows --light-azimuth "${azimuth}") ;;
     esac
-    line="$(xvfb-run -a -s "${DOVR_XVFB_SERVER_ARGS}" "${renderer}" "${args[@]}" \
-      --frames "${frames}" --size "${size[0]}" "${size[1]}" "${extra[@]}" | tail -n 1)"
-    median="$(sed -n 's/^ms\/frame median=\([0-9.]*\) .*/\1/p' <<<"${line}")"
-    [[ -n "${median}" ]] || die "unexpected output from dovr-render: ${line}"
-    times[${run}]+="${median} "
-    echo "round $((r + 1)) ${run}: ${line}"
+    dovr_bench_run "${args[@]}" --frames "${frames}" --size "${size[0]}" "${size[1]}" "${extra[@]}"
+    times[${run}]+="${BENCH_MEDIAN} "
+    echo "round $((r + 1)) ${run}: ${BENCH_LINE}"
   done
 done
 

@@ -72,3 +72,20 @@ DOVR_XVFB_SERVER_ARGS="-screen 0 1280x1024x24 -noreset"
 
 # The median of the whitespace-separated numbers in $1.
 median_of() { tr ' ' '\n' <<<"$1" | sed '/^$/d' | sort -g | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR+1)/2] : (a[NR/2] + a[NR/2+1]) / 2}'; }
+
+# The frame benchmarks' dovr-render: DOVR_RENDERER (checked to be built) and
+# the data folder exported.
+dovr_bench_setup() {
+  DOVR_RENDERER="$(dovr_build_dir)/bin/dovr-render"
+  [[ -x "${DOVR_RENDERER}" ]] || die "no ${DOVR_RENDERER}; run scripts/build.sh first"
+  DOVR_DATA_DIR="$(dovr_data_dir)"
+  export DOVR_DATA_DIR
+}
+
+# Runs DOVR_RENDERER with "$@" (a --frames run) under Xvfb; sets BENCH_LINE to
+# its last line and BENCH_MEDIAN to the median ms/frame it reports.
+dovr_bench_run() {
+  BENCH_LINE="$(xvfb-run -a -s "${DOVR_XVFB_SERVER_ARGS}" "${DOVR_RENDERER}" "$@" | tail -n 1)"
+  BENCH_MEDIAN="$(sed -n 's/^ms\/frame median=\([0-9.]*\) .*/\1/p' <<<"${BENCH_LINE}")"
+  [[ -n "${BENCH_MEDIAN}" ]] || die "unexpected output from dovr-render: ${BENCH_LINE}"
+}

@@ -9,8 +9,10 @@
 // - a light behind a slab darkens what lies in front of it (on the viewer's
 //   side), and a light in front does not;
 // - turning volume and light together about the view axis turns the picture;
-// - material clipped away or cropped casts no shadow; bricks and empty-space
-//   skipping change nothing; a second volume's block shadows the first's;
+// - material clipped away or cropped casts no shadow; bricks, empty-space
+//   skipping, early ray termination and a 2D transfer function equal to the
+//   1D one change nothing; a second volume's block, or a second component's,
+//   shadows the first's;
 // - the GPU path agrees with the reference renderer (Accuracy/) for lights
 //   along the view and 45 degrees from it in front of and behind the block,
 //   and comes closer with a finer visibility volume;
@@ -280,6 +282,78 @@ int TestDOLightOcclusion(int, char*[])
         MaxAbs(eightSoft, eight) > 1e-4,
       "max difference " + std::to_string(MaxAbs(back, eightSoft)) + ", 16 against 8 " +
         std::to_string(MaxAbs(sixteen, eightSoft)));
+  }
+
+  // Components, a 2D transfer function and early ray termination with a
+  // casting light: the block's shadow stays where it is.
+  {
+    BlockScene s(block);
+    s.SetLight(10.0, 0.0, 0.0);
+    const dovr::ImageRGBA oneD = s.Render();
+    // The 1D functions as a 2D one (the same at every gradient magnitude).
+    double range[2];
+    block->GetScalarRange(range);
+    const int columns = 256, rows = 4;
+    vtkNew<vtkImageData> function;
+    function->SetDimensions(columns, rows, 1);
+    function->AllocateScalars(VTK_FLOAT, 4);
+    vtkPiecewiseFunction* opacity = s.Scene.Property->GetScalarOpacity();
+    for (int y = 0; y < rows; ++y)
+    {
+      for (int x = 0; x < columns; ++x)
+      {
+        const double v = range[0] + x / (columns - 1.0) * (range[1] - range[0]);
+        const float rgba[4] = { 1.0f, 1.0f, 1.0f, static_cast<float>(opacity->GetValue(v)) };
+        for (int c = 0; c < 4; ++c)
+        {
+          function->GetPointData()->GetScalars()->SetComponent(y * columns + x, c, rgba[c]);
+        }
+      }
+    }
+    s.Scene.Property->SetTransferFunction2D(function);
+    s.Scene.Property->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
+    const dovr::ImageRGBA twoD = s.Render();
+    s.Scene.Property->SetTransferFunctionMode(vtkVolumeProperty::TF_1D);
+    s.Scene.Mapper->EarlyRayTerminationOff();
+    const dovr::ImageRGBA unterminated = s.Render();
+    const double rmse2D = dovr::Compare(twoD, oneD).RMSE;
+    dovrTest::Check(failures, "a 2D transfer function: the same shadow",
+      rmse2D < 0.01 && Band(twoD, -0.45, -0.15) < 0.5 * Band(twoD, 0.15, 0.45),
+      "RMSE against 1D " + std::to_string(rmse2D));
+    dovrTest::Check(failures, "early ray termination off: the same picture",
+      MaxAbs(unterminated, oneD) < 3e-3,
+      "max difference " + std::to_string(MaxAbs(unterminated, oneD)));
+
+    // Two independent components: faint material in one, the block in the other.
+    auto faintPart = MakeBlock(false, true);
+    auto blockPart = MakeBlock();
+    float* b = static_cast<float*>(blockPart->GetScalarPointer());
+    for (vtkIdType i = 0; i < blockPart->GetNumberOfPoints(); ++i)
+    {
+      b[i] = b[i] > 0.5f ? 1.0f : 0.0f;
+    }
+    auto two = dovrTest::Interleave({ faintPart, blockPart }, VTK_FLOAT);
+    BlockScene c(two);
+    for (int k = 0; k < 2; ++k)
+    {
+      vtkNew<vtkColorTransferFunction> color;
+      color->AddRGBPoint(0.0, 1.0, 1.0, 1.0);
+      color->AddRGBPoint(1.0, 1.0, 1.0, 1.0);
+      vtkNew<vtkPiecewiseFunction> o;
+      o->AddPoint(0.0, 0.0);
+      o->AddPoint(k == 0 ? 0.15 : 0.5, k == 0 ? 0.05 : 0.9);
+      o->AddPoint(1.0, k == 0 ? 0.05 : 0.9);
+      c.Scene.Property->SetColor(k, color);
+      c.Scene.Property->SetScalarOpacity(k, o);
+      c.Scene.Property->SetScalarOpacityUnitDistance(k, 0.05);
+    }
+    c.Scene.Property->IndependentComponentsOn();
+    c.SetLight(10.0, 0.0, 0.0);
+    const dovr::ImageRGBA components = c.Render();
+    const double cl = Band(components, -0.45, -0.15), cr = Band(components, 0.15, 0.45);
+    dovrTest::Check(failures, "two components: one's block shadows the other's material",
+      cl < 0.5 * cr && c.Scene.Mapper->GetLastRenderStatistics().ShadowingLights == 1,
+      Sides(cl, cr));
   }
 
   // The casting headlight is the eye cone's picture, Shade off and on.

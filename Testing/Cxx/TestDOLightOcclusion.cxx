@@ -2,7 +2,8 @@
 // no baseline can fake, on a block of opaque material (|x| < 0.1) standing in
 // faint material, seen down -z in a parallel view:
 // - a light from +x darkens the faint material on the -x side (in the block's
-//   shadow) against the +x side, and a light from -x swaps the two;
+//   shadow) against the +x side, and a light from -x swaps the two; both
+//   lights casting at once light both sides alike;
 // - a switched-off light placed first changes nothing;
 // - the casting headlight is the eye cone's picture exactly, and a scene
 //   light that nothing changes for keeps its visibility volume;
@@ -188,6 +189,23 @@ int TestDOLightOcclusion(int, char*[])
       swappedRight < 0.5 * swappedLeft && std::abs(swappedLeft - right) < 0.03 * right &&
         std::abs(swappedRight - left) < 0.03 * right,
       Sides(swappedLeft, swappedRight) + " against " + Sides(left, right));
+
+    // Two casting lights, from +x and from -x: each side lit by one of them,
+    // the sides alike, each brighter than the side in one light's shadow.
+    vtkNew<vtkLight> second;
+    second->SetLightTypeToSceneLight();
+    second->SetPosition(10.0, 0.0, 0.0);
+    second->SetFocalPoint(0.0, 0.0, 0.0);
+    s.Scene.Renderer->AddLight(second);
+    s.Scene.Mapper->SetShadowingLights(2);
+    const dovr::ImageRGBA both = s.Render();
+    const double bl = Band(both, -0.45, -0.15), br = Band(both, 0.15, 0.45);
+    dovrTest::Check(failures, "two casting lights from either side: both sides lit alike",
+      s.Scene.Mapper->GetLastRenderStatistics().ShadowingLights == 2 &&
+        std::abs(bl - br) < 0.03 * br && bl > 0.9 * (left + right) && bl > 3.0 * left,
+      Sides(bl, br) + " against one light's " + Sides(left, right));
+    s.Scene.Renderer->RemoveLight(second);
+    s.Scene.Mapper->SetShadowingLights(1);
 
     // A switched-off light first in the list: nothing changes.
     vtkNew<vtkLight> off;

@@ -78,6 +78,10 @@ struct Writer
     {
       ok = ok && this->Write("occlusion", this->Build(vtkDOShaderSource::OcclusionRequest(f)));
     }
+    if (f.ShadowingLights > 0)
+    {
+      ok = ok && this->Write("light", this->Build(vtkDOShaderSource::LightRequest(f, 8)));
+    }
     return ok;
   }
 };
@@ -302,6 +306,8 @@ int main(int argc, char* argv[])
       f.PrefilteredExtinction = f.PrefilteredExtinction && composite && f.Occlusion;
       f.NearField = composite && f.Occlusion && (bits & 4) != 0 ? f.OcclusionStride : 0;
       f.Volumes.front().Preintegrated = composite && (bits & 5) == 4; // one plain component
+      f.CastingLights = f.Occlusion && (bits & 1) != 0;               // with a light's volume
+      f.ShadowingLights = f.CastingLights ? 1 : 0;
       ok = ok && out.Add(f);
     }
   }
@@ -336,6 +342,11 @@ int main(int argc, char* argv[])
     f.AlignedVolumes = volumes > 1 && chance();
     f.Bricks = chance() ? 1 : pick(1, vtkDOLimits::MaximumNumberOfBricks);
     f.NearField = chance() ? pick(1, 4) * f.OcclusionStride : 0;
+    // Occlusion toward lights: volumes of their own (0 to 4), or only the
+    // casting lights' colours.
+    f.CastingLights = (f.Occlusion || f.ViewOcclusion) && chance();
+    f.ShadowingLights =
+      f.CastingLights && chance() ? pick(1, vtkDOLimits::MaximumNumberOfShadowingLights) : 0;
     Volume& first = f.Volumes.front();
     first.Preintegrated = volumes == 1 && first.Components == 1 && !first.GradientOpacity &&
       !first.TransferFunction2D && chance();

@@ -297,7 +297,9 @@ void PrintSettings(vtkVolumeMapper* mapper, vtkDirectionalOcclusionVolumeMapper*
             << " lod-factor=" << Format("%g", m->GetLastRenderStatistics().LODFactor)
             << " occlusion-texel=" << m->GetLastRenderStatistics().OcclusionImageSampleDistance
             << " near-field-slabs=" << m->GetLastRenderStatistics().NearFieldSlices
-            << " pre-integrated=" << onOff(m->GetLastRenderStatistics().PreIntegrated) << std::endl;
+            << " pre-integrated=" << onOff(m->GetLastRenderStatistics().PreIntegrated)
+            << " light-volumes=" << m->GetLastRenderStatistics().ShadowingLights
+            << " light-layers=" << m->GetLastRenderStatistics().LightLayers << std::endl;
 }
 
 // The first scalar where the opacity reaches half its maximum (linear

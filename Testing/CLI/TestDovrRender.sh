@@ -92,6 +92,8 @@ fi
 "${bin}" "${data}/tiny.mhd" --light-azimuth 90 --shadowing-lights 0 --size 48 48 \
   -o "${out}/nocast.png" --print-settings >"${work}/nocast.txt" 2>&1
 if grep -q ' shadowing-lights=1 light-cone=10 light-volume=0.75 ' "${work}/cast.txt" &&
+  grep -q ' light-volumes=1 light-layers=[1-9]' "${work}/cast.txt" &&
+  grep -q ' light-volumes=0 light-layers=0' "${work}/nocast.txt" &&
   grep -q ' shadowing-lights=0 ' "${work}/nocast.txt" &&
   [[ -s "${out}/cast.png" && -s "${out}/nocast.png" ]] &&
   ! cmp -s "${out}/cast.png" "${out}/nocast.png" &&

@@ -526,6 +526,10 @@ int Run(const Options& opt)
   double medianMs = 0.0, minMs = 0.0;
   if (opt.Frames > 0)
   {
+    if (opt.UpdateRate > 0.0)
+    {
+      window->SetDesiredUpdateRate(opt.UpdateRate); // as an interaction asks
+    }
     glFinish(); // the render above is the untimed warm-up frame
     std::vector<double> ms;
     ms.reserve(opt.Frames);

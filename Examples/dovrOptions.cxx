@@ -152,6 +152,10 @@ Modes
                       frame, glFinish after each; the last line printed is
                       "ms/frame median=X min=Y frames=N". -o is written at
                       the end only if given.
+  --update-rate FPS   with --frames: the frame rate the window asks for, as
+                      an interaction does (0.001..1000; the mappers' level
+                      of detail then spreads the slices; default: none,
+                      full quality)
   --interactive       open a window to explore the volume: trackball camera
                       (left drag rotates, middle pans, right or wheel
                       zooms) and a clipping-plane widget through the
@@ -516,6 +520,11 @@ Options ParseCommandLine(int argc, const char* const argv[])
     else if (arg == "--frames")
     {
       opt.Frames = ToInt(arg, value(), 1, 100000);
+      ++i;
+    }
+    else if (arg == "--update-rate")
+    {
+      opt.UpdateRate = ToDoubleIn(arg, value(), 0.001, 1000.0);
       ++i;
     }
     else if (arg == "--interactive")

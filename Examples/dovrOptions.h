@@ -66,6 +66,7 @@ struct Options
   double LightCone = 30.0;         // degrees
   double LightVolume = 0.0;        // voxels per light-volume texel; 0: the mapper's default
   bool LightFixed = false;         // the lights stay in the scene as the camera moves
+  double UpdateRate = 0.0;         // --frames: the window's DesiredUpdateRate (0: full quality)
   std::array<double, 3> Background = { 0.08, 0.08, 0.1 };
   double Azimuth = 0.0;
   double Elevation = 0.0;

@@ -134,6 +134,7 @@ bad 2 "--light-color out of [0, 1]" "${data}/tiny.mhd" --light-azimuth 0 --light
 bad 2 "--light-cone over 60" "${data}/tiny.mhd" --light-azimuth 0 --light-cone 70 -o "${out}/x.png"
 bad 2 "--shadowing-lights 7" "${data}/tiny.mhd" --shadowing-lights 7 -o "${out}/x.png"
 bad 2 "--shadowing-lights not a number" "${data}/tiny.mhd" --shadowing-lights two -o "${out}/x.png"
+bad 2 "--update-rate 0" "${data}/tiny.mhd" --frames 2 --update-rate 0 -o "${out}/x.png"
 bad 2 "--light-volume under 0.5" "${data}/tiny.mhd" --light-volume 0.1 -o "${out}/x.png"
 bad 2 "seven lights" "${data}/tiny.mhd" --light-azimuth 1 --light-azimuth 2 --light-azimuth 3 \
   --light-azimuth 4 --light-azimuth 5 --light-azimuth 6 --light-azimuth 7 -o "${out}/x.png"

@@ -146,9 +146,11 @@ bool vtkDOSweep::BindTextures()
   if (static_cast<int>(textures.size()) > this->Frame.TextureUnits)
   {
     vtkErrorMacro("This frame needs " << textures.size() << " textures (" << this->Features.Bricks
-                                      << " volume bricks) but the context has "
+                                      << " volume bricks, " << this->Features.ShadowingLights
+                                      << " light visibility volumes) but the context has "
                                       << this->Frame.TextureUnits
-                                      << " texture units; raise BrickMemoryLimit.");
+                                      << " texture units; raise BrickMemoryLimit or lower "
+                                         "ShadowingLights.");
     textures.clear();
     return false;
   }

@@ -500,6 +500,15 @@ bool vtkDOSweep::FillLightVolumes(bool gradient)
         volume->AddTextures(textures, this->Features.PrefilteredExtinction,
           this->Features.Volumes.front().Preintegrated);
       }
+      const int needed = static_cast<int>(textures.size()) + 2 * volumes->GetNumberOfStateTargets();
+      if (needed > s.TextureUnits)
+      {
+        vtkErrorMacro("A light's visibility volume needs "
+          << needed << " textures (" << this->Features.Bricks << " volume bricks, " << directions
+          << " light directions) but the context has " << s.TextureUnits
+          << " texture units; raise BrickMemoryLimit or lower LightDirections.");
+        return false;
+      }
       for (vtkTextureObject* t : textures)
       {
         t->Activate();

@@ -44,6 +44,34 @@ void vtkDOConeKernel::SetNumberOfDirections(int count, double theta)
   }
 }
 
+std::vector<std::array<double, 3>> vtkDOConeKernel::GetDirectionsAround(
+  const std::array<double, 3>& axis) const
+{
+  // An orthonormal basis (u, v, axis); each direction is
+  // (tan(alpha) (cos(phi) u + sin(phi) v) + axis) cos(alpha).
+  const std::array<double, 3> helper =
+    std::abs(axis[2]) < 0.9 ? std::array<double, 3>{ 0, 0, 1 } : std::array<double, 3>{ 1, 0, 0 };
+  std::array<double, 3> u = { helper[1] * axis[2] - helper[2] * axis[1],
+    helper[2] * axis[0] - helper[0] * axis[2], helper[0] * axis[1] - helper[1] * axis[0] };
+  const double n = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+  for (double& c : u)
+  {
+    c /= n;
+  }
+  const std::array<double, 3> v = { axis[1] * u[2] - axis[2] * u[1],
+    axis[2] * u[0] - axis[0] * u[2], axis[0] * u[1] - axis[1] * u[0] };
+  std::vector<std::array<double, 3>> directions(this->Secants.size());
+  for (size_t k = 0; k < directions.size(); ++k)
+  {
+    const double x = this->Offsets[2 * k], y = this->Offsets[2 * k + 1];
+    for (int c = 0; c < 3; ++c)
+    {
+      directions[k][c] = (x * u[c] + y * v[c] + axis[c]) / this->Secants[k];
+    }
+  }
+  return directions;
+}
+
 double vtkDOConeKernel::MeanSecant(double theta)
 {
   // (1 / (1 - cos t)) * integral_0^t sec(a) sin(a) da = -ln(cos t) / (1 - cos t)

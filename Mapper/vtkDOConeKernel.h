@@ -19,6 +19,7 @@
 #include "dovrDirectionalOcclusionModule.h" // for export macro
 #include "vtkObject.h"
 
+#include <array>  // for std::array
 #include <vector> // for std::vector
 
 class DOVRDIRECTIONALOCCLUSION_EXPORT vtkDOConeKernel : public vtkObject
@@ -47,6 +48,12 @@ public:
 
   /// Path length per unit depth of each direction.
   const std::vector<float>& GetDirectionSecants() const { return this->Secants; }
+
+  /**
+   * The straight-line directions (SetNumberOfDirections) as unit vectors in
+   * a cone around the unit vector `axis` instead of +z (a light's cone).
+   */
+  std::vector<std::array<double, 3>> GetDirectionsAround(const std::array<double, 3>& axis) const;
 
   /**
    * Mean of 1 / cos(alpha) over the cone of half-angle theta (radians), by solid

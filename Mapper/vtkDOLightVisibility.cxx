@@ -128,15 +128,13 @@ std::array<int, 3> vtkDOLightVisibility::GridFor(const Vec3& voxels, double samp
   return grid;
 }
 
-bool vtkDOLightVisibility::Allocate(
-  vtkOpenGLRenderWindow* context, int lights, const std::array<int, 3>& grid, int directions)
+bool vtkDOLightVisibility::Allocate(vtkOpenGLRenderWindow* context, int directions)
 {
   if (this->Context && this->Context != context)
   {
     this->ReleaseGraphicsResources(this->Context);
   }
   this->Context = context;
-  this->Lights = std::min(lights, Most);
   const int targets = directions / vtkDOLimits::LineDirectionsPerTarget;
   if (targets != this->StateTargets || !this->Target)
   {
@@ -148,14 +146,6 @@ bool vtkDOLightVisibility::Allocate(
     this->StateSize = { 0, 0 }; // the states too, for the new count
   }
   this->StateTargets = targets;
-  if (grid != this->Grid)
-  {
-    for (int s = 0; s < Most; ++s)
-    {
-      this->Keys[s].clear();
-    }
-    this->Grid = grid;
-  }
   this->Target->SetContext(context);
   return true;
 }
@@ -278,15 +268,17 @@ void vtkDOLightVisibility::ReleaseGraphicsResources(vtkWindow* window)
     this->Target->ReleaseGraphicsResources(window);
   }
   this->Target = nullptr;
-  this->Grid = { 0, 0, 0 };
   this->Context = nullptr;
 }
 
 void vtkDOLightVisibility::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Lights: " << this->Lights << "\n";
-  os << indent << "Grid: " << this->Grid[0] << " " << this->Grid[1] << " " << this->Grid[2] << "\n";
+  for (int s = 0; s < Most; ++s)
+  {
+    const std::array<int, 3>& d = this->VolumeDimensions[s];
+    os << indent << "Volume" << s << ": " << d[0] << " x " << d[1] << " x " << d[2] << "\n";
+  }
   os << indent << "StateTargets: " << this->StateTargets << "\n";
   os << indent << "LayersDrawn: " << this->LayersDrawn << "\n";
 }

@@ -82,11 +82,11 @@ public:
   static std::array<int, 3> GridFor(const Vec3& voxels, double sampleDistance);
 
   /**
-   * (Re)allocate `lights` volumes of `grid` texels and the line states of
-   * `directions` directions for them; nothing when nothing changed.
+   * Use `context`, with the line states of `directions` directions; the
+   * volumes and states themselves are (re)allocated by PrepareSlot. A key
+   * (Holds) covers the grid, so nothing here needs to know it.
    */
-  bool Allocate(
-    vtkOpenGLRenderWindow* context, int lights, const std::array<int, 3>& grid, int directions);
+  bool Allocate(vtkOpenGLRenderWindow* context, int directions);
 
   /// Prepare light `slot`'s volume for `layout` (its 3D texture's axes).
   bool PrepareSlot(int slot, const Layout& layout);
@@ -137,8 +137,6 @@ private:
   // Made again when the number of state targets changes, so that no
   // attachment of the last layout stays behind.
   vtkSmartPointer<vtkOpenGLFramebufferObject> Target;
-  int Lights = 0;
-  std::array<int, 3> Grid{ 0, 0, 0 };
   int StateTargets = 0;
   long long LayersDrawn = 0;
 };

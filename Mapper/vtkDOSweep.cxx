@@ -430,10 +430,8 @@ bool vtkDOSweep::FillLightVolumes(bool gradient)
     vtkDOLightVisibility::GridFor(voxels, s.LightVolumeSampleDistance);
   const int directions = s.LightDirections;
   vtkDOLightVisibility* volumes = this->LightVolumes;
-  volumes->Allocate(this->Context, slots, grid, directions);
+  volumes->Allocate(this->Context, directions);
   this->LightKernel->SetNumberOfDirections(directions, s.LightConeAngle);
-  const std::vector<float>& offsets = this->LightKernel->GetDirectionOffsets();
-  const std::vector<float>& secants = this->LightKernel->GetDirectionSecants();
 
   // What a volume depends on besides its light: the box and grid, the
   // volumes' data, placement and classification, clipping and cropping.
@@ -467,15 +465,12 @@ bool vtkDOSweep::FillLightVolumes(bool gradient)
     // in frame texture units per world unit.
     const glm::dvec3 w = glm::normalize(
       glm::dvec3(l.SlotToLight[slot][0], l.SlotToLight[slot][1], l.SlotToLight[slot][2]));
-    const glm::dvec3 helper = std::abs(w.z) < 0.9 ? glm::dvec3(0, 0, 1) : glm::dvec3(1, 0, 0);
-    const glm::dvec3 u = glm::normalize(glm::cross(helper, w));
-    const glm::dvec3 v = glm::cross(w, u);
-    std::vector<vtkDOLightVisibility::Vec3> cone(directions);
-    for (int k = 0; k < directions; ++k)
+    std::vector<vtkDOLightVisibility::Vec3> cone =
+      this->LightKernel->GetDirectionsAround({ w.x, w.y, w.z });
+    for (vtkDOLightVisibility::Vec3& direction : cone)
     {
-      const glm::dvec3 d = worldToTexture *
-        ((double(offsets[2 * k]) * u + double(offsets[2 * k + 1]) * v + w) / double(secants[k]));
-      cone[k] = { d.x, d.y, d.z };
+      const glm::dvec3 d = worldToTexture * glm::dvec3(direction[0], direction[1], direction[2]);
+      direction = { d.x, d.y, d.z };
     }
     const glm::dvec3 axis = worldToTexture * w;
     const vtkDOLightVisibility::Layout layout =

@@ -1,6 +1,7 @@
 # Small internal pieces, one concept each; only the mapper is public.
 set(private_classes
   vtkDOConeKernel
+  vtkDODistributedOcclusion
   vtkDOEmptySpaceGrid
   vtkDOExtinctionVolume
   vtkDOInputAdaptor

@@ -290,6 +290,18 @@ void vtkDOOcclusionBuffers::ReadEye(int k, std::vector<float>& rgba)
   glReadPixels(0, 0, this->Width, this->Height, GL_RGBA, GL_FLOAT, rgba.data());
 }
 
+void vtkDOOcclusionBuffers::ReadState(
+  int k, int target, const std::array<int, 4>& rect, std::vector<float>& rgba)
+{
+  rgba.resize(4 * static_cast<size_t>(rect[2]) * rect[3]);
+  vtkOpenGLFramebufferObject* framebuffer = this->OcclusionTargets[k];
+  // The sweep attached the state targets (BindOcclusionTarget).
+  framebuffer->Bind(GL_READ_FRAMEBUFFER);
+  framebuffer->ActivateReadBuffer(target);
+  this->Context->GetState()->vtkglPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(rect[0], rect[1], rect[2], rect[3], GL_RGBA, GL_FLOAT, rgba.data());
+}
+
 void vtkDOOcclusionBuffers::ReadFirstHit(int k, std::vector<float>& depths)
 {
   depths.assign(static_cast<size_t>(this->Width) * this->Height, 2.0f);

@@ -29,6 +29,7 @@
 #include "vtkNew.h"                         // for vtkNew
 #include "vtkObject.h"
 
+#include <array>  // for std::array
 #include <vector> // for std::vector
 
 class vtkOpenGLFramebufferObject;
@@ -106,6 +107,8 @@ public:
   void ReadEye(int k, std::vector<float>& rgba);
   void ReadFirstHit(int k, std::vector<float>& depths);
   void ReadSceneDepth(std::vector<float>& depths);
+  /// Line state target `target` of set k over `rect` (x, y, width, height texels), RGBA.
+  void ReadState(int k, int target, const std::array<int, 4>& rect, std::vector<float>& rgba);
   ///@}
 
   void ReleaseGraphicsResources(vtkWindow* window);

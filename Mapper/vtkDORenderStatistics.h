@@ -45,6 +45,21 @@ struct vtkDORenderStatistics
   int Blocks = 0;
   /// Bricks of the first volume's texture (0 before the first upload).
   int Bricks = 0;
+  /// Bytes of the volume textures this process holds (the scalars as floats).
+  double VolumeTextureBytes = 0.0;
+  /// Occlusion shared across processes (SetController): processes in the
+  /// frame (0: not shared), pieces in front of this one for some direction,
+  /// the exchange's bytes sent and received, messages (point to point, as
+  /// all-gathers of P processes cost P - 1 each) and seconds (communication
+  /// and the product of the factors, read-back and upload included), and the
+  /// seconds of the pass computing this piece's own line states.
+  int SharingProcesses = 0;
+  int PiecesInFront = 0;
+  double ExchangeBytesSent = 0.0;
+  double ExchangeBytesReceived = 0.0;
+  int ExchangeMessages = 0;
+  double ExchangeSeconds = 0.0;
+  double OwnLinesSeconds = 0.0;
   /// Pass programs compiled by this render, and those kept compiled after it.
   int ProgramsCompiled = 0;
   int CachedPrograms = 0;

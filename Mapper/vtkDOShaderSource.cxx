@@ -205,6 +205,10 @@ std::string vtkDOShaderSource::Defines(const SliceFeatures& f)
     if (f.LineDirections > 0)
     {
       d << "#define DOVR_STRAIGHT_LINES\n#define DOVR_LINE_DIRECTIONS " << f.LineDirections << "\n";
+      if (f.IncomingLines)
+      {
+        d << "#define DOVR_INCOMING_LINES\n";
+      }
     }
     if (f.PrefilteredExtinction)
     {
@@ -407,6 +411,7 @@ vtkDOShaderSource::Request vtkDOShaderSource::OcclusionRequest(const SliceFeatur
   f.OpenRayTest = false;
   f.FirstHit = false;
   f.NearField = 0; // a uniform of the update: how far behind its slabs lag
+  f.IncomingLines = f.IncomingLines && f.LineDirections > 0;
   f.ShadowingLights = 0;
   f.CastingLights = false;
   for (VolumeFeatures& v : f.Volumes)
@@ -424,6 +429,7 @@ vtkDOShaderSource::Request vtkDOShaderSource::LightRequest(
   // One layer: the state targets of `directions` lines, then the layer.
   f.KernelTaps = 1;
   f.LineDirections = directions;
+  f.IncomingLines = false;
   f.OcclusionStride = 1;
   f.Occlusion = true;
   f.Shade = f.PositionalLights = f.NormalFromOpacity = false;
@@ -449,6 +455,7 @@ vtkDOShaderSource::Request vtkDOShaderSource::EyeRequest(const SliceFeatures& fe
   SliceFeatures f = features;
   f.KernelTaps = 0;
   f.LineDirections = 0;
+  f.IncomingLines = false;
   f.PrefilteredExtinction = false;
   f.OcclusionStride = 1;
   if (f.OpenRayTest)

@@ -53,7 +53,8 @@ public:
     bool Occlusion = true;
     int KernelTaps = 8;
     int OcclusionStride = 1;
-    int LineDirections = 0; // > 0: straight-line occlusion with this many directions
+    int LineDirections = 0;     // > 0: straight-line occlusion with this many directions
+    bool IncomingLines = false; // straight lines: occlusion from other processes' pieces
     bool PrefilteredExtinction = false;
     bool Shade = false;
     bool PositionalLights = false;  // Shade: some light is positional (per-sample direction)

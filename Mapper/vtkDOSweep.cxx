@@ -47,6 +47,7 @@ bool vtkDOSweep::SelectFeatures(vtkRenderer* renderer, vtkVolumeProperty* proper
   f.Occlusion = s.Occlusion;
   f.KernelTaps = s.KernelTaps;
   f.LineDirections = s.LineDirections;
+  f.IncomingLines = s.IncomingLines != nullptr && s.LineDirections > 0 && s.Occlusion;
   f.OcclusionStride = s.OcclusionStride;
   f.PrefilteredExtinction = s.PrefilteredExtinction;
   f.NearField = s.Occlusion ? s.NearField : 0;
@@ -138,6 +139,10 @@ bool vtkDOSweep::BindTextures()
       }
     }
     textures.push_back(buffers->GetStackTexture());
+    for (int i = 0; this->Features.IncomingLines && i < this->Features.StateTargets(); ++i)
+    {
+      textures.push_back(this->Frame.IncomingLines[i]);
+    }
   }
   for (int slot = 0; slot < this->Features.ShadowingLights; ++slot)
   {
@@ -646,7 +651,26 @@ void vtkDOSweep::SetOcclusionUniforms(vtkShaderProgram* program, bool gradient)
   // (A margin of the cone's whole sideways reach was tried: on the CT head it
   // changed nothing measurable and made full-resolution lines 2.6x slower.)
   const std::array<int, 4>& rect = this->Geometry->GetScreenRect();
-  const int margin = 1;
+  int margin = 1;
+  if (this->Frame.OcclusionOnly && this->Features.LineDirections > 0)
+  {
+    // A piece's own lines, for the pieces behind it: the state must keep
+    // every line that crossed the piece, however far sideways it has gone
+    // by the last update.
+    double reach = 0.0;
+    const std::vector<float>& lateral = this->Kernel->GetDirectionOffsets();
+    for (float l : lateral)
+    {
+      reach = std::max(reach, std::abs(static_cast<double>(l)));
+    }
+    double shift = 0.0;
+    const int stride = this->Features.OcclusionStride;
+    for (int i = 0; i < this->Geometry->GetNumberOfSlices(); i += stride)
+    {
+      shift += this->UpdateShift(this->Geometry->GetSliceDepth(i));
+    }
+    margin += static_cast<int>(std::ceil(std::min(reach * shift, 1e6)));
+  }
   const int x0 = std::max(0, rect[0] / f - margin);
   const int y0 = std::max(0, rect[1] / f - margin);
   const int x1 = std::min(width, (rect[0] + rect[2] + f - 1) / f + margin);
@@ -694,16 +718,17 @@ void vtkDOSweep::RunOcclusionUpdates(int first, int count)
     const double span = stride * this->Geometry->GetSliceSpacing();
     const double nearer = std::max(depth - span, 1e-12);
     const double pixelsPerUnit = this->Geometry->PixelsPerWorldUnit(nearer) / f;
+    const std::vector<float>& lateral = this->Kernel->GetDirectionOffsets();
     if (lines)
     {
       // Each direction's line moves span * tan(alpha_k) sideways per update.
-      const std::vector<float>& lateral = this->Kernel->GetDirectionOffsets();
+      const double shift = this->UpdateShift(depth);
+      this->LineShift += shift;
       this->SkippedOffsets.resize(lateral.size(), 0.0f);
       for (size_t c = 0; c < lateral.size(); c += 2)
       {
-        this->SkippedOffsets[c] += static_cast<float>(lateral[c] * span * pixelsPerUnit / width);
-        this->SkippedOffsets[c + 1] +=
-          static_cast<float>(lateral[c + 1] * span * pixelsPerUnit / height);
+        this->SkippedOffsets[c] += static_cast<float>(lateral[c] * shift / width);
+        this->SkippedOffsets[c + 1] += static_cast<float>(lateral[c + 1] * shift / height);
       }
     }
     if (skip)
@@ -717,7 +742,7 @@ void vtkDOSweep::RunOcclusionUpdates(int first, int count)
     program->SetUniformf("sliceDepth", static_cast<float>(depth));
     program->SetUniformi("sliceCount", count - j);
     program->SetUniformi("firstSlice", i);
-    program->SetUniformi("farFieldLag", this->Features.NearField);
+    program->SetUniformi("farFieldLag", this->Frame.OcclusionOnly ? 0 : this->Features.NearField);
     // Lateral reach of the cone over one update, at the depth of the
     // previous update, in coarse texels.
     if (lines)
@@ -732,6 +757,21 @@ void vtkDOSweep::RunOcclusionUpdates(int first, int count)
       program->SetUniform2fv(
         "lineOffsets", this->Features.LineDirections, this->SkippedOffsets.data());
       std::fill(this->SkippedOffsets.begin(), this->SkippedOffsets.end(), 0.0f);
+      // Where this update's lines cross the reference update.
+      this->StateShifts.resize(lateral.size());
+      std::vector<float> incoming(lateral.size());
+      for (size_t c = 0; c < lateral.size(); c += 2)
+      {
+        this->StateShifts[c] = lateral[c] * this->LineShift;
+        this->StateShifts[c + 1] = lateral[c + 1] * this->LineShift;
+        incoming[c] = static_cast<float>(this->StateShifts[c] / width);
+        incoming[c + 1] = static_cast<float>(this->StateShifts[c + 1] / height);
+      }
+      if (this->Features.IncomingLines)
+      {
+        program->SetUniform2fv("incomingOffsets", this->Features.LineDirections, incoming.data());
+      }
+      this->StateWritten = true;
     }
     else
     {
@@ -747,6 +787,47 @@ void vtkDOSweep::RunOcclusionUpdates(int first, int count)
     ++this->Statistics->OcclusionPasses;
     this->OcclusionRead = write;
   }
+}
+
+const std::vector<float>& vtkDOSweep::GetLineLateral() const
+{
+  return this->Kernel->GetDirectionOffsets();
+}
+
+double vtkDOSweep::UpdateShift(double depth) const
+{
+  const double span = this->Features.OcclusionStride * this->Geometry->GetSliceSpacing();
+  const double nearer = std::max(depth - span, 1e-12);
+  return span * (this->Geometry->PixelsPerWorldUnit(nearer) / this->Frame.OcclusionFactor);
+}
+
+double vtkDOSweep::ShiftBeforeFirstUpdate() const
+{
+  // Updates start at whole multiples of their span from the eye
+  // (vtkDOSliceGeometry), so update w's first slice lies at w span +
+  // spacing / 2 on every process; LineShift after update w sums the shifts
+  // of the updates after the reference one, up to w.
+  const double spacing = this->Geometry->GetSliceSpacing();
+  const double span = this->Features.OcclusionStride * spacing;
+  const double first = std::round((this->Geometry->GetSliceDepth(0) - 0.5 * spacing) / span);
+  const double reference = std::floor(this->Frame.LineReferenceDepth / span);
+  const double most = 1 << 22; // far more updates than any sweep has
+  double sum = 0.0;
+  if (first - 1.0 >= reference)
+  {
+    for (double w = reference + 1.0; w <= first - 1.0 && w - reference <= most; w += 1.0)
+    {
+      sum += this->UpdateShift(w * span + 0.5 * spacing);
+    }
+  }
+  else
+  {
+    for (double w = first; w <= reference && reference - w <= most; w += 1.0)
+    {
+      sum -= this->UpdateShift(w * span + 0.5 * spacing);
+    }
+  }
+  return sum;
 }
 
 bool vtkDOSweep::AnyOccupied(int first, int last) const
@@ -851,6 +932,9 @@ int vtkDOSweep::Run(vtkRenderer* renderer, vtkOpenGLRenderWindow* context,
   this->Frame = settings;
   this->OcclusionRead = this->EyeRead = 0;
   this->SkippedOffsets.clear();
+  this->StateShifts.clear();
+  this->StateWritten = false;
+  this->LineShift = 0.0;
 
   const std::vector<glm::dvec4> planes = geometry->PlanesToTexture(settings.ClippingPlanes);
   if (planes.size() > static_cast<size_t>(vtkDOLimits::MaximumNumberOfClippingPlanes))
@@ -919,13 +1003,26 @@ int vtkDOSweep::Run(vtkRenderer* renderer, vtkOpenGLRenderWindow* context,
   if (settings.Occlusion)
   {
     vtkDOShaderPrograms::Use(context, this->OcclusionQuad);
-    this->SetOcclusionUniforms(vtkDOShaderPrograms::GetProgram(this->OcclusionQuad), gradient);
+    vtkShaderProgram* occlusion = vtkDOShaderPrograms::GetProgram(this->OcclusionQuad);
+    this->SetOcclusionUniforms(occlusion, gradient);
+    if (this->Features.LineDirections > 0)
+    {
+      this->LineShift = this->ShiftBeforeFirstUpdate();
+    }
+    if (this->Features.IncomingLines)
+    {
+      for (int t = 0; t < this->Features.StateTargets(); ++t)
+      {
+        occlusion->SetUniformi(vtkDOUniforms::Indexed("incomingLines", t).c_str(),
+          settings.IncomingLines[t]->GetTextureUnit());
+      }
+    }
   }
 
   const int slices = geometry->GetNumberOfSlices();
   const int group = settings.Occlusion ? buffers->GetStackDepth() : slices;
   this->OpenRayQuad = nullptr;
-  if (settings.EarlyRayTermination && slices > group)
+  if (settings.EarlyRayTermination && slices > group && !settings.OcclusionOnly)
   {
     vtkDOShaderSource::SliceFeatures test = this->Features;
     test.OpenRayTest = true;
@@ -941,6 +1038,11 @@ int vtkDOSweep::Run(vtkRenderer* renderer, vtkOpenGLRenderWindow* context,
     if (settings.Occlusion)
     {
       this->RunOcclusionUpdates(first, count);
+    }
+    if (settings.OcclusionOnly)
+    {
+      statistics.NumberOfSlices = first + count;
+      continue;
     }
     // A group with nothing to composite leaves the eye buffer as it is.
     if (this->AnyOccupied(first - 1, first + count))

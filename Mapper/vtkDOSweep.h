@@ -99,6 +99,16 @@ public:
     /// The box of the volumes' occupied blocks (frame texture coordinates,
     /// min xyz then max xyz), or null: the lights' volumes need cover no more.
     const double* ContentBox = nullptr;
+    /// Straight lines shared between processes (vtkDODistributedOcclusion):
+    /// lines are named by where they cross the update at this eye depth,
+    /// the same on every process.
+    double LineReferenceDepth = 0.0;
+    /// Only the occlusion updates, without the near field's lag: the state
+    /// left holds this piece's own occlusion per line (GetStateBuffer).
+    bool OcclusionOnly = false;
+    /// F_k of the pieces in front (LineDirections / 4 textures of the
+    /// occlusion buffers' size), or null.
+    vtkTextureObject* const* IncomingLines = nullptr;
   };
 
   /**
@@ -111,6 +121,23 @@ public:
     vtkDOShaderPrograms* programs, const Settings& settings, vtkDORenderStatistics& statistics);
 
   void ReleaseGraphicsResources(vtkWindow* window);
+
+  ///@{
+  /**
+   * After Run with straight lines: the occlusion buffer set holding the
+   * last update's line states, whether any update ran, and the lines'
+   * shift from the reference update to it (x, y per direction, occlusion
+   * texels): the line through texel p there crosses the reference update
+   * at p + shift.
+   */
+  int GetStateBuffer() const { return this->OcclusionRead; }
+  bool GetStateWritten() const { return this->StateWritten; }
+  const std::vector<double>& GetStateShifts() const { return this->StateShifts; }
+  /// The occlusion rectangle of the last Run (x, y, width, height texels).
+  const std::array<int, 4>& GetCoarseRect() const { return this->CoarseRect; }
+  /// The straight lines' lateral offsets per unit depth (x, y per direction).
+  const std::vector<float>& GetLineLateral() const;
+  ///@}
 
 protected:
   vtkDOSweep();
@@ -186,7 +213,15 @@ private:
   int OcclusionRead = 0;
   int EyeRead = 0;
   std::vector<float> SkippedOffsets; // line offsets of the updates skipped since the last drawn
-  EyeLights Lights;                  // this frame's, with Shade on
+  double LineShift = 0.0;            // lines' shift since the reference update, per unit offset
+  std::vector<double> StateShifts;   // LineShift of the last update drawn, per direction (texels)
+  bool StateWritten = false;
+  /// Sideways move, in occlusion texels per unit of a direction's offset,
+  /// of the update whose first slice lies at `depth`.
+  double UpdateShift(double depth) const;
+  /// LineShift before the sweep's first update.
+  double ShiftBeforeFirstUpdate() const;
+  EyeLights Lights; // this frame's, with Shade on
 
   vtkNew<vtkDOConeKernel> Kernel;
   vtkNew<vtkDOConeKernel> LightKernel;

@@ -4,6 +4,7 @@
 #include "vtkCamera.h"
 #include "vtkContourValues.h"
 #include "vtkDOBlendParameters.h"
+#include "vtkDODistributedOcclusion.h"
 #include "vtkDOEmptySpaceGrid.h"
 #include "vtkDOInputAdaptor.h"
 #include "vtkDOLabelMap.h"
@@ -24,6 +25,7 @@
 #include "vtkInformationObjectBaseVectorKey.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLRenderPass.h"
@@ -285,6 +287,19 @@ bool vtkDirectionalOcclusionVolumeMapper::UpdateResources(
   {
     progress.AddWork(input->GetUploadWork(brickLimit, extinction));
   }
+  const double needed = this->VolumeTextureBytes();
+  const double mebibyte = 1024.0 * 1024.0;
+  if (this->TextureMemoryLimit > 0 && needed > this->TextureMemoryLimit * mebibyte)
+  {
+    vtkErrorMacro("The volume needs " << needed / mebibyte
+                                      << " MiB of texture memory, over this process's "
+                                         "TextureMemoryLimit of "
+                                      << this->TextureMemoryLimit
+                                      << " MiB: split it over more processes (SetController, "
+                                         "ParaView with more MPI ranks) or raise the limit.");
+    return false;
+  }
+  this->Statistics.VolumeTextureBytes = needed;
   progress.Begin();
   for (vtkDOVolumeInput* input : this->Inputs)
   {
@@ -321,6 +336,134 @@ bool vtkDirectionalOcclusionVolumeMapper::UpdateResources(
     std::max(1, lines / vtkDOLimits::LineDirectionsPerTarget),
     lines > 0 ? vtkDOLimits::LineDirectionsPerTarget : 1, this->FrameNearField > 0 ? 2 : 1,
     this->RenderToImage != 0);
+}
+
+double vtkDirectionalOcclusionVolumeMapper::VolumeTextureBytes() const
+{
+  double bytes = 0.0;
+  for (const vtkDOVolumeInput* input : this->Inputs)
+  {
+    vtkImageData* image = input->GetImage();
+    vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;
+    if (scalars)
+    {
+      bytes += sizeof(float) * static_cast<double>(image->GetNumberOfPoints()) *
+        std::min(4, scalars->GetNumberOfComponents());
+    }
+  }
+  return bytes;
+}
+
+void vtkDirectionalOcclusionVolumeMapper::SetPieceExtent(const int extent[6])
+{
+  bool changed = false;
+  for (int i = 0; i < 6; ++i)
+  {
+    const int e = extent ? extent[i] : (i % 2 ? -1 : 0);
+    changed = changed || e != this->PieceExtent[i];
+    this->PieceExtent[i] = e;
+  }
+  if (changed)
+  {
+    this->Modified();
+  }
+}
+
+bool vtkDirectionalOcclusionVolumeMapper::HasPieceExtent()
+{
+  vtkImageData* image = vtkImageData::SafeDownCast(this->GetInput());
+  if (!image || this->PieceExtent[0] > this->PieceExtent[1] ||
+    this->PieceExtent[2] > this->PieceExtent[3] || this->PieceExtent[4] > this->PieceExtent[5])
+  {
+    return false;
+  }
+  const int* e = image->GetExtent();
+  for (int a = 0; a < 3; ++a)
+  {
+    if (this->PieceExtent[2 * a] < e[2 * a] || this->PieceExtent[2 * a + 1] > e[2 * a + 1])
+    {
+      return false; // not inside this input: ignored
+    }
+  }
+  return true;
+}
+
+void vtkDirectionalOcclusionVolumeMapper::PieceWorldBounds(vtkVolume* vol, double bounds[6])
+{
+  vtkImageData* image = vtkImageData::SafeDownCast(this->GetInput());
+  double local[6];
+  image->GetBounds(local);
+  if (this->HasPieceExtent())
+  {
+    double lo[3], hi[3];
+    const int* p = this->PieceExtent;
+    image->TransformIndexToPhysicalPoint(p[0], p[2], p[4], lo);
+    image->TransformIndexToPhysicalPoint(p[1], p[3], p[5], hi);
+    for (int a = 0; a < 3; ++a)
+    {
+      local[2 * a] = std::min(lo[a], hi[a]);
+      local[2 * a + 1] = std::max(lo[a], hi[a]);
+    }
+  }
+  vtkMath::UninitializeBounds(bounds);
+  bool first = true;
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    double p[4] = { local[corner & 1], local[2 + ((corner >> 1) & 1)], local[4 + (corner >> 2)],
+      1.0 };
+    vol->GetMatrix()->MultiplyPoint(p, p);
+    for (int a = 0; a < 3; ++a)
+    {
+      bounds[2 * a] = first ? p[a] : std::min(bounds[2 * a], p[a]);
+      bounds[2 * a + 1] = first ? p[a] : std::max(bounds[2 * a + 1], p[a]);
+    }
+    first = false;
+  }
+}
+
+void vtkDirectionalOcclusionVolumeMapper::SetWholeBounds(const double bounds[6])
+{
+  bool changed = false;
+  for (int i = 0; i < 6; ++i)
+  {
+    const double b = bounds ? bounds[i] : (i % 2 ? -1.0 : 1.0);
+    changed = changed || b != this->WholeBounds[i];
+    this->WholeBounds[i] = b;
+  }
+  if (changed)
+  {
+    this->Modified();
+  }
+}
+
+double* vtkDirectionalOcclusionVolumeMapper::GetBounds()
+{
+  if (this->Shared->IsActive() && this->WholeBounds[0] <= this->WholeBounds[1])
+  {
+    std::copy(this->WholeBounds, this->WholeBounds + 6, this->Bounds);
+    return this->Bounds;
+  }
+  return this->Superclass::GetBounds();
+}
+
+void vtkDirectionalOcclusionVolumeMapper::SetController(vtkMultiProcessController* controller)
+{
+  if (this->Shared->GetController() != controller)
+  {
+    this->Shared->SetController(controller);
+    this->Modified();
+  }
+}
+
+vtkMultiProcessController* vtkDirectionalOcclusionVolumeMapper::GetController()
+{
+  return this->Shared->GetController();
+}
+
+bool vtkDirectionalOcclusionVolumeMapper::SharesOcclusion() const
+{
+  return this->Shared->IsActive() && this->BlendMode == COMPOSITE_BLEND &&
+    this->RunsOcclusionPasses() && this->LineDirections() > 0 && this->ShadowingLights == 0;
 }
 
 bool vtkDirectionalOcclusionVolumeMapper::UsesPreIntegration() const
@@ -610,7 +753,8 @@ void vtkDirectionalOcclusionVolumeMapper::ChooseOcclusionResolution(
   else
   {
     double centre[3], position[3], direction[3];
-    const double* c = vol->GetCenter();
+    // A shared frame picks at the pieces' joint centre, alike on every process.
+    const double* c = this->HasSharedCentre ? this->SharedCentre : vol->GetCenter();
     std::copy(c, c + 3, centre);
     camera->GetPosition(position);
     camera->GetDirectionOfProjection(direction);
@@ -730,6 +874,21 @@ bool vtkDirectionalOcclusionVolumeMapper::LayOutSlices(vtkRenderer* ren, const i
     this->ComputeFrameBox(false, frameBox);
     geometry->SetFrameBox(frameBox.data());
   }
+  else if (this->HasPieceExtent())
+  {
+    // Only the owned part is sampled; the ghost layer around it is read by
+    // the interpolation and the gradients.
+    vtkImageData* image = this->Inputs.front()->GetImage();
+    const int* e = image->GetExtent();
+    double owned[6];
+    for (int a = 0; a < 3; ++a)
+    {
+      const double n = e[2 * a + 1] - e[2 * a] + 1;
+      owned[a] = (this->PieceExtent[2 * a] - e[2 * a] + 0.5) / n;
+      owned[a + 3] = (this->PieceExtent[2 * a + 1] - e[2 * a] + 0.5) / n;
+    }
+    geometry->SetFrameBox(owned);
+  }
   if (this->TightSlicing)
   {
     geometry->SetCuts(this->ClippingPlanes, this->Cropping ? this->CroppingRegionPlanes : nullptr,
@@ -776,6 +935,32 @@ void vtkDirectionalOcclusionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vo
   next.LODFactor = this->Statistics.LODFactor;
   next.TotalProgramsCompiled = this->Statistics.TotalProgramsCompiled;
   this->Statistics = next;
+  // A shared frame is collective: whatever ends this render early still
+  // takes part in the frame's exchange, with nothing.
+  const bool shared = this->SharesOcclusion();
+  struct Participation
+  {
+    vtkDODistributedOcclusion* Shared;
+    bool Active;
+    ~Participation()
+    {
+      if (this->Active)
+      {
+        this->Shared->Abstain();
+      }
+    }
+  } participation{ this->Shared, shared };
+  this->HasSharedCentre = false;
+  if (shared)
+  {
+    this->Shared->BeginFrame();
+    this->Statistics.SharingProcesses = this->Shared->GetController()->GetNumberOfProcesses();
+    vtkDataSet* piece = this->GetInput();
+    if (!piece || piece->GetNumberOfPoints() == 0)
+    {
+      return; // no piece here: the others draw theirs
+    }
+  }
   auto* context = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   if (!context)
   {
@@ -804,7 +989,32 @@ void vtkDirectionalOcclusionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vo
 
   int size[2], origin[2];
   ren->GetTiledSizeAndOrigin(size, size + 1, origin, origin + 1);
-  const double lod = this->ComputeLODFactor(vol);
+  double lod = this->ComputeLODFactor(vol);
+  if (shared)
+  {
+    vtkDODistributedOcclusion::Facts facts;
+    facts.Valid = true;
+    facts.LODFactor = lod;
+    if (this->HasPieceExtent())
+    {
+      std::copy(this->PieceExtent, this->PieceExtent + 6, facts.Extent);
+    }
+    else
+    {
+      vtkImageData::SafeDownCast(this->GetInput())->GetExtent(facts.Extent);
+    }
+    this->PieceWorldBounds(vol, facts.Bounds);
+    if (this->Shared->ShareFacts(facts))
+    {
+      lod = this->Shared->GetLODFactor();
+      double joint[6];
+      this->HasSharedCentre = this->Shared->GetJointBounds(joint);
+      for (int a = 0; a < 3; ++a)
+      {
+        this->SharedCentre[a] = 0.5 * (joint[2 * a] + joint[2 * a + 1]);
+      }
+    }
+  }
   this->Statistics.LODFactor = lod;
   const double sampleDistance =
     lod * (this->SampleDistance > 0.0 ? this->SampleDistance : this->ComputeSampleDistance());
@@ -841,7 +1051,8 @@ void vtkDirectionalOcclusionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vo
   int finalTarget = 0;
   if (visible)
   {
-    finalTarget = this->Sweep(ren, geometry);
+    finalTarget = shared && this->HasSharedCentre ? this->SharedSweep(ren, vol, geometry)
+                                                  : this->Sweep(ren, geometry);
     if (finalTarget < 0)
     {
       state->PopFramebufferBindings();
@@ -863,6 +1074,71 @@ void vtkDirectionalOcclusionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vo
   {
     this->Composite(origin, geometry, finalTarget);
   }
+}
+
+int vtkDirectionalOcclusionVolumeMapper::SharedSweep(
+  vtkRenderer* ren, vtkVolume* vol, vtkDOSliceGeometry* geometry)
+{
+  // Lines are named where they cross the update at the joint centre's depth.
+  vtkCamera* camera = ren->GetActiveCamera();
+  double position[3], direction[3];
+  camera->GetPosition(position);
+  camera->GetDirectionOfProjection(direction);
+  double depth = 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    depth += (this->SharedCentre[a] - position[a]) * direction[a];
+  }
+  this->SweepLineReferenceDepth = depth;
+
+  // This piece's own transmittance per line, with nothing in front.
+  const auto start = std::chrono::steady_clock::now();
+  this->SweepOwnLinesOnly = true;
+  this->SweepIncomingLines = false;
+  const int own = this->Sweep(ren, geometry);
+  this->SweepOwnLinesOnly = false;
+  this->Statistics.OwnLinesSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (own < 0)
+  {
+    return -1;
+  }
+
+  // Where the piece sits, for the front tests: index -> world -> eye.
+  vtkDODistributedOcclusion::View view;
+  vtkNew<vtkMatrix4x4> indexToEye;
+  vtkImageData* piece = vtkImageData::SafeDownCast(this->GetInput());
+  vtkMatrix4x4::Multiply4x4(vol->GetMatrix(), piece->GetIndexToPhysicalMatrix(), indexToEye);
+  vtkMatrix4x4::Multiply4x4(camera->GetViewTransformMatrix(), indexToEye, indexToEye);
+  std::copy(indexToEye->GetData(), indexToEye->GetData() + 16, view.IndexToEye);
+  view.Parallel = camera->GetParallelProjection() != 0;
+  // Occlusion texel t (window pixel t f) to the camera's own frame (eye x, y
+  // over the depth, or eye x, y with a parallel projection).
+  const double f = this->FrameOcclusionFactor;
+  const vtkDOSliceGeometry::AffinePatch eye = geometry->GetEyePatch(0, { 0.0, 0.0, f, f });
+  const double scale = view.Parallel ? 1.0 : 1.0 / std::max(-eye.Origin.z, 1e-300);
+  view.Origin[0] = eye.Origin.x * scale;
+  view.Origin[1] = eye.Origin.y * scale;
+  view.Scale[0] = eye.U.x * scale;
+  view.Scale[1] = eye.V.y * scale;
+  view.Lateral = this->SweepPasses->GetLineLateral();
+  vtkDOSweep* sweep = this->SweepPasses;
+  const bool exchanged =
+    this->Shared->ExchangeLines(this->Context, this->Buffers, sweep->GetStateBuffer(),
+      sweep->GetStateWritten(), sweep->GetCoarseRect(), sweep->GetStateShifts(), view);
+  vtkDORenderStatistics& stats = this->Statistics;
+  stats.PiecesInFront = this->Shared->GetPiecesInFront();
+  stats.ExchangeBytesSent = this->Shared->GetBytesSent();
+  stats.ExchangeBytesReceived = this->Shared->GetBytesReceived();
+  stats.ExchangeMessages = this->Shared->GetMessages();
+  stats.ExchangeSeconds = this->Shared->GetExchangeSeconds();
+
+  // The piece drawn with the pieces in front.
+  this->Buffers->Clear();
+  this->SweepIncomingLines = exchanged;
+  const int result = this->Sweep(ren, geometry);
+  this->SweepIncomingLines = false;
+  return result;
 }
 
 int vtkDirectionalOcclusionVolumeMapper::Sweep(vtkRenderer* ren, vtkDOSliceGeometry* geometry)
@@ -953,6 +1229,9 @@ int vtkDirectionalOcclusionVolumeMapper::Sweep(vtkRenderer* ren, vtkDOSliceGeome
     occupied = geometry->SlicesReached(boxes);
     s.OccupiedSlices = &occupied;
   }
+  s.OcclusionOnly = this->SweepOwnLinesOnly;
+  s.LineReferenceDepth = this->SweepLineReferenceDepth;
+  s.IncomingLines = this->SweepIncomingLines ? this->Shared->GetIncomingTextures() : nullptr;
   return this->SweepPasses->Run(
     ren, this->Context, geometry, this->Inputs, this->Buffers, this->Programs, s, this->Statistics);
 }
@@ -1037,6 +1316,7 @@ void vtkDirectionalOcclusionVolumeMapper::ReleaseGraphicsResources(vtkWindow* wi
     input->ReleaseGraphicsResources(window);
   }
   this->Buffers->ReleaseGraphicsResources(window);
+  this->Shared->ReleaseGraphicsResources(window);
   this->Programs->ReleaseGraphicsResources(window);
   this->SweepPasses->ReleaseGraphicsResources(window);
   this->Context = nullptr;
@@ -1069,6 +1349,15 @@ void vtkDirectionalOcclusionVolumeMapper::PrintSelf(ostream& os, vtkIndent inden
      << "DepthImageScalarType: " << vtkImageScalarTypeNameMacro(this->DepthImageScalarType) << "\n";
   os << indent << "ClampDepthToBackface: " << this->ClampDepthToBackface << "\n";
   os << indent << "BrickMemoryLimit: " << this->BrickMemoryLimit << " MiB\n";
+  os << indent << "TextureMemoryLimit: " << this->TextureMemoryLimit << " MiB (0: none)\n";
+  os << indent << "Controller: " << this->Shared->GetController() << "\n";
+  os << indent << "PieceExtent: (" << this->PieceExtent[0] << ", " << this->PieceExtent[1] << ", "
+     << this->PieceExtent[2] << ", " << this->PieceExtent[3] << ", " << this->PieceExtent[4] << ", "
+     << this->PieceExtent[5] << ")\n";
+  os << indent << "WholeBounds: (" << this->WholeBounds[0] << ", " << this->WholeBounds[1] << ", "
+     << this->WholeBounds[2] << ", " << this->WholeBounds[3] << ", " << this->WholeBounds[4] << ", "
+     << this->WholeBounds[5] << ")\n";
+  os << indent << "SharesOcclusion: " << this->SharesOcclusion() << "\n";
   os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
   os << indent << "TightSlicing: " << this->TightSlicing << "\n";
   os << indent << "EarlyRayTermination: " << this->EarlyRayTermination << "\n";

@@ -82,6 +82,7 @@
 #include <vector> // for std::vector
 
 class vtkDataArray;
+class vtkDODistributedOcclusion;
 class vtkDOBlendParameters;
 class vtkDOInputAdaptor;
 class vtkDOOcclusionBuffers;
@@ -91,6 +92,7 @@ class vtkDOSweep;
 class vtkDOVolumeInput;
 class vtkImageData;
 class vtkInformation;
+class vtkMultiProcessController;
 class vtkOpenGLRenderWindow;
 class vtkRenderWindow;
 class vtkVolumeProperty;
@@ -452,6 +454,71 @@ public:
 
   ///@{
   /**
+   * Most GPU memory, in MiB, that this process's volume textures may take
+   * (the scalars as 32-bit floats); a volume that needs more is refused with
+   * an error naming both, and nothing is drawn. 0 (default) sets no limit.
+   * Split over MPI processes (SetController), each process needs only its
+   * piece. Range [0, 1048576].
+   */
+  vtkSetClampMacro(TextureMemoryLimit, int, 0, 1048576);
+  vtkGetMacro(TextureMemoryLimit, int);
+  ///@}
+
+  ///@{
+  /**
+   * The processes that each draw one piece of the same image (the input is
+   * this process's piece, an extent of the whole image), for occlusion that
+   * crosses the pieces (docs/distributed.md). With a controller of more than
+   * one process and the straight-line occlusion mode, each frame the
+   * processes exchange their pieces' transmittance along every cone
+   * direction, so each piece is darkened by the pieces in front of it as one
+   * process drawing the whole image would; their images are then meant to be
+   * composited in visibility order (ParaView's IceT). Render is then
+   * collective: every process must render each frame, an empty piece too.
+   * The disk blur, lights casting occlusion (ShadowingLights) and blend
+   * modes other than composite are not shared: each piece is then occluded
+   * by itself only. nullptr (default): one process, nothing shared.
+   */
+  void SetController(vtkMultiProcessController* controller);
+  vtkMultiProcessController* GetController();
+  ///@}
+
+  ///@{
+  /**
+   * World bounds of the whole image the processes' pieces make up. With a
+   * controller of more than one process, GetBounds reports these instead of
+   * this piece's, so every process culls the volume alike: a process whose
+   * own piece is out of view or empty must still render to take part in the
+   * frame. Unset (default, or nullptr): the piece's bounds.
+   */
+  void SetWholeBounds(const double bounds[6]);
+  const double* GetWholeBounds() const { return this->WholeBounds; }
+  ///@}
+
+  ///@{
+  /**
+   * The part of the input this process owns, in the input's point indices
+   * (an extent inside the input's): only it is drawn, and the rest of the
+   * input is a ghost layer that the interpolation and the gradients read
+   * across the pieces' seams. Unset (default, or nullptr): all of the input.
+   */
+  void SetPieceExtent(const int extent[6]);
+  const int* GetPieceExtent() const { return this->PieceExtent; }
+  ///@}
+
+  using Superclass::GetBounds;
+  /// The input's bounds, or the whole image's (SetWholeBounds) while shared.
+  double* GetBounds() override;
+
+  /**
+   * Whether this frame's settings share the occlusion across processes:
+   * a controller of more than one process, composite blending, straight
+   * lines with a cone wider than 0, and no light casting occlusion.
+   */
+  bool SharesOcclusion() const;
+
+  ///@{
+  /**
    * What a frame skips; each is on by default and can be turned off to
    * measure what it saves (Benchmarks/dovr-skip-bench).
    * - EmptySpaceSkipping: rays jump over 8^3-voxel blocks that the opacity
@@ -658,6 +725,7 @@ protected:
   vtkTypeBool ClampDepthToBackface = 0;
   bool UseJittering = true;
   int BrickMemoryLimit = 512;
+  int TextureMemoryLimit = 0;
   bool EmptySpaceSkipping = true;
   bool TightSlicing = true;
   bool EarlyRayTermination = true;
@@ -712,6 +780,14 @@ private:
   int OcclusionStride() const;
   // Draws the slices into the buffers; the eye buffer of the result, -1 on failure.
   int Sweep(vtkRenderer* ren, vtkDOSliceGeometry* geometry);
+  /// The pieces' occlusion shared (SharesOcclusion): this piece's own
+  /// lines, the exchange, then the sweep with the pieces in front; the eye
+  /// buffer of the result, -1 on failure.
+  int SharedSweep(vtkRenderer* ren, vtkVolume* vol, vtkDOSliceGeometry* geometry);
+  /// World bounds of this process's own piece (the input's box through the volume's matrix).
+  void PieceWorldBounds(vtkVolume* vol, double bounds[6]);
+  /// Bytes the volume textures of this frame's volumes take.
+  double VolumeTextureBytes() const;
   void ReadFloatImage(int target);
   // RenderToImage: ColorImage and DepthImage from eye buffer `target`.
   void MakeImages(vtkRenderer* ren, int target);
@@ -727,6 +803,18 @@ private:
   vtkNew<vtkDOOcclusionBuffers> Buffers;
   vtkNew<vtkDOShaderPrograms> Programs;
   vtkNew<vtkDOSweep> SweepPasses;
+  vtkNew<vtkDODistributedOcclusion> Shared;
+  // This frame's sweep (SharedSweep sets them around each Sweep).
+  bool SweepOwnLinesOnly = false;
+  bool SweepIncomingLines = false;
+  double SweepLineReferenceDepth = 0.0;
+  // The pieces' joint centre, which picks the occlusion resolution of a shared frame.
+  bool HasSharedCentre = false;
+  double WholeBounds[6] = { 1, -1, 1, -1, 1, -1 };
+  int PieceExtent[6] = { 0, -1, 0, -1, 0, -1 };
+  // Whether PieceExtent is set and inside the input's extent.
+  bool HasPieceExtent();
+  double SharedCentre[3] = { 0, 0, 0 };
   std::unique_ptr<vtkDOBlendParameters> BlendParameters;
   vtkWeakPointer<vtkOpenGLRenderWindow> Context;
   unsigned long ContextObserver = 0;

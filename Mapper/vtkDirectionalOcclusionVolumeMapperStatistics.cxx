@@ -32,6 +32,14 @@ void ForEachStatistic(const vtkDORenderStatistics& s, Visit&& visit)
   DOVR_VISIT(EmptyBlocks);
   DOVR_VISIT(Blocks);
   DOVR_VISIT(Bricks);
+  DOVR_VISIT(VolumeTextureBytes);
+  DOVR_VISIT(SharingProcesses);
+  DOVR_VISIT(PiecesInFront);
+  DOVR_VISIT(ExchangeBytesSent);
+  DOVR_VISIT(ExchangeBytesReceived);
+  DOVR_VISIT(ExchangeMessages);
+  DOVR_VISIT(ExchangeSeconds);
+  DOVR_VISIT(OwnLinesSeconds);
   DOVR_VISIT(ProgramsCompiled);
   DOVR_VISIT(CachedPrograms);
   DOVR_VISIT(Seconds);

@@ -24,6 +24,14 @@
 // occluder edges: exp of a mean is below the mean of exp). The O_k go four to
 // an RGBA target.
 //
+// Occlusion from other processes (DOVR_INCOMING_LINES, docs/distributed.md):
+// T_k is multiplied by F_k, the transmittance along the same line through
+// the pieces in front of this one, kept per line: a line is named by where it
+// crosses the frame's reference update, so F_k is read at this pixel moved by
+// the lines' shift since that update (incomingOffsets). F does not change
+// along a line inside this piece, so it leaves the state alone and only
+// enters the visibilities written.
+//
 // Outputs: the state targets first (1 for the disk, K/4 for the lines), then
 // one stack layer per slice of the update, where the eye pass reads V_m; with
 // a near field (farFieldLag > 0) every layer gets the far field at the
@@ -45,6 +53,10 @@ uniform int farFieldLag;   // slabs the eye pass's near field adds (0: none)
 //DOVR::Repeat<L> uniform sampler2D previousLines@L@;
 uniform vec2 lineOffsets[DOVR_LINE_DIRECTIONS]; // texture units, this update
 uniform float lineSecants[DOVR_LINE_DIRECTIONS];
+#ifdef DOVR_INCOMING_LINES
+//DOVR::Repeat<L> uniform sampler2D incomingLines@L@;
+uniform vec2 incomingOffsets[DOVR_LINE_DIRECTIONS]; // texture units, this update
+#endif
 #else
 uniform sampler2D previousOcclusion;
 uniform vec2 kernelTaps[DOVR_KERNEL_TAPS]; // unit disk
@@ -104,13 +116,19 @@ float firstFrontScalar(vec3 texStep)
 }
 
 #ifdef DOVR_STRAIGHT_LINES
-// The mean over the directions of O_k = 1 - T_k.
+// The mean over the directions of O_k = 1 - T_k (times F_k, the pieces in
+// front, with DOVR_INCOMING_LINES).
+float incoming[DOVR_LINE_DIRECTIONS];
 float meanOcclusion(float t[DOVR_LINE_DIRECTIONS])
 {
   float sum = 0.0;
   for (int k = 0; k < DOVR_LINE_DIRECTIONS; ++k)
   {
+#ifdef DOVR_INCOMING_LINES
+    sum += 1.0 - (1.0 - t[k]) * incoming[k];
+#else
     sum += t[k];
+#endif
   }
   return sum / float(DOVR_LINE_DIRECTIONS);
 }
@@ -126,6 +144,9 @@ void updateStraightLines(vec2 centre, vec3 texStep, float rayLength,
   float front = firstFrontScalar(texStep);
   float depth = 0.0; // the update's optical depth along the ray, with a near field
   //DOVR::Repeat<L> for (int c = 0; c < 4; ++c) t[4 * @L@ + c] = texture(previousLines@L@, centre + lineOffsets[4 * @L@ + c])[c];
+#ifdef DOVR_INCOMING_LINES
+  //DOVR::Repeat<L> for (int c = 0; c < 4; ++c) incoming[4 * @L@ + c] = texture(incomingLines@L@, centre + incomingOffsets[4 * @L@ + c])[c];
+#endif
   for (int m = 0; m < DOVR_OCCLUSION_STRIDE; ++m)
   {
     // With a near field, every slice of the update gets the far field at

@@ -141,6 +141,34 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <IntVectorProperty name="DistributeVolume"
+                         label="Distribute Volume"
+                         command="SetDistributeVolume"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Under MPI (pvbatch, pvserver with several ranks): each rank draws its
+          own piece and the occlusion is shared across the pieces, where the
+          settings allow it (straight lines, no shadowing lights, composite
+          blending; or directional occlusion off). Off, and for the other
+          settings, every piece is gathered onto rank 0, which draws it all.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="TextureMemoryLimit"
+                         label="Texture Memory Limit (MiB)"
+                         command="SetTextureMemoryLimit"
+                         number_of_elements="1"
+                         default_values="0">
+        <IntRangeDomain name="range" min="0" max="1048576" />
+        <Documentation>
+          Most GPU texture memory, in MiB, the volume may take on one rank;
+          a volume (or piece) that needs more is refused with an error. 0: no
+          limit.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="UseClipPlane1"
                          label="Clip Plane 1"
                          command="SetUseClipPlane1"
@@ -233,6 +261,8 @@
             <Property name="OcclusionMode" />
             <Property name="KernelSamples" />
             <Property name="DOSampleDistance" />
+            <Property name="DistributeVolume" />
+            <Property name="TextureMemoryLimit" />
             <Property name="UseClipPlane1" />
             <Property name="ClipPlane1" />
             <Property name="UseClipPlane2" />

@@ -1,9 +1,12 @@
 #include "vtkDirectionalOcclusionRepresentation.h"
 
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkDirectionalOcclusionVolumeMapper.h"
+#include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkLogger.h"
 #include "vtkMath.h"
@@ -16,6 +19,7 @@
 #include "vtkPVRenderView.h"
 #include "vtkPlane.h"
 #include "vtkPointData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTimerLog.h"
 
 #include <algorithm>
@@ -46,7 +50,9 @@ vtkDirectionalOcclusionRepresentation::GetDirectionalOcclusionMapper()
 //----------------------------------------------------------------------------
 void vtkDirectionalOcclusionRepresentation::SetConeAngle(double angle)
 {
+  const bool before = this->SettingsAllowPieces();
   this->GetDirectionalOcclusionMapper()->SetConeAngle(angle);
+  this->NotePieceSettings(before);
 }
 
 double vtkDirectionalOcclusionRepresentation::GetConeAngle()
@@ -76,7 +82,9 @@ int vtkDirectionalOcclusionRepresentation::GetKernelSamples()
 
 void vtkDirectionalOcclusionRepresentation::SetOcclusionMode(int mode)
 {
+  const bool before = this->SettingsAllowPieces();
   this->GetDirectionalOcclusionMapper()->SetOcclusionMode(mode);
+  this->NotePieceSettings(before);
 }
 
 int vtkDirectionalOcclusionRepresentation::GetOcclusionMode()
@@ -86,7 +94,9 @@ int vtkDirectionalOcclusionRepresentation::GetOcclusionMode()
 
 void vtkDirectionalOcclusionRepresentation::SetDirectionalOcclusion(bool on)
 {
+  const bool before = this->SettingsAllowPieces();
   this->GetDirectionalOcclusionMapper()->SetDirectionalOcclusion(on);
+  this->NotePieceSettings(before);
 }
 
 bool vtkDirectionalOcclusionRepresentation::GetDirectionalOcclusion()
@@ -96,7 +106,9 @@ bool vtkDirectionalOcclusionRepresentation::GetDirectionalOcclusion()
 
 void vtkDirectionalOcclusionRepresentation::SetShadowingLights(int count)
 {
+  const bool before = this->SettingsAllowPieces();
   this->GetDirectionalOcclusionMapper()->SetShadowingLights(count);
+  this->NotePieceSettings(before);
 }
 
 int vtkDirectionalOcclusionRepresentation::GetShadowingLights()
@@ -112,6 +124,55 @@ void vtkDirectionalOcclusionRepresentation::SetLightConeAngle(double angle)
 double vtkDirectionalOcclusionRepresentation::GetLightConeAngle()
 {
   return this->GetDirectionalOcclusionMapper()->GetLightConeAngle();
+}
+
+void vtkDirectionalOcclusionRepresentation::SetBlendMode(int mode)
+{
+  const bool before = this->SettingsAllowPieces();
+  this->Superclass::SetBlendMode(mode);
+  this->NotePieceSettings(before);
+}
+
+void vtkDirectionalOcclusionRepresentation::SetDistributeVolume(bool on)
+{
+  if (this->DistributeVolume != on)
+  {
+    this->DistributeVolume = on;
+    this->MarkModified();
+  }
+}
+
+void vtkDirectionalOcclusionRepresentation::SetTextureMemoryLimit(int mebibytes)
+{
+  this->GetDirectionalOcclusionMapper()->SetTextureMemoryLimit(mebibytes);
+}
+
+int vtkDirectionalOcclusionRepresentation::GetTextureMemoryLimit()
+{
+  return this->GetDirectionalOcclusionMapper()->GetTextureMemoryLimit();
+}
+
+bool vtkDirectionalOcclusionRepresentation::SettingsAllowPieces()
+{
+  vtkDirectionalOcclusionVolumeMapper* mapper = this->GetDirectionalOcclusionMapper();
+  if (mapper->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
+  {
+    return false; // IceT blends the pieces' images "over", not by maximum or sum
+  }
+  // Plain compositing needs nothing shared; directional occlusion shares
+  // the straight lines only, and not the lights' own cones.
+  return !mapper->GetDirectionalOcclusion() ||
+    (mapper->GetConeAngle() > 0.0 &&
+      mapper->GetOcclusionMode() == vtkDirectionalOcclusionVolumeMapper::STRAIGHT_LINES &&
+      mapper->GetShadowingLights() == 0);
+}
+
+void vtkDirectionalOcclusionRepresentation::NotePieceSettings(bool before)
+{
+  if (before != this->SettingsAllowPieces())
+  {
+    this->MarkModified(); // gather, or stop gathering
+  }
 }
 
 //----------------------------------------------------------------------------
@@ -156,8 +217,13 @@ int vtkDirectionalOcclusionRepresentation::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   this->HasLocalData = true;
+  this->DrawsPiecesApart = false;
   this->LastNumberOfGatheredPieces = 1;
   this->LastGatherTime = 0.0;
+  vtkDirectionalOcclusionVolumeMapper* mapper = this->GetDirectionalOcclusionMapper();
+  mapper->SetController(nullptr);
+  mapper->SetWholeBounds(nullptr);
+  mapper->SetPieceExtent(nullptr);
   if (!this->Superclass::RequestData(request, inputVector, outputVector))
   {
     return 0;
@@ -168,9 +234,174 @@ int vtkDirectionalOcclusionRepresentation::RequestData(
   if (controller && controller->GetNumberOfProcesses() > 1 &&
     inputVector[0]->GetNumberOfInformationObjects() == 1)
   {
-    this->GatherPieces();
+    // Decided alike on every rank: the settings are the same everywhere and
+    // the extents are shared.
+    vtkImageData* piece = vtkImageData::SafeDownCast(this->Cache);
+    int extent[6] = { 0, -1, 0, -1, 0, -1 };
+    if (piece)
+    {
+      piece->GetExtent(extent);
+    }
+    const bool separate = PiecesSeparate(controller, extent);
+    if (this->WantsPiecesApart() && separate)
+    {
+      this->DrawPiecesApart(controller, vtkImageData::GetData(inputVector[0], 0));
+    }
+    else
+    {
+      if (!separate)
+      {
+        vtkLogF(INFO, "Directional Occlusion: the ranks' pieces overlap; gathering them");
+      }
+      this->GatherPieces();
+    }
   }
   return 1;
+}
+
+//----------------------------------------------------------------------------
+bool vtkDirectionalOcclusionRepresentation::WantsPiecesApart()
+{
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  return controller && controller->GetNumberOfProcesses() > 1 && this->DistributeVolume &&
+    this->SettingsAllowPieces();
+}
+
+int vtkDirectionalOcclusionRepresentation::RequestUpdateExtent(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (!this->Superclass::RequestUpdateExtent(request, inputVector, outputVector))
+  {
+    return 0;
+  }
+  if (this->WantsPiecesApart() && !this->UseSeparateOpacityArray)
+  {
+    for (int i = 0; i < inputVector[0]->GetNumberOfInformationObjects(); ++i)
+    {
+      vtkInformation* info = inputVector[0]->GetInformationObject(i);
+      const int ghosts =
+        info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS())
+        ? info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS())
+        : 0;
+      info->Set(
+        vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), std::max(ghosts, 1));
+    }
+  }
+  return 1;
+}
+
+//----------------------------------------------------------------------------
+bool vtkDirectionalOcclusionRepresentation::PiecesSeparate(
+  vtkMultiProcessController* controller, const int extent[6])
+{
+  const int size = controller->GetNumberOfProcesses();
+  std::vector<int> extents(6 * static_cast<size_t>(size));
+  controller->AllGather(extent, extents.data(), 6);
+  auto empty = [](const int* e) { return e[0] > e[1] || e[2] > e[3] || e[4] > e[5]; };
+  for (int p = 0; p < size; ++p)
+  {
+    const int* a = &extents[6 * static_cast<size_t>(p)];
+    for (int q = p + 1; q < size && !empty(a); ++q)
+    {
+      const int* b = &extents[6 * static_cast<size_t>(q)];
+      bool apart = empty(b);
+      for (int axis = 0; axis < 3 && !apart; ++axis)
+      {
+        apart = a[2 * axis + 1] <= b[2 * axis] || b[2 * axis + 1] <= a[2 * axis];
+      }
+      if (!apart)
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+//----------------------------------------------------------------------------
+void vtkDirectionalOcclusionRepresentation::DrawPiecesApart(
+  vtkMultiProcessController* controller, vtkImageData* input)
+{
+  vtkDirectionalOcclusionVolumeMapper* mapper = this->GetDirectionalOcclusionMapper();
+  vtkImageData* piece = vtkImageData::SafeDownCast(this->Cache);
+  mapper->SetPieceExtent(nullptr);
+  if (piece && input && piece->GetNumberOfPoints() > 0 && !this->UseSeparateOpacityArray)
+  {
+    // The superclass cropped the ghost layer off (its extent and bounds are
+    // the piece's own, which the ordered compositing takes); the mapper gets
+    // it back, told which part is its own.
+    int owned[6], ghosted[6];
+    piece->GetExtent(owned);
+    input->GetExtent(ghosted);
+    if (!std::equal(owned, owned + 6, ghosted))
+    {
+      vtkNew<vtkImageData> withGhosts;
+      withGhosts->ShallowCopy(input);
+      // The mapper blanks flagged voxels (vtkDOInputAdaptor); these are
+      // duplicates of the neighbours' own, drawn by them and read here only.
+      withGhosts->GetPointData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
+      withGhosts->GetCellData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
+      mapper->SetInputData(withGhosts);
+      mapper->SetPieceExtent(owned);
+      this->Cache = withGhosts;
+      this->DataSize = withGhosts->GetActualMemorySize();
+      piece = withGhosts;
+    }
+  }
+  // The whole image's bounds, so every rank culls the volume alike and
+  // takes part in each frame's exchange (vtkDirectionalOcclusionVolumeMapper::SetWholeBounds).
+  double whole[6];
+  vtkMath::UninitializeBounds(whole);
+  const int* e = this->WholeExtent;
+  if (piece && e[0] <= e[1] && e[2] <= e[3] && e[4] <= e[5])
+  {
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      const double index[3] = { double(e[corner & 1]), double(e[2 + ((corner >> 1) & 1)]),
+        double(e[4 + (corner >> 2)]) };
+      double x[3];
+      piece->TransformContinuousIndexToPhysicalPoint(index, x);
+      for (int a = 0; a < 3; ++a)
+      {
+        whole[2 * a] = corner == 0 ? x[a] : std::min(whole[2 * a], x[a]);
+        whole[2 * a + 1] = corner == 0 ? x[a] : std::max(whole[2 * a + 1], x[a]);
+      }
+    }
+  }
+  mapper->SetController(controller);
+  mapper->SetWholeBounds(whole);
+  if (piece && piece->GetNumberOfPoints() == 0)
+  {
+    // An empty piece still renders (ParaView skips volumes without scalars),
+    // so that this rank takes part in the frame: empty arrays of the same names.
+    vtkNew<vtkImageData> placeholder;
+    placeholder->CopyStructure(piece);
+    placeholder->GetPointData()->CopyAllocate(piece->GetPointData(), 0);
+    if (!placeholder->GetPointData()->GetScalars() &&
+      placeholder->GetPointData()->GetNumberOfArrays() == 0)
+    {
+      vtkNew<vtkFloatArray> scalars;
+      vtkInformation* array = this->GetInputArrayInformation(0);
+      scalars->SetName(array && array->Has(vtkDataObject::FIELD_NAME())
+          ? array->Get(vtkDataObject::FIELD_NAME())
+          : "Scalars");
+      placeholder->GetPointData()->SetScalars(scalars);
+    }
+    this->Cache = placeholder;
+    mapper->SetInputData(placeholder);
+  }
+  this->DrawsPiecesApart = true;
+  this->LastNumberOfGatheredPieces = 0;
+  const int* x = piece ? piece->GetExtent() : this->WholeExtent;
+  const int* own = mapper->GetPieceExtent();
+  vtkLogF(INFO,
+    "Directional Occlusion: rank %d of %d draws its own piece, extent %d-%d %d-%d %d-%d "
+    "(with ghosts %d-%d %d-%d %d-%d, %.1f MiB)",
+    controller->GetLocalProcessId(), controller->GetNumberOfProcesses(),
+    own[0] <= own[1] ? own[0] : x[0], own[0] <= own[1] ? own[1] : x[1],
+    own[0] <= own[1] ? own[2] : x[2], own[0] <= own[1] ? own[3] : x[3],
+    own[0] <= own[1] ? own[4] : x[4], own[0] <= own[1] ? own[5] : x[5], x[0], x[1], x[2], x[3],
+    x[4], x[5], this->DataSize / 1024.0);
 }
 
 //----------------------------------------------------------------------------
@@ -409,6 +640,8 @@ void vtkDirectionalOcclusionRepresentation::PrintSelf(ostream& os, vtkIndent ind
        << (this->UseClipPlanes[i] ? " (on)" : " (off)") << "\n";
   }
   os << indent << "HasLocalData: " << this->HasLocalData << "\n";
+  os << indent << "DistributeVolume: " << this->DistributeVolume << "\n";
+  os << indent << "DrawsPiecesApart: " << this->DrawsPiecesApart << "\n";
   os << indent << "LastNumberOfGatheredPieces: " << this->LastNumberOfGatheredPieces << "\n";
   os << indent << "LastGatherTime: " << this->LastGatherTime << " ms\n";
   os << indent << "Mapper:\n";

@@ -45,6 +45,7 @@
 class vtkDirectionalOcclusionVolumeMapper;
 class vtkImageData;
 class vtkImplicitFunction;
+class vtkMultiProcessController;
 class vtkPlane;
 
 class DOVRDIRECTIONALOCCLUSIONREPRESENTATION_EXPORT vtkDirectionalOcclusionRepresentation
@@ -79,7 +80,35 @@ public:
   int GetShadowingLights();
   void SetLightConeAngle(double angle);
   double GetLightConeAngle();
+  /// Blend mode (vtkVolumeMapper's); the superclass's, noting whether the
+  /// pieces may still be drawn apart.
+  void SetBlendMode(int mode);
   ///@}
+
+  ///@{
+  /**
+   * Under MPI (pvbatch, pvserver with several ranks): whether each rank
+   * draws its own piece (on, default) where the settings allow it, with the
+   * occlusion shared across the pieces (docs/distributed.md), or every
+   * piece is gathered onto rank 0, which draws the whole volume (off, and
+   * always for the settings that cannot be shared: the disk blur, lights
+   * casting occlusion, ConeAngle 0 and blend modes other than composite).
+   */
+  void SetDistributeVolume(bool on);
+  vtkGetMacro(DistributeVolume, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Most texture memory, in MiB, the volume may take on one rank (0, the
+   * default: no limit); see vtkDirectionalOcclusionVolumeMapper.
+   */
+  void SetTextureMemoryLimit(int mebibytes);
+  int GetTextureMemoryLimit();
+  ///@}
+
+  /// Whether the last data update left each rank drawing its own piece.
+  vtkGetMacro(DrawsPiecesApart, bool);
 
   ///@{
   /**
@@ -116,6 +145,11 @@ protected:
   ~vtkDirectionalOcclusionRepresentation() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// Drawing pieces apart: one ghost layer around each piece, for the
+  /// gradients across the seams.
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// Whether this update draws the pieces apart (MPI, DistributeVolume, the settings).
+  bool WantsPiecesApart();
 
   /**
    * Also turns the render view's depth peeling of volumes off
@@ -135,6 +169,15 @@ protected:
    * global controller's processes.
    */
   void GatherPieces();
+  /// Whether the mapper's settings can be drawn piece by piece (shared or not needed).
+  bool SettingsAllowPieces();
+  /// After a setter: re-run RequestData when whether pieces are drawn apart changed.
+  void NotePieceSettings(bool before);
+  /// Every rank's piece extent; false when two non-empty pieces overlap
+  /// (collective over the data-server ranks).
+  static bool PiecesSeparate(vtkMultiProcessController* controller, const int extent[6]);
+  /// Each rank keeps its piece and the mapper shares the occlusion.
+  void DrawPiecesApart(vtkMultiProcessController* controller, vtkImageData* input);
 
   /// One image over the union of the pieces' extents with their point data.
   static vtkSmartPointer<vtkImageData> MergePieces(
@@ -147,6 +190,8 @@ protected:
   int MapperPlaneMask = 0;
   bool UseClipPlanes[NumberOfClipPlanes] = { false, false };
   bool HasLocalData = true;
+  bool DistributeVolume = true;
+  bool DrawsPiecesApart = false;
   int LastNumberOfGatheredPieces = 1;
   double LastGatherTime = 0.0;
 

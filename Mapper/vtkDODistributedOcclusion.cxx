@@ -19,8 +19,11 @@ vtkStandardNewMacro(vtkDODistributedOcclusion);
 
 namespace
 {
-constexpr int FactsLength = 14;  // valid, LOD, extent (6), bounds (6)
-constexpr int HeaderLength = 10; // valid, x0, y0, width, height, directions, origin, scale
+constexpr int FactsLength = 14; // valid, LOD, extent (6), bounds (6)
+// valid, x0, y0, width, height, directions, origin (2), scale (2), footprint
+// (4), near and far depth of the piece's slices; then per direction its shift
+// at the last update and at the first (x, y), then the states.
+constexpr int HeaderLength = 16;
 
 glm::dmat4 RowMajor(const double m[16])
 {
@@ -66,6 +69,7 @@ void vtkDODistributedOcclusion::BeginFrame()
   this->BytesSent = this->BytesReceived = 0.0;
   this->Messages = 0;
   this->ExchangeSeconds = 0.0;
+  this->CommunicationSeconds = 0.0;
   this->PiecesInFront = 0;
 }
 
@@ -82,6 +86,8 @@ bool vtkDODistributedOcclusion::ShareFacts(const Facts& local)
   }
   std::vector<double> all(static_cast<size_t>(FactsLength) * processes);
   const bool ok = this->Controller->AllGather(mine, all.data(), FactsLength) != 0;
+  this->CommunicationSeconds +=
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   this->Messages += processes - 1;
   this->BytesSent += sizeof(mine);
   this->BytesReceived += sizeof(mine) * (processes - 1.0);
@@ -132,8 +138,8 @@ bool vtkDODistributedOcclusion::GetJointBounds(double bounds[6]) const
   return any;
 }
 
-bool vtkDODistributedOcclusion::InFront(
-  const int self[6], const int other[6], const View& view, float lx, float ly)
+bool vtkDODistributedOcclusion::Separation(
+  const int self[6], const int other[6], const View& view, double normal[3], double& faceDepth)
 {
   const glm::dmat4 toEye = RowMajor(view.IndexToEye);
   const glm::dmat3 normalToEye = glm::transpose(glm::inverse(glm::dmat3(toEye)));
@@ -152,23 +158,18 @@ bool vtkDODistributedOcclusion::InFront(
     {
       continue;
     }
-    // Any separating plane decides: a line that crosses `other` at all
-    // crosses every such plane toward it.
     glm::dvec3 face(
       0.5 * (self[0] + self[1]), 0.5 * (self[2] + self[3]), 0.5 * (self[4] + self[5]));
     face[a] = side > 0.0 ? self[2 * a + 1] : self[2 * a];
     const glm::dvec4 eye = toEye * glm::dvec4(face, 1.0);
-    glm::dvec3 normal(0.0);
-    normal[a] = side;
-    normal = normalToEye * normal;
-    glm::dvec3 toward(lx, ly, 1.0);
-    const double depth = -eye.z / eye.w;
-    if (!view.Parallel && depth > 0.0)
-    {
-      toward.x -= eye.x / eye.w / depth;
-      toward.y -= eye.y / eye.w / depth;
-    }
-    return glm::dot(toward, normal) > 0.0;
+    faceDepth = -eye.z / eye.w;
+    glm::dvec3 n(0.0);
+    n[a] = side;
+    n = normalToEye * n;
+    normal[0] = n.x;
+    normal[1] = n.y;
+    normal[2] = n.z;
+    return true;
   }
   return false;
 }
@@ -176,6 +177,7 @@ bool vtkDODistributedOcclusion::InFront(
 bool vtkDODistributedOcclusion::SendAndReceive(const std::vector<float>& mine,
   std::vector<float>& all, std::vector<vtkIdType>& lengths, std::vector<vtkIdType>& offsets)
 {
+  const auto start = std::chrono::steady_clock::now();
   const int processes = this->Controller->GetNumberOfProcesses();
   const vtkIdType length = static_cast<vtkIdType>(mine.size());
   lengths.assign(processes, 0);
@@ -197,6 +199,8 @@ bool vtkDODistributedOcclusion::SendAndReceive(const std::vector<float>& mine,
   this->BytesSent += sizeof(float) * static_cast<double>(length) + sizeof(vtkIdType);
   this->BytesReceived +=
     sizeof(float) * static_cast<double>(total - length) + sizeof(vtkIdType) * (processes - 1.0);
+  this->CommunicationSeconds +=
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return ok;
 }
 
@@ -217,10 +221,17 @@ bool vtkDODistributedOcclusion::ExchangeLines(vtkOpenGLRenderWindow* context,
   {
     mine = { 1.0f, float(rect[0]), float(rect[1]), float(rect[2]), float(rect[3]),
       float(directions), float(view.Origin[0]), float(view.Origin[1]), float(view.Scale[0]),
-      float(view.Scale[1]) };
+      float(view.Scale[1]), float(this->Footprint[0]), float(this->Footprint[1]),
+      float(this->Footprint[2]), float(this->Footprint[3]), float(view.NearDepth),
+      float(view.FarDepth) };
     for (double s : shifts)
     {
       mine.push_back(static_cast<float>(s));
+    }
+    const bool drifts = static_cast<int>(this->FootprintShifts.size()) == 2 * directions;
+    for (int k = 0; k < 2 * directions; ++k)
+    {
+      mine.push_back(static_cast<float>(drifts ? this->FootprintShifts[k] : shifts[k]));
     }
     std::vector<float> rgba;
     for (int t = 0; t < targets; ++t)
@@ -248,7 +259,7 @@ bool vtkDODistributedOcclusion::ExchangeLines(vtkOpenGLRenderWindow* context,
     }
     const int x0 = static_cast<int>(piece[1]), y0 = static_cast<int>(piece[2]);
     const int w = static_cast<int>(piece[3]), h = static_cast<int>(piece[4]);
-    if (lengths[p] != HeaderLength + 2 * directions + static_cast<vtkIdType>(w) * h * directions)
+    if (lengths[p] != HeaderLength + 4 * directions + static_cast<vtkIdType>(w) * h * directions)
     {
       continue;
     }
@@ -263,12 +274,40 @@ bool vtkDODistributedOcclusion::ExchangeLines(vtkOpenGLRenderWindow* context,
       (view.Origin[1] - origin[1]) / scale[1] };
     const double tb[2] = { view.Scale[0] / scale[0], view.Scale[1] / scale[1] };
     const float* pieceShifts = piece + HeaderLength;
-    const float* states = pieceShifts + 2 * directions;
+    const float* firstShifts = pieceShifts + 2 * directions;
+    const float* states = firstShifts + 2 * directions;
+    // The piece's lines hold its material only over its footprint swept by
+    // their drift; beyond, a state is the spread of the sweep's bilinear
+    // reads. Pieces wholly behind it (all their slices deeper) see that
+    // spread in one process's sweep too, so it stays; pieces beside it see
+    // it only partly (as deep as their samples), and not at all here.
+    const bool besides = view.NearDepth < piece[15];
+    double normal[3], faceDepth = 0.0;
+    if (!Separation(this->All[self].Extent, this->All[p].Extent, view, normal, faceDepth))
+    {
+      continue; // overlapping pieces: the representation gathers those
+    }
+    // Toward the viewer a line of lateral offset l at screen position u
+    // (eye x, y over the depth) runs along (l - u, 1) per unit depth; with a
+    // parallel projection along (l, 1). u is taken where the line meets the
+    // depth of this piece's face: the lines drift by l ln(reference / depth).
+    const bool perspective = !view.Parallel && faceDepth > 0.0 && view.ReferenceDepth > 0.0;
+    const double drift = perspective ? std::log(view.ReferenceDepth / faceDepth) : 0.0;
     bool counted = false;
     for (int k = 0; k < directions; ++k)
     {
-      if (!InFront(this->All[self].Extent, this->All[p].Extent, view, view.Lateral[2 * k],
-            view.Lateral[2 * k + 1]))
+      const double lx = view.Lateral[2 * k], ly = view.Lateral[2 * k + 1];
+      // The line's direction against the plane at texel (m, n): g0 + gm m + gn n.
+      double g0 = lx * normal[0] + ly * normal[1] + normal[2], gm = 0.0, gn = 0.0;
+      if (perspective)
+      {
+        const double ux = view.Origin[0] + 0.5 * view.Scale[0] + lx * drift;
+        const double uy = view.Origin[1] + 0.5 * view.Scale[1] + ly * drift;
+        g0 -= ux * normal[0] + uy * normal[1];
+        gm = -view.Scale[0] * normal[0];
+        gn = -view.Scale[1] * normal[1];
+      }
+      if (!perspective && !(g0 > 0.0))
       {
         continue;
       }
@@ -276,6 +315,13 @@ bool vtkDODistributedOcclusion::ExchangeLines(vtkOpenGLRenderWindow* context,
       const int t = k / 4, c = k % 4;
       const float* state = states + static_cast<size_t>(4) * w * h * t;
       const double sx = pieceShifts[2 * k], sy = pieceShifts[2 * k + 1];
+      const double dx = sx - firstShifts[2 * k], dy = sy - firstShifts[2 * k + 1];
+      // The swept footprint in the piece's texels (lines move by minus their
+      // shift's growth, going deeper), relative to its rectangle.
+      const double fx0 = piece[10] - std::max(0.0, dx) - x0;
+      const double fx1 = piece[12] - std::min(0.0, dx) - x0;
+      const double fy0 = piece[11] - std::max(0.0, dy) - y0;
+      const double fy1 = piece[13] - std::min(0.0, dy) - y0;
       // Texel m of F is the line crossing the reference update at m + 1/2
       // (here), at t' = ta + tb (m + 1/2) in the piece's texels; its state
       // holds that line at t' - shift, texel index t' - shift - 1/2.
@@ -291,8 +337,12 @@ bool vtkDODistributedOcclusion::ExchangeLines(vtkOpenGLRenderWindow* context,
       texels(ta[1], tb[1], y0 + sy, y0 + h + sy, height, n0, n1);
       auto at = [&](int i, int j) -> double
       {
-        return i < 0 || j < 0 || i >= w || j >= h ? 0.0
-                                                  : state[4 * (static_cast<size_t>(j) * w + i) + c];
+        if (i < 0 || j < 0 || i >= w || j >= h ||
+          (besides && (i + 0.5 < fx0 || i + 0.5 > fx1 || j + 0.5 < fy0 || j + 0.5 > fy1)))
+        {
+          return 0.0;
+        }
+        return state[4 * (static_cast<size_t>(j) * w + i) + c];
       };
       for (int n = n0; n <= n1; ++n)
       {
@@ -301,6 +351,10 @@ bool vtkDODistributedOcclusion::ExchangeLines(vtkOpenGLRenderWindow* context,
         const double fy = y - j;
         for (int m = m0; m <= m1; ++m)
         {
+          if (!(g0 + gm * m + gn * n > 0.0))
+          {
+            continue; // this line meets the piece behind, if at all
+          }
           const double x = ta[0] + tb[0] * (m + 0.5) - sx - 0.5 - x0;
           const int i = static_cast<int>(std::floor(x));
           const double fx = x - i;
@@ -383,5 +437,6 @@ void vtkDODistributedOcclusion::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BytesReceived: " << this->BytesReceived << "\n";
   os << indent << "Messages: " << this->Messages << "\n";
   os << indent << "ExchangeSeconds: " << this->ExchangeSeconds << "\n";
+  os << indent << "CommunicationSeconds: " << this->CommunicationSeconds << "\n";
   os << indent << "PiecesInFront: " << this->PiecesInFront << "\n";
 }

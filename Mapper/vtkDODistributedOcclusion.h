@@ -95,6 +95,11 @@ public:
     /// projection to its piece), so states travel in u.
     double Origin[2] = { 0.0, 0.0 };
     double Scale[2] = { 1.0, 1.0 };
+    /// Eye depth of the reference update, where the lines are named.
+    double ReferenceDepth = 1.0;
+    /// Eye depths of this piece's first and last slices.
+    double NearDepth = 0.0;
+    double FarDepth = 0.0;
   };
 
   /**
@@ -108,6 +113,21 @@ public:
     bool written, const std::array<int, 4>& rect, const std::vector<double>& shifts,
     const View& view);
 
+  /**
+   * Where this piece's lines can hold its occlusion at the sweep's last
+   * update: `footprint` (x0, y0, x1, y1 texels, the piece's screen
+   * rectangle) swept by each direction's drift from the first update to the
+   * last (`firstShifts` to the ExchangeLines shifts). Outside, a state is
+   * only the spread of the updates' bilinear reads, not the piece's
+   * material: the pieces beside this one leave it out. Set before
+   * ExchangeLines.
+   */
+  void SetFootprint(const std::array<double, 4>& footprint, const std::vector<double>& firstShifts)
+  {
+    this->Footprint = footprint;
+    this->FootprintShifts = firstShifts;
+  }
+
   /// F_k textures, LineDirections / 4 of them (after ExchangeLines).
   vtkTextureObject* const* GetIncomingTextures() const { return this->IncomingPointers.data(); }
 
@@ -115,19 +135,24 @@ public:
   void Abstain();
 
   /**
-   * Whether piece `other` is in front of piece `self` for a line leaving
-   * `self` toward the viewer along lateral offset (lx, ly): they are
-   * separated by a plane of the index grid and the line crosses it toward
-   * `other`. Pieces that overlap are never in front.
+   * The plane of the index grid that separates piece `other` from piece
+   * `self`, as an eye-space normal pointing toward `other`, and the eye
+   * depth of the middle of `self`'s face on it; false when the pieces
+   * overlap. A line leaving `self` toward the viewer meets `other` in front
+   * only if it crosses the plane toward `other`: any separating plane
+   * decides, as a line that crosses `other` at all crosses each of them.
    */
-  static bool InFront(const int self[6], const int other[6], const View& view, float lx, float ly);
-
+  static bool Separation(
+    const int self[6], const int other[6], const View& view, double normal[3], double& faceDepth);
   ///@{
   /// What the last frame's exchange cost this process.
   vtkGetMacro(BytesSent, double);
   vtkGetMacro(BytesReceived, double);
   vtkGetMacro(Messages, int);
   vtkGetMacro(ExchangeSeconds, double);
+  /// Of ExchangeSeconds, the time inside the collective calls (transfer and
+  /// waiting for the slowest process).
+  vtkGetMacro(CommunicationSeconds, double);
   vtkGetMacro(PiecesInFront, int);
   ///@}
 
@@ -148,12 +173,15 @@ private:
   std::vector<Facts> All;
   double LODFactor = 1.0;
   int Stage = 0; // collective steps done in this frame
+  std::array<double, 4> Footprint{};
+  std::vector<double> FootprintShifts;
   vtkNew<vtkTextureObject> Incoming[vtkDOLimits::MaximumNumberOfLineTargets];
   std::array<vtkTextureObject*, vtkDOLimits::MaximumNumberOfLineTargets> IncomingPointers{};
   double BytesSent = 0.0;
   double BytesReceived = 0.0;
   int Messages = 0;
   double ExchangeSeconds = 0.0;
+  double CommunicationSeconds = 0.0;
   int PiecesInFront = 0;
 };
 

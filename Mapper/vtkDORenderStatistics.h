@@ -59,6 +59,7 @@ struct vtkDORenderStatistics
   double ExchangeBytesReceived = 0.0;
   int ExchangeMessages = 0;
   double ExchangeSeconds = 0.0;
+  double CommunicationSeconds = 0.0; ///< of ExchangeSeconds, inside the collectives (waits too)
   double OwnLinesSeconds = 0.0;
   /// Pass programs compiled by this render, and those kept compiled after it.
   int ProgramsCompiled = 0;

@@ -724,6 +724,13 @@ void vtkDOSweep::RunOcclusionUpdates(int first, int count)
       // Each direction's line moves span * tan(alpha_k) sideways per update.
       const double shift = this->UpdateShift(depth);
       this->LineShift += shift;
+      if (this->FirstShifts.empty())
+      {
+        for (float l : lateral)
+        {
+          this->FirstShifts.push_back(l * this->LineShift);
+        }
+      }
       this->SkippedOffsets.resize(lateral.size(), 0.0f);
       for (size_t c = 0; c < lateral.size(); c += 2)
       {
@@ -933,6 +940,7 @@ int vtkDOSweep::Run(vtkRenderer* renderer, vtkOpenGLRenderWindow* context,
   this->OcclusionRead = this->EyeRead = 0;
   this->SkippedOffsets.clear();
   this->StateShifts.clear();
+  this->FirstShifts.clear();
   this->StateWritten = false;
   this->LineShift = 0.0;
 

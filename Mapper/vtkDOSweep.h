@@ -133,6 +133,8 @@ public:
   int GetStateBuffer() const { return this->OcclusionRead; }
   bool GetStateWritten() const { return this->StateWritten; }
   const std::vector<double>& GetStateShifts() const { return this->StateShifts; }
+  /// The same at the sweep's first update (its own shift included).
+  const std::vector<double>& GetFirstShifts() const { return this->FirstShifts; }
   /// The occlusion rectangle of the last Run (x, y, width, height texels).
   const std::array<int, 4>& GetCoarseRect() const { return this->CoarseRect; }
   /// The straight lines' lateral offsets per unit depth (x, y per direction).
@@ -215,6 +217,7 @@ private:
   std::vector<float> SkippedOffsets; // line offsets of the updates skipped since the last drawn
   double LineShift = 0.0;            // lines' shift since the reference update, per unit offset
   std::vector<double> StateShifts;   // LineShift of the last update drawn, per direction (texels)
+  std::vector<double> FirstShifts;   // LineShift at the first update, per direction (texels)
   bool StateWritten = false;
   /// Sideways move, in occlusion texels per unit of a direction's offset,
   /// of the update whose first slice lies at `depth`.

@@ -23,6 +23,7 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationObjectBaseVectorKey.h"
+#include "vtkLogger.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkMultiProcessController.h"
@@ -1121,8 +1122,16 @@ int vtkDirectionalOcclusionVolumeMapper::SharedSweep(
   view.Origin[1] = eye.Origin.y * scale;
   view.Scale[0] = eye.U.x * scale;
   view.Scale[1] = eye.V.y * scale;
+  view.ReferenceDepth = this->SweepLineReferenceDepth;
+  view.NearDepth = geometry->GetSliceDepth(0);
+  view.FarDepth = geometry->GetSliceDepth(geometry->GetNumberOfSlices() - 1);
   view.Lateral = this->SweepPasses->GetLineLateral();
   vtkDOSweep* sweep = this->SweepPasses;
+  const std::array<int, 4>& screen = geometry->GetScreenRect();
+  // The screen rectangle has a pixel more on each side than the box's projection.
+  this->Shared->SetFootprint({ (screen[0] + 1) / f, (screen[1] + 1) / f,
+                               (screen[0] + screen[2] - 1) / f, (screen[1] + screen[3] - 1) / f },
+    sweep->GetFirstShifts());
   const bool exchanged =
     this->Shared->ExchangeLines(this->Context, this->Buffers, sweep->GetStateBuffer(),
       sweep->GetStateWritten(), sweep->GetCoarseRect(), sweep->GetStateShifts(), view);
@@ -1132,6 +1141,7 @@ int vtkDirectionalOcclusionVolumeMapper::SharedSweep(
   stats.ExchangeBytesReceived = this->Shared->GetBytesReceived();
   stats.ExchangeMessages = this->Shared->GetMessages();
   stats.ExchangeSeconds = this->Shared->GetExchangeSeconds();
+  stats.CommunicationSeconds = this->Shared->GetCommunicationSeconds();
 
   // The piece drawn with the pieces in front.
   this->Buffers->Clear();
@@ -1296,6 +1306,23 @@ void vtkDirectionalOcclusionVolumeMapper::FinishStatistics(double seconds)
   {
     s.TotalVolumeUploads += input->GetNumberOfUploads();
     s.TotalTableBuilds += input->GetNumberOfTableBuilds();
+  }
+  if (s.TotalVolumeUploads != this->LoggedVolumeUploads)
+  {
+    // Per process, for the memory each MPI rank holds (docs/distributed.md).
+    vtkLogF(
+      INFO, "Directional occlusion: uploaded %.0f bytes of volume texture", s.VolumeTextureBytes);
+    this->LoggedVolumeUploads = s.TotalVolumeUploads;
+  }
+  if (s.SharingProcesses > 0 && s.OwnLinesSeconds > 0.0)
+  {
+    vtkLogF(INFO,
+      "Directional occlusion: shared frame of %d processes: %d pieces in front, sent %.0f bytes, "
+      "received %.0f bytes, %d messages, exchange %.2f ms (in collectives %.2f ms), own lines "
+      "%.2f ms, frame %.2f ms",
+      s.SharingProcesses, s.PiecesInFront, s.ExchangeBytesSent, s.ExchangeBytesReceived,
+      s.ExchangeMessages, 1000.0 * s.ExchangeSeconds, 1000.0 * s.CommunicationSeconds,
+      1000.0 * s.OwnLinesSeconds, 1000.0 * seconds);
   }
   s.ProgramsCompiled = this->Programs->GetNumberOfCompiles() - s.TotalProgramsCompiled;
   s.TotalProgramsCompiled = this->Programs->GetNumberOfCompiles();

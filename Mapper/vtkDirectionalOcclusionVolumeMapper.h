@@ -825,6 +825,7 @@ private:
   vtkSmartPointer<vtkImageData> MaskInput;
   vtkDORenderStatistics Statistics;
   double LastRenderSeconds = 0.0;
+  int LoggedVolumeUploads = 0; // uploads already logged
   bool WarnedSliceLimit = false;
   bool WarnedDepthCopy = false;
   bool WarnedVolumePeeling = false;

@@ -39,6 +39,7 @@ void ForEachStatistic(const vtkDORenderStatistics& s, Visit&& visit)
   DOVR_VISIT(ExchangeBytesReceived);
   DOVR_VISIT(ExchangeMessages);
   DOVR_VISIT(ExchangeSeconds);
+  DOVR_VISIT(CommunicationSeconds);
   DOVR_VISIT(OwnLinesSeconds);
   DOVR_VISIT(ProgramsCompiled);
   DOVR_VISIT(CachedPrograms);

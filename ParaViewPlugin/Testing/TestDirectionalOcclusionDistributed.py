@@ -105,8 +105,10 @@ def render(args):
         display.ClipPlane1.Normal = [-1.0, 0.2, 0.1]
     sphere_display = None
     if args.sphere:
-        sphere = pv.Sphere(Center=[centre[0] - 30.0, centre[1] - 20.0, centre[2] + 10.0],
-                           Radius=25.0, ThetaResolution=32, PhiResolution=32)
+        # Partly inside the head, across the pieces' seams, in front of
+        # the rest: it hides volume behind it on other ranks' pieces.
+        sphere = pv.Sphere(Center=[centre[0] + 10.0, centre[1] - 70.0, centre[2] + 20.0],
+                           Radius=45.0, ThetaResolution=48, PhiResolution=48)
         sphere_display = pv.Show(sphere, view)
         sphere_display.DiffuseColor = [0.2, 0.6, 1.0]
         sphere_display.AmbientColor = [0.2, 0.6, 1.0]
@@ -119,6 +121,8 @@ def render(args):
     view.CameraParallelProjection = 1 if args.parallel else 0
     pv.ResetCamera(view)
     camera.Dolly(1.3)
+    if args.hide:
+        pv.Hide(reader, view)
     pv.Render(view)
     pv.SaveScreenshot(args.output, view, ImageResolution=[args.size, args.size],
                       TransparentBackground=0)
@@ -156,6 +160,7 @@ def main():
     parser.add_argument("--clip", action="store_true")
     parser.add_argument("--sphere", action="store_true")
     parser.add_argument("--gather", action="store_true")
+    parser.add_argument("--hide", action="store_true", help="the background alone")
     parser.add_argument("--shade", action="store_true")
     parser.add_argument("--no-occlusion", action="store_true", help="DirectionalOcclusion off")
     parser.add_argument("--cone-angle", type=float, default=30.0)

@@ -16,6 +16,10 @@
 #                     pvpython client connected to it, compare with BASELINE
 #   MODE cs-mpi       the same with the pvserver on 2 MPI ranks and DATA split
 #                     over both (the .vti), compared with BASELINE
+#   MODE distributed  TestDistributedScenes.py: 2, 3, 4 ranks each drawing its
+#                     own piece against 1 rank and the gather, memory per rank
+#   MODE limit        TestDistributedScenes.py --mode limit: TextureMemoryLimit
+#                     refuses the volume on 1 rank, 4 ranks draw it
 # Environment: DOVR_PVPYTHON, DOVR_PVBATCH, DOVR_PVSERVER, DOVR_MPIEXEC override
 # the programs; DOVR_TEST_TIMEOUT (default 240) is the limit of one program run.
 set -euo pipefail
@@ -105,6 +109,15 @@ case "${mode}" in
     run "${pvpython}" --force-offscreen-rendering "${script}" --plugin "${plugin}" \
       --data "${data}" --output "${outdir}/client-server-2ranks.png" --baseline "${baseline}" \
       --connect "localhost:${port}" --frames 5 --require-split --max-rmse 3.0 --max-diff 96
+    ;;
+  distributed)
+    # Some 36 program runs, each under its own DOVR_TEST_TIMEOUT.
+    timeout -k 10 1100 python3 "${here}/TestDistributedScenes.py" --plugin "${plugin}" --data "${data}" \
+      --outdir "${outdir}/distributed"
+    ;;
+  limit)
+    timeout -k 10 1100 python3 "${here}/TestDistributedScenes.py" --mode limit --plugin "${plugin}" \
+      --data "${data}" --outdir "${outdir}/distributed"
     ;;
   *)
     echo "unknown mode '${mode}'" >&2

@@ -1307,13 +1307,13 @@ void vtkDirectionalOcclusionVolumeMapper::FinishStatistics(double seconds)
     s.TotalVolumeUploads += input->GetNumberOfUploads();
     s.TotalTableBuilds += input->GetNumberOfTableBuilds();
   }
-  if (s.TotalVolumeUploads != this->LoggedVolumeUploads)
+  if (s.TotalVolumeUploads != this->LoggedVolumeUploads && this->Shared->IsActive())
   {
     // Per process, for the memory each MPI rank holds (docs/distributed.md).
     vtkLogF(
       INFO, "Directional occlusion: uploaded %.0f bytes of volume texture", s.VolumeTextureBytes);
-    this->LoggedVolumeUploads = s.TotalVolumeUploads;
   }
+  this->LoggedVolumeUploads = s.TotalVolumeUploads;
   if (s.SharingProcesses > 0 && s.OwnLinesSeconds > 0.0)
   {
     vtkLogF(INFO,

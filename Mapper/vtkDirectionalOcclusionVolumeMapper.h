@@ -489,10 +489,11 @@ public:
    * controller of more than one process, GetBounds reports these instead of
    * this piece's, so every process culls the volume alike: a process whose
    * own piece is out of view or empty must still render to take part in the
-   * frame. Unset (default, or nullptr): the piece's bounds.
+   * frame. Unset (default, nullptr or empty bounds, min > max): the piece's
+   * bounds.
    */
   void SetWholeBounds(const double bounds[6]);
-  const double* GetWholeBounds() const { return this->WholeBounds; }
+  const double* GetWholeBounds() const VTK_SIZEHINT(6) { return this->WholeBounds; }
   ///@}
 
   ///@{
@@ -500,10 +501,11 @@ public:
    * The part of the input this process owns, in the input's point indices
    * (an extent inside the input's): only it is drawn, and the rest of the
    * input is a ghost layer that the interpolation and the gradients read
-   * across the pieces' seams. Unset (default, or nullptr): all of the input.
+   * across the pieces' seams. Unset (default, nullptr or an empty extent):
+   * all of the input.
    */
   void SetPieceExtent(const int extent[6]);
-  const int* GetPieceExtent() const { return this->PieceExtent; }
+  const int* GetPieceExtent() const VTK_SIZEHINT(6) { return this->PieceExtent; }
   ///@}
 
   using Superclass::GetBounds;

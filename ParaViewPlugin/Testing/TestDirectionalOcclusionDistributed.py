@@ -68,7 +68,12 @@ def render(args):
     from paraview import servermanager
 
     pv.LoadPlugin(args.plugin, remote=False, ns=globals())
-    reader = pv.OpenDataFile(args.data)
+    if args.wavelet:
+        # A synthetic N^3 volume that ParaView generates piece by piece.
+        half = args.wavelet // 2
+        reader = pv.Wavelet(WholeExtent=[-half, args.wavelet - half - 1] * 3)
+    else:
+        reader = pv.OpenDataFile(args.data)
     reader.UpdatePipeline()
     array = reader.PointData.keys()[0]
     view = pv.CreateView("RenderView")
@@ -83,13 +88,21 @@ def render(args):
     lut = pv.GetColorTransferFunction(array)
     pwf = pv.GetOpacityTransferFunction(array)
     lut.ApplyPreset("Inferno (matplotlib)", True)
-    lut.RescaleTransferFunction(-900.0, 700.0)
-    pwf.Points = [-1024.0, 0.0, 0.5, 0.0, -700.0, 0.0, 0.5, 0.0,
-                  -500.0, 0.3, 0.5, 0.0, -200.0, 0.3, 0.5, 0.0,
-                  -80.0, 0.0, 0.5, 0.0, 180.0, 0.0, 0.5, 0.0,
-                  400.0, 0.6, 0.5, 0.0, 1200.0, 0.9, 0.5, 0.0,
-                  3000.0, 0.95, 0.5, 0.0]
-    display.ScalarOpacityUnitDistance = 2.0
+    if args.wavelet:
+        low, high = reader.PointData[array].GetRange()
+        lut.RescaleTransferFunction(low, high)
+        # The upper third of the values, a translucent shell around a core.
+        mid = low + 0.66 * (high - low)
+        pwf.Points = [low, 0.0, 0.5, 0.0, mid, 0.0, 0.5, 0.0, high, 0.4, 0.5, 0.0]
+        display.ScalarOpacityUnitDistance = 8.0
+    else:
+        lut.RescaleTransferFunction(-900.0, 700.0)
+        pwf.Points = [-1024.0, 0.0, 0.5, 0.0, -700.0, 0.0, 0.5, 0.0,
+                      -500.0, 0.3, 0.5, 0.0, -200.0, 0.3, 0.5, 0.0,
+                      -80.0, 0.0, 0.5, 0.0, 180.0, 0.0, 0.5, 0.0,
+                      400.0, 0.6, 0.5, 0.0, 1200.0, 0.9, 0.5, 0.0,
+                      3000.0, 0.95, 0.5, 0.0]
+        display.ScalarOpacityUnitDistance = 2.0
     display.Shade = 1 if args.shade else 0
     display.ConeAngle = args.cone_angle
     display.DirectionalOcclusion = 0 if args.no_occlusion else 1
@@ -113,6 +126,8 @@ def render(args):
         sphere_display.DiffuseColor = [0.2, 0.6, 1.0]
         sphere_display.AmbientColor = [0.2, 0.6, 1.0]
     offset, up = VIEWS[args.view]
+    if args.wavelet:
+        offset = [2.0 * o for o in offset]  # a larger volume: farther away
     camera = view.GetActiveCamera()
     view.CameraFocalPoint = centre
     view.CameraPosition = [centre[a] + offset[a] for a in range(3)]
@@ -160,6 +175,8 @@ def main():
     parser.add_argument("--clip", action="store_true")
     parser.add_argument("--sphere", action="store_true")
     parser.add_argument("--gather", action="store_true")
+    parser.add_argument("--wavelet", type=int, default=0,
+                        help="a synthetic N^3 volume (ParaView's Wavelet) instead of --data")
     parser.add_argument("--hide", action="store_true", help="the background alone")
     parser.add_argument("--shade", action="store_true")
     parser.add_argument("--no-occlusion", action="store_true", help="DirectionalOcclusion off")

@@ -123,7 +123,9 @@ def main():
                "SetIndependentComponentMixingToOpacityWeighted",
                "SetDepthImageScalarType", "SetDepthImageScalarTypeToUnsignedChar",
                "SetDepthImageScalarTypeToUnsignedShort", "SetDepthImageScalarTypeToFloat",
-               "GetColorImage", "GetDepthImage"}
+               "GetColorImage", "GetDepthImage", "SetController", "GetController",
+               "SetPieceExtent", "GetPieceExtent", "SetWholeBounds", "GetWholeBounds",
+               "GetBounds"}
     cxx_only = {"GetLastRenderStatistics"}  # the struct; Python has GetLastRenderStatistic
     check(plain <= checked | cxx_only, "no Python check for %s" % sorted(plain - checked - cxx_only))
     for name in sorted(plain & checked):
@@ -171,6 +173,28 @@ def main():
     check(len(type_errors) == 3 and before.GetNumberOfPoints() == 0,
           "GetColorImage/GetDepthImage before a RenderToImage render: errors, image untouched")
     mapper.RemoveObserver(tag)
+
+    # Processes: a controller of one process shares nothing; the piece's
+    # extent and the whole image's bounds are kept as given (unset: empty).
+    from vtkmodules.vtkParallelCore import vtkDummyController
+    check(mapper.GetController() is None, "Controller: default None")
+    controller = vtkDummyController()
+    mapper.SetController(controller)
+    check(mapper.GetController() is controller and not mapper.SharesOcclusion(),
+          "SetController: one process shares nothing")
+    mapper.SetController(None)
+    check(tuple(mapper.GetPieceExtent()) == (0, -1, 0, -1, 0, -1), "PieceExtent: default unset")
+    mapper.SetPieceExtent((0, 4, 0, 4, 0, 4))
+    check(tuple(mapper.GetPieceExtent()) == (0, 4, 0, 4, 0, 4), "SetPieceExtent")
+    mapper.SetPieceExtent((0, -1, 0, -1, 0, -1))
+    check(tuple(mapper.GetPieceExtent()) == (0, -1, 0, -1, 0, -1), "SetPieceExtent(empty)")
+    mapper.SetWholeBounds((0.0, 1.0, 0.0, 2.0, 0.0, 3.0))
+    check(tuple(mapper.GetWholeBounds()) == (0.0, 1.0, 0.0, 2.0, 0.0, 3.0), "SetWholeBounds")
+    mapper.SetWholeBounds((1.0, -1.0, 1.0, -1.0, 1.0, -1.0))
+    check(tuple(mapper.GetWholeBounds()) == (1.0, -1.0, 1.0, -1.0, 1.0, -1.0),
+          "SetWholeBounds(empty)")
+    no_input = mapper.GetBounds()
+    check(no_input is not None and len(no_input) == 6, "GetBounds without an input")
 
     # Statistics: the names are the struct's fields, in order.
     fields = re.findall(r"^\s*(?:int|double|bool)\s+(\w+)\s*=",

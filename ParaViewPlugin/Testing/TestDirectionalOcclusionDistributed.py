@@ -18,6 +18,8 @@ import statistics
 import sys
 import time
 
+from dovr_test_images import read_png
+
 VIEWS = {
     # camera position offset from the centre, view up
     # ParaView splits the head (256x256x108) first along y, then x: "along"
@@ -29,27 +31,11 @@ VIEWS = {
 }
 
 
-def read_png(path):
-    from paraview.vtk.util.numpy_support import vtk_to_numpy
-    from vtkmodules.vtkIOImage import vtkPNGReader
-
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    image = reader.GetOutput()
-    dims = image.GetDimensions()
-    scalars = image.GetPointData().GetScalars()
-    if scalars is None or dims[0] * dims[1] == 0:
-        raise RuntimeError("cannot read image %s" % path)
-    pixels = vtk_to_numpy(scalars).reshape(dims[1], dims[0], -1)
-    return pixels[:, :, :3].astype("float64") / 255.0
-
-
 def compare(a_path, b_path, max_rmse, label):
     import numpy
 
-    a = read_png(a_path)
-    b = read_png(b_path)
+    a = read_png(a_path) / 255.0
+    b = read_png(b_path) / 255.0
     if a.shape != b.shape:
         print("%s: sizes differ (%s, %s) FAILED" % (label, a.shape, b.shape))
         return False

@@ -18,21 +18,7 @@ import statistics
 import sys
 import time
 
-
-def read_png(path):
-    from paraview.vtk.util.numpy_support import vtk_to_numpy
-    from vtkmodules.vtkIOImage import vtkPNGReader
-
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    image = reader.GetOutput()
-    dims = image.GetDimensions()
-    scalars = image.GetPointData().GetScalars()
-    if scalars is None or dims[0] * dims[1] == 0:
-        raise RuntimeError("cannot read image %s" % path)
-    pixels = vtk_to_numpy(scalars).reshape(dims[1], dims[0], -1)
-    return pixels[:, :, :3].astype("float64")
+from dovr_test_images import read_png
 
 
 def compare(test_path, baseline_path, max_rmse, max_diff, label):

@@ -47,7 +47,7 @@ def run(ranks, options, timeout):
         if os.geteuid() == 0:
             command.insert(1, "--allow-run-as-root")
         command += [PVBATCH, "--mpi"]
-    command += ["--force-offscreen-rendering", "-v", "INFO", SCENE] + options
+    command += ["--force-offscreen-rendering", "-v", "1", SCENE] + options
     env = dict(os.environ, OMPI_MCA_btl_vader_single_copy_mechanism="none")
     result = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env,
                             timeout=timeout, check=False)

@@ -174,6 +174,58 @@ bool vtkDODistributedOcclusion::Separation(
   return false;
 }
 
+bool vtkDODistributedOcclusion::LineTest(const double normal[3], double faceDepth, const View& view,
+  double lx, double ly, double& g0, double& gm, double& gn)
+{
+  // Toward the viewer a line of lateral offset l at screen position u (eye x,
+  // y over the depth) runs along (l - u, 1) per unit depth; with a parallel
+  // projection along (l, 1). u is taken where the line meets the depth of
+  // the face: the lines drift by l ln(reference / depth).
+  const bool perspective = !view.Parallel && faceDepth > 0.0 && view.ReferenceDepth > 0.0;
+  g0 = lx * normal[0] + ly * normal[1] + normal[2];
+  gm = gn = 0.0;
+  if (perspective)
+  {
+    const double drift = std::log(view.ReferenceDepth / faceDepth);
+    const double ux = view.Origin[0] + 0.5 * view.Scale[0] + lx * drift;
+    const double uy = view.Origin[1] + 0.5 * view.Scale[1] + ly * drift;
+    g0 -= ux * normal[0] + uy * normal[1];
+    gm = -view.Scale[0] * normal[0];
+    gn = -view.Scale[1] * normal[1];
+  }
+  return perspective;
+}
+
+bool vtkDODistributedOcclusion::NeededBehind(const View& view, int width, int height) const
+{
+  const int self = this->Controller->GetLocalProcessId();
+  if (self >= static_cast<int>(this->All.size()))
+  {
+    return true;
+  }
+  for (int p = 0; p < static_cast<int>(this->All.size()); ++p)
+  {
+    double normal[3], faceDepth = 0.0;
+    if (p == self || !this->All[p].Valid ||
+      !Separation(this->All[p].Extent, this->All[self].Extent, view, normal, faceDepth))
+    {
+      continue;
+    }
+    for (size_t k = 0; 2 * k + 1 < view.Lateral.size(); ++k)
+    {
+      double g0, gm, gn;
+      LineTest(normal, faceDepth, view, view.Lateral[2 * k], view.Lateral[2 * k + 1], g0, gm, gn);
+      // Linear over the screen: largest at a corner of the buffer.
+      const double most = g0 + std::max(0.0, gm * width) + std::max(0.0, gn * height);
+      if (most > 0.0)
+      {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
 bool vtkDODistributedOcclusion::SendAndReceive(const std::vector<float>& mine,
   std::vector<float>& all, std::vector<vtkIdType>& lengths, std::vector<vtkIdType>& offsets)
 {
@@ -287,26 +339,12 @@ bool vtkDODistributedOcclusion::ExchangeLines(vtkOpenGLRenderWindow* context,
     {
       continue; // overlapping pieces: the representation gathers those
     }
-    // Toward the viewer a line of lateral offset l at screen position u
-    // (eye x, y over the depth) runs along (l - u, 1) per unit depth; with a
-    // parallel projection along (l, 1). u is taken where the line meets the
-    // depth of this piece's face: the lines drift by l ln(reference / depth).
-    const bool perspective = !view.Parallel && faceDepth > 0.0 && view.ReferenceDepth > 0.0;
-    const double drift = perspective ? std::log(view.ReferenceDepth / faceDepth) : 0.0;
     bool counted = false;
     for (int k = 0; k < directions; ++k)
     {
       const double lx = view.Lateral[2 * k], ly = view.Lateral[2 * k + 1];
-      // The line's direction against the plane at texel (m, n): g0 + gm m + gn n.
-      double g0 = lx * normal[0] + ly * normal[1] + normal[2], gm = 0.0, gn = 0.0;
-      if (perspective)
-      {
-        const double ux = view.Origin[0] + 0.5 * view.Scale[0] + lx * drift;
-        const double uy = view.Origin[1] + 0.5 * view.Scale[1] + ly * drift;
-        g0 -= ux * normal[0] + uy * normal[1];
-        gm = -view.Scale[0] * normal[0];
-        gn = -view.Scale[1] * normal[1];
-      }
+      double g0, gm, gn;
+      const bool perspective = LineTest(normal, faceDepth, view, lx, ly, g0, gm, gn);
       if (!perspective && !(g0 > 0.0))
       {
         continue;

@@ -144,6 +144,23 @@ public:
    */
   static bool Separation(
     const int self[6], const int other[6], const View& view, double normal[3], double& faceDepth);
+  /**
+   * The line test toward a piece across the separating plane of eye-space
+   * `normal` (Separation): the line of lateral offset (lx, ly) through
+   * occlusion texel (m, n) runs toward that piece going toward the viewer
+   * where g0 + gm m + gn n > 0. Returns whether the test depends on the
+   * texel (a perspective camera).
+   */
+  static bool LineTest(const double normal[3], double faceDepth, const View& view, double lx,
+    double ly, double& g0, double& gm, double& gn);
+
+  /**
+   * After ShareFacts: whether some other piece may have this one in front
+   * of it for some line on a `width` x `height` texel buffer. When none has,
+   * this piece's own lines need not be computed nor sent.
+   */
+  bool NeededBehind(const View& view, int width, int height) const;
+
   ///@{
   /// What the last frame's exchange cost this process.
   vtkGetMacro(BytesSent, double);

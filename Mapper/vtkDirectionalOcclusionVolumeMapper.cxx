@@ -4,6 +4,7 @@
 #include "vtkCamera.h"
 #include "vtkContourValues.h"
 #include "vtkDOBlendParameters.h"
+#include "vtkDOConeKernel.h"
 #include "vtkDODistributedOcclusion.h"
 #include "vtkDOEmptySpaceGrid.h"
 #include "vtkDOInputAdaptor.h"
@@ -1092,19 +1093,6 @@ int vtkDirectionalOcclusionVolumeMapper::SharedSweep(
   }
   this->SweepLineReferenceDepth = depth;
 
-  // This piece's own transmittance per line, with nothing in front.
-  const auto start = std::chrono::steady_clock::now();
-  this->SweepOwnLinesOnly = true;
-  this->SweepIncomingLines = false;
-  const int own = this->Sweep(ren, geometry);
-  this->SweepOwnLinesOnly = false;
-  this->Statistics.OwnLinesSeconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (own < 0)
-  {
-    return -1;
-  }
-
   // Where the piece sits, for the front tests: index -> world -> eye.
   vtkDODistributedOcclusion::View view;
   vtkNew<vtkMatrix4x4> indexToEye;
@@ -1125,7 +1113,31 @@ int vtkDirectionalOcclusionVolumeMapper::SharedSweep(
   view.ReferenceDepth = this->SweepLineReferenceDepth;
   view.NearDepth = geometry->GetSliceDepth(0);
   view.FarDepth = geometry->GetSliceDepth(geometry->GetNumberOfSlices() - 1);
-  view.Lateral = this->SweepPasses->GetLineLateral();
+  vtkNew<vtkDOConeKernel> lines;
+  lines->SetNumberOfDirections(
+    this->LineDirections(), vtkMath::RadiansFromDegrees(this->ConeAngle));
+  view.Lateral = lines->GetDirectionOffsets();
+
+  // This piece's own transmittance per line, with nothing in front; not
+  // when no other piece has it in front (the last ones in visibility order).
+  const auto start = std::chrono::steady_clock::now();
+  int own = 0;
+  const bool needed = this->Shared->NeededBehind(
+    view, this->Buffers->GetOcclusionWidth(), this->Buffers->GetOcclusionHeight());
+  if (needed)
+  {
+    this->SweepOwnLinesOnly = true;
+    this->SweepIncomingLines = false;
+    own = this->Sweep(ren, geometry);
+    this->SweepOwnLinesOnly = false;
+  }
+  this->Statistics.OwnLinesSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (own < 0)
+  {
+    return -1;
+  }
+
   vtkDOSweep* sweep = this->SweepPasses;
   const std::array<int, 4>& screen = geometry->GetScreenRect();
   // The screen rectangle has a pixel more on each side than the box's projection.
@@ -1134,7 +1146,7 @@ int vtkDirectionalOcclusionVolumeMapper::SharedSweep(
     sweep->GetFirstShifts());
   const bool exchanged =
     this->Shared->ExchangeLines(this->Context, this->Buffers, sweep->GetStateBuffer(),
-      sweep->GetStateWritten(), sweep->GetCoarseRect(), sweep->GetStateShifts(), view);
+      needed && sweep->GetStateWritten(), sweep->GetCoarseRect(), sweep->GetStateShifts(), view);
   vtkDORenderStatistics& stats = this->Statistics;
   stats.PiecesInFront = this->Shared->GetPiecesInFront();
   stats.ExchangeBytesSent = this->Shared->GetBytesSent();
@@ -1307,11 +1319,12 @@ void vtkDirectionalOcclusionVolumeMapper::FinishStatistics(double seconds)
     s.TotalVolumeUploads += input->GetNumberOfUploads();
     s.TotalTableBuilds += input->GetNumberOfTableBuilds();
   }
-  if (s.TotalVolumeUploads != this->LoggedVolumeUploads && this->Shared->IsActive())
+  if (s.TotalVolumeUploads != this->LoggedVolumeUploads)
   {
-    // Per process, for the memory each MPI rank holds (docs/distributed.md).
-    vtkLogF(
-      INFO, "Directional occlusion: uploaded %.0f bytes of volume texture", s.VolumeTextureBytes);
+    // The memory each MPI rank holds (docs/distributed.md); one process
+    // says it at verbosity 1 only (-v 1), to keep applications' output clean.
+    vtkVLogF(this->Shared->IsActive() ? vtkLogger::VERBOSITY_INFO : vtkLogger::VERBOSITY_1,
+      "Directional occlusion: uploaded %.0f bytes of volume texture", s.VolumeTextureBytes);
   }
   this->LoggedVolumeUploads = s.TotalVolumeUploads;
   if (s.SharingProcesses > 0 && s.OwnLinesSeconds > 0.0)

@@ -59,19 +59,23 @@ def run(ranks, options, timeout):
 
 
 def per_rank(text, pattern):
-    """{rank: [match, ...]} for log lines of pvbatch.N matching pattern."""
+    """{rank: [match, ...]} for log lines of pvbatch.N (pvbatch: rank 0) matching pattern."""
     found = {}
     for line in text.splitlines():
-        match = re.search(r"\[pvbatch\.(\d+)\s*\].*" + pattern, line)
+        match = re.search(r"\[pvbatch\.?(\d*)\s*\].*" + pattern, line)
         if match:
-            found.setdefault(int(match.group(1)), []).append(match)
+            found.setdefault(int(match.group(1) or 0), []).append(match)
     return found
 
 
 def measure(label, ranks, mode, options, frames, timeout):
+    output = options[options.index("--output") + 1]
+    if os.path.exists(output + ".timing"):
+        os.remove(output + ".timing")
     text = run(ranks, options + (["--gather"] if mode == "gathered" else []) +
                ["--frames", str(frames)], timeout)
-    timing = re.search(r"ms/frame median=([0-9.]+)", text)
+    with open(output + ".timing") as written:
+        timing = re.search(r"ms/frame median=([0-9.]+)", written.read())
     uploads = per_rank(text, r"uploaded (\d+) bytes of volume texture")
     largest = max((int(m[0].group(2)) for m in uploads.values()), default=0)
     frames_log = per_rank(

@@ -7,7 +7,8 @@ the camera against the split axes, --clip adds a clipping plane, --sphere an
 opaque sphere inside the head, --gather turns DistributeVolume off (every
 piece gathered onto rank 0). Writes --output (PNG) and prints the rank 0
 mapper's statistics as "stat <name> <value>". --frames N times N more
-renders (the camera turns 1 degree each): "ms/frame median=<x> ...".
+renders (the camera turns 1 degree each): "ms/frame median=<x> ...", printed
+and written to <output>.timing.
 --memory-limit sets TextureMemoryLimit (MiB).
 
 Comparing two images (no rendering), RMSE in [0, 1] units:
@@ -137,8 +138,12 @@ def render(args):
             start = time.perf_counter()
             pv.Render(view)
             times.append(1000.0 * (time.perf_counter() - start))
-        print("ms/frame median=%.1f min=%.1f frames=%d ranks=%d"
-              % (statistics.median(times), min(times), args.frames, ranks))
+        line = ("ms/frame median=%.1f min=%.1f frames=%d ranks=%d"
+                % (statistics.median(times), min(times), args.frames, ranks))
+        print(line)
+        # Also beside the image: pvbatch -v 1 sends Python's output elsewhere.
+        with open(args.output + ".timing", "w") as timing:
+            timing.write(line + "\n")
     del camera
     if sphere_display is not None:
         pv.Delete(sphere_display)

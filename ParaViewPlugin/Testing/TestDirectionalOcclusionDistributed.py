@@ -19,7 +19,7 @@ import statistics
 import sys
 import time
 
-from dovr_test_images import read_png
+from dovr_test_images import black_view, read_png
 
 VIEWS = {
     # camera position offset from the centre, view up
@@ -63,12 +63,7 @@ def render(args):
         reader = pv.OpenDataFile(args.data)
     reader.UpdatePipeline()
     array = reader.PointData.keys()[0]
-    view = pv.CreateView("RenderView")
-    view.ViewSize = [args.size, args.size]
-    view.OrientationAxesVisibility = 0
-    view.Background = [0.0, 0.0, 0.0]
-    if hasattr(view, "UseColorPaletteForBackground"):
-        view.UseColorPaletteForBackground = 0
+    view = black_view(pv, args.size)
     display = pv.Show(reader, view)
     display.Representation = "Directional Occlusion"
     pv.ColorBy(display, ("POINTS", array))

@@ -18,7 +18,7 @@ import statistics
 import sys
 import time
 
-from dovr_test_images import read_png
+from dovr_test_images import black_view, read_png
 
 
 def compare(test_path, baseline_path, max_rmse, max_diff, label):
@@ -59,12 +59,7 @@ def render(args):
     reader.UpdatePipeline()
     array = reader.PointData.keys()[0]
 
-    view = pv.CreateView("RenderView")
-    view.ViewSize = [args.size, args.size]
-    view.OrientationAxesVisibility = 0
-    view.Background = [0.0, 0.0, 0.0]
-    if hasattr(view, "UseColorPaletteForBackground"):
-        view.UseColorPaletteForBackground = 0
+    view = black_view(pv, args.size)
 
     display = pv.Show(reader, view)
     if "Directional Occlusion" not in display.Representation.Available:

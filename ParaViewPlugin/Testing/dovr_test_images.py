@@ -1,4 +1,4 @@
-"""PNG reading shared by the ParaView tests (pvpython, pvbatch)."""
+"""PNG reading and the black view shared by the ParaView tests (pvpython, pvbatch)."""
 
 
 def read_png(path):
@@ -16,3 +16,14 @@ def read_png(path):
         raise RuntimeError("cannot read image %s" % path)
     pixels = vtk_to_numpy(scalars).reshape(dims[1], dims[0], -1)
     return pixels[:, :, :3].astype("float64")
+
+
+def black_view(pv, size):
+    """A size x size render view on black, without the orientation axes."""
+    view = pv.CreateView("RenderView")
+    view.ViewSize = [size, size]
+    view.OrientationAxesVisibility = 0
+    view.Background = [0.0, 0.0, 0.0]
+    if hasattr(view, "UseColorPaletteForBackground"):
+        view.UseColorPaletteForBackground = 0
+    return view

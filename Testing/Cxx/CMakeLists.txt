@@ -66,6 +66,7 @@ vtk_add_test_cxx(dovrCxxTests tests
   TestDOLabelMap.cxx
   TestDOUploadProgress.cxx
   TestDORenderToImage.cxx
+  TestDODistributedPieces.cxx
   ${dovr_reference_tests}
   ${dovr_viewer_tests})
 

@@ -19,7 +19,7 @@ import statistics
 import sys
 import time
 
-from dovr_test_images import black_view, read_png
+from dovr_test_images import CT_SKIN_BONE_OPACITY, black_view, read_png
 
 VIEWS = {
     # camera position offset from the centre, view up
@@ -79,11 +79,7 @@ def render(args):
         display.ScalarOpacityUnitDistance = 8.0
     else:
         lut.RescaleTransferFunction(-900.0, 700.0)
-        pwf.Points = [-1024.0, 0.0, 0.5, 0.0, -700.0, 0.0, 0.5, 0.0,
-                      -500.0, 0.3, 0.5, 0.0, -200.0, 0.3, 0.5, 0.0,
-                      -80.0, 0.0, 0.5, 0.0, 180.0, 0.0, 0.5, 0.0,
-                      400.0, 0.6, 0.5, 0.0, 1200.0, 0.9, 0.5, 0.0,
-                      3000.0, 0.95, 0.5, 0.0]
+        pwf.Points = CT_SKIN_BONE_OPACITY
         display.ScalarOpacityUnitDistance = 2.0
     display.Shade = 1 if args.shade else 0
     display.ConeAngle = args.cone_angle

@@ -1,4 +1,4 @@
-"""PNG reading and the black view shared by the ParaView tests (pvpython, pvbatch)."""
+"""What the ParaView tests share (pvpython, pvbatch): PNG reading, a black view, the CT opacity."""
 
 
 def read_png(path):
@@ -27,3 +27,12 @@ def black_view(pv, size):
     if hasattr(view, "UseColorPaletteForBackground"):
         view.UseColorPaletteForBackground = 0
     return view
+
+
+# dovr-render's ct-skin opacity (a thin skin shell over opaque bone) as
+# ParaView's piecewise-function points (value, opacity, midpoint, sharpness).
+CT_SKIN_BONE_OPACITY = [-1024.0, 0.0, 0.5, 0.0, -700.0, 0.0, 0.5, 0.0,
+                        -500.0, 0.3, 0.5, 0.0, -200.0, 0.3, 0.5, 0.0,
+                        -80.0, 0.0, 0.5, 0.0, 180.0, 0.0, 0.5, 0.0,
+                        400.0, 0.6, 0.5, 0.0, 1200.0, 0.9, 0.5, 0.0,
+                        3000.0, 0.95, 0.5, 0.0]

@@ -298,7 +298,8 @@ bool vtkDODistributedOcclusion::ExchangeLines(vtkOpenGLRenderWindow* context,
 
   // F_k: the product over the pieces in front, per line (texel of the
   // reference update), four directions to a texel of each target.
-  std::vector<float> incoming(static_cast<size_t>(4) * width * height * targets, 1.0f);
+  std::vector<float>& incoming = this->Factors; // kept: one allocation, not one a frame
+  incoming.assign(static_cast<size_t>(4) * width * height * targets, 1.0f);
   const int self = this->Controller->GetLocalProcessId();
   const int processes = this->Controller->GetNumberOfProcesses();
   for (int p = 0; ok && p < processes; ++p)

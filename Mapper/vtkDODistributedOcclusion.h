@@ -192,6 +192,7 @@ private:
   int Stage = 0; // collective steps done in this frame
   std::array<double, 4> Footprint{};
   std::vector<double> FootprintShifts;
+  std::vector<float> Factors; // F_k of the last exchange, four directions a texel per target
   vtkNew<vtkTextureObject> Incoming[vtkDOLimits::MaximumNumberOfLineTargets];
   std::array<vtkTextureObject*, vtkDOLimits::MaximumNumberOfLineTargets> IncomingPointers{};
   double BytesSent = 0.0;

@@ -724,7 +724,7 @@ void vtkDOSweep::RunOcclusionUpdates(int first, int count)
       // Each direction's line moves span * tan(alpha_k) sideways per update.
       const double shift = this->UpdateShift(depth);
       this->LineShift += shift;
-      if (this->FirstShifts.empty())
+      if (this->SharesLines() && this->FirstShifts.empty())
       {
         for (float l : lateral)
         {
@@ -764,19 +764,23 @@ void vtkDOSweep::RunOcclusionUpdates(int first, int count)
       program->SetUniform2fv(
         "lineOffsets", this->Features.LineDirections, this->SkippedOffsets.data());
       std::fill(this->SkippedOffsets.begin(), this->SkippedOffsets.end(), 0.0f);
-      // Where this update's lines cross the reference update.
-      this->StateShifts.resize(lateral.size());
-      std::vector<float> incoming(lateral.size());
-      for (size_t c = 0; c < lateral.size(); c += 2)
+      // Shared lines: where this update's lines cross the reference update.
+      if (this->SharesLines())
       {
-        this->StateShifts[c] = lateral[c] * this->LineShift;
-        this->StateShifts[c + 1] = lateral[c + 1] * this->LineShift;
-        incoming[c] = static_cast<float>(this->StateShifts[c] / width);
-        incoming[c + 1] = static_cast<float>(this->StateShifts[c + 1] / height);
+        this->StateShifts.resize(lateral.size());
+        this->IncomingOffsets.resize(lateral.size());
+        for (size_t c = 0; c < lateral.size(); c += 2)
+        {
+          this->StateShifts[c] = lateral[c] * this->LineShift;
+          this->StateShifts[c + 1] = lateral[c + 1] * this->LineShift;
+          this->IncomingOffsets[c] = static_cast<float>(this->StateShifts[c] / width);
+          this->IncomingOffsets[c + 1] = static_cast<float>(this->StateShifts[c + 1] / height);
+        }
       }
       if (this->Features.IncomingLines)
       {
-        program->SetUniform2fv("incomingOffsets", this->Features.LineDirections, incoming.data());
+        program->SetUniform2fv(
+          "incomingOffsets", this->Features.LineDirections, this->IncomingOffsets.data());
       }
       this->StateWritten = true;
     }
@@ -796,9 +800,9 @@ void vtkDOSweep::RunOcclusionUpdates(int first, int count)
   }
 }
 
-const std::vector<float>& vtkDOSweep::GetLineLateral() const
+bool vtkDOSweep::SharesLines() const
 {
-  return this->Kernel->GetDirectionOffsets();
+  return this->Frame.OcclusionOnly || this->Features.IncomingLines;
 }
 
 double vtkDOSweep::UpdateShift(double depth) const
@@ -1013,7 +1017,7 @@ int vtkDOSweep::Run(vtkRenderer* renderer, vtkOpenGLRenderWindow* context,
     vtkDOShaderPrograms::Use(context, this->OcclusionQuad);
     vtkShaderProgram* occlusion = vtkDOShaderPrograms::GetProgram(this->OcclusionQuad);
     this->SetOcclusionUniforms(occlusion, gradient);
-    if (this->Features.LineDirections > 0)
+    if (this->Features.LineDirections > 0 && this->SharesLines())
     {
       this->LineShift = this->ShiftBeforeFirstUpdate();
     }

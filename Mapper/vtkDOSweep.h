@@ -137,8 +137,6 @@ public:
   const std::vector<double>& GetFirstShifts() const { return this->FirstShifts; }
   /// The occlusion rectangle of the last Run (x, y, width, height texels).
   const std::array<int, 4>& GetCoarseRect() const { return this->CoarseRect; }
-  /// The straight lines' lateral offsets per unit depth (x, y per direction).
-  const std::vector<float>& GetLineLateral() const;
   ///@}
 
 protected:
@@ -224,7 +222,11 @@ private:
   double UpdateShift(double depth) const;
   /// LineShift before the sweep's first update.
   double ShiftBeforeFirstUpdate() const;
-  EyeLights Lights; // this frame's, with Shade on
+  /// Whether this Run's lines are shared with other processes (the own
+  /// lines, or the pieces in front read): only then are lines named.
+  bool SharesLines() const;
+  std::vector<float> IncomingOffsets; // StateShifts in texture units, for the shader
+  EyeLights Lights;                   // this frame's, with Shade on
 
   vtkNew<vtkDOConeKernel> Kernel;
   vtkNew<vtkDOConeKernel> LightKernel;

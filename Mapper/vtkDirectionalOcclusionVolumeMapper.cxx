@@ -1,5 +1,6 @@
 #include "vtkDirectionalOcclusionVolumeMapper.h"
 
+#include "vtkBoundingBox.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkContourValues.h"
@@ -356,16 +357,27 @@ double vtkDirectionalOcclusionVolumeMapper::VolumeTextureBytes() const
   return bytes;
 }
 
-void vtkDirectionalOcclusionVolumeMapper::SetPieceExtent(const int extent[6])
+namespace
+{
+// Copies six values, or the empty range (lo = 0, hi = -1 or lo = 1, hi = -1)
+// for nullptr; whether anything changed.
+template<typename T>
+bool SetSix(T* target, const T* values, T emptyLow)
 {
   bool changed = false;
   for (int i = 0; i < 6; ++i)
   {
-    const int e = extent ? extent[i] : (i % 2 ? -1 : 0);
-    changed = changed || e != this->PieceExtent[i];
-    this->PieceExtent[i] = e;
+    const T v = values ? values[i] : (i % 2 ? T(-1) : emptyLow);
+    changed = changed || v != target[i];
+    target[i] = v;
   }
-  if (changed)
+  return changed;
+}
+}
+
+void vtkDirectionalOcclusionVolumeMapper::SetPieceExtent(const int extent[6])
+{
+  if (SetSix(this->PieceExtent, extent, 0))
   {
     this->Modified();
   }
@@ -392,47 +404,24 @@ bool vtkDirectionalOcclusionVolumeMapper::HasPieceExtent()
 
 void vtkDirectionalOcclusionVolumeMapper::PieceWorldBounds(vtkVolume* vol, double bounds[6])
 {
+  // The owned extent's corners, through the image's placement and the volume's matrix.
   vtkImageData* image = vtkImageData::SafeDownCast(this->GetInput());
-  double local[6];
-  image->GetBounds(local);
-  if (this->HasPieceExtent())
-  {
-    double lo[3], hi[3];
-    const int* p = this->PieceExtent;
-    image->TransformIndexToPhysicalPoint(p[0], p[2], p[4], lo);
-    image->TransformIndexToPhysicalPoint(p[1], p[3], p[5], hi);
-    for (int a = 0; a < 3; ++a)
-    {
-      local[2 * a] = std::min(lo[a], hi[a]);
-      local[2 * a + 1] = std::max(lo[a], hi[a]);
-    }
-  }
-  vtkMath::UninitializeBounds(bounds);
-  bool first = true;
+  const int* e = this->HasPieceExtent() ? this->PieceExtent : image->GetExtent();
+  vtkBoundingBox box;
   for (int corner = 0; corner < 8; ++corner)
   {
-    double p[4] = { local[corner & 1], local[2 + ((corner >> 1) & 1)], local[4 + (corner >> 2)],
-      1.0 };
+    double p[4] = { 0.0, 0.0, 0.0, 1.0 };
+    image->TransformIndexToPhysicalPoint(
+      e[corner & 1], e[2 + ((corner >> 1) & 1)], e[4 + (corner >> 2)], p);
     vol->GetMatrix()->MultiplyPoint(p, p);
-    for (int a = 0; a < 3; ++a)
-    {
-      bounds[2 * a] = first ? p[a] : std::min(bounds[2 * a], p[a]);
-      bounds[2 * a + 1] = first ? p[a] : std::max(bounds[2 * a + 1], p[a]);
-    }
-    first = false;
+    box.AddPoint(p);
   }
+  box.GetBounds(bounds);
 }
 
 void vtkDirectionalOcclusionVolumeMapper::SetWholeBounds(const double bounds[6])
 {
-  bool changed = false;
-  for (int i = 0; i < 6; ++i)
-  {
-    const double b = bounds ? bounds[i] : (i % 2 ? -1.0 : 1.0);
-    changed = changed || b != this->WholeBounds[i];
-    this->WholeBounds[i] = b;
-  }
-  if (changed)
+  if (SetSix(this->WholeBounds, bounds, 1.0))
   {
     this->Modified();
   }

@@ -1,5 +1,6 @@
 #include "vtkDirectionalOcclusionRepresentation.h"
 
+#include "vtkBoundingBox.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"
@@ -350,26 +351,21 @@ void vtkDirectionalOcclusionRepresentation::DrawPiecesApart(
   }
   // The whole image's bounds, so every rank culls the volume alike and
   // takes part in each frame's exchange (vtkDirectionalOcclusionVolumeMapper::SetWholeBounds).
-  double whole[6];
-  vtkMath::UninitializeBounds(whole);
+  vtkBoundingBox whole;
   const int* e = this->WholeExtent;
-  if (piece && e[0] <= e[1] && e[2] <= e[3] && e[4] <= e[5])
+  for (int corner = 0; piece && e[0] <= e[1] && e[2] <= e[3] && e[4] <= e[5] && corner < 8;
+       ++corner)
   {
-    for (int corner = 0; corner < 8; ++corner)
-    {
-      const double index[3] = { double(e[corner & 1]), double(e[2 + ((corner >> 1) & 1)]),
-        double(e[4 + (corner >> 2)]) };
-      double x[3];
-      piece->TransformContinuousIndexToPhysicalPoint(index, x);
-      for (int a = 0; a < 3; ++a)
-      {
-        whole[2 * a] = corner == 0 ? x[a] : std::min(whole[2 * a], x[a]);
-        whole[2 * a + 1] = corner == 0 ? x[a] : std::max(whole[2 * a + 1], x[a]);
-      }
-    }
+    const double index[3] = { double(e[corner & 1]), double(e[2 + ((corner >> 1) & 1)]),
+      double(e[4 + (corner >> 2)]) };
+    double x[3];
+    piece->TransformContinuousIndexToPhysicalPoint(index, x);
+    whole.AddPoint(x);
   }
+  double wholeBounds[6];
+  whole.GetBounds(wholeBounds);
   mapper->SetController(controller);
-  mapper->SetWholeBounds(whole);
+  mapper->SetWholeBounds(wholeBounds);
   if (piece && piece->GetNumberOfPoints() == 0)
   {
     // An empty piece still renders (ParaView skips volumes without scalars),
@@ -393,15 +389,13 @@ void vtkDirectionalOcclusionRepresentation::DrawPiecesApart(
   this->DrawsPiecesApart = true;
   this->LastNumberOfGatheredPieces = 0;
   const int* x = piece ? piece->GetExtent() : this->WholeExtent;
-  const int* own = mapper->GetPieceExtent();
+  const int* own =
+    mapper->GetPieceExtent()[0] <= mapper->GetPieceExtent()[1] ? mapper->GetPieceExtent() : x;
   vtkLogF(INFO,
     "Directional Occlusion: rank %d of %d draws its own piece, extent %d-%d %d-%d %d-%d "
     "(with ghosts %d-%d %d-%d %d-%d, %.1f MiB)",
-    controller->GetLocalProcessId(), controller->GetNumberOfProcesses(),
-    own[0] <= own[1] ? own[0] : x[0], own[0] <= own[1] ? own[1] : x[1],
-    own[0] <= own[1] ? own[2] : x[2], own[0] <= own[1] ? own[3] : x[3],
-    own[0] <= own[1] ? own[4] : x[4], own[0] <= own[1] ? own[5] : x[5], x[0], x[1], x[2], x[3],
-    x[4], x[5], this->DataSize / 1024.0);
+    controller->GetLocalProcessId(), controller->GetNumberOfProcesses(), own[0], own[1], own[2],
+    own[3], own[4], own[5], x[0], x[1], x[2], x[3], x[4], x[5], this->DataSize / 1024.0);
 }
 
 //----------------------------------------------------------------------------
